@@ -1,0 +1,3 @@
+//! The bindings of each model to its FMU variables.
+
+pub mod plant;
