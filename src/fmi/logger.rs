@@ -103,14 +103,14 @@ impl Logger {
         Ok(())
     }
 
-    /// Whether a message of this category would reach the importer. Warnings, errors and fatal
-    /// errors always do (FMI 2.0, 2.1.3: `loggingOn` switches debug logging only), so that a
-    /// refused call always says why; events and discards follow `fmi2SetDebugLogging`.
+    /// Whether a message of this category would reach the importer. Every message that comes
+    /// with a status other than fmi2OK always does (FMI 2.0, 2.1.3: `loggingOn` switches debug
+    /// logging only), so that a refused call or a failed step always says why; the events
+    /// (fmi2OK) follow `fmi2SetDebugLogging`. For fmi2Discard the standard suggests showing the
+    /// message only in debug mode; a discarded step names its cause here regardless, since the
+    /// master gets no other explanation.
     pub fn is_enabled(&self, category: Category) -> bool {
-        matches!(
-            category,
-            Category::Warning | Category::Error | Category::Fatal
-        ) || self.enabled[category.index()]
+        category != Category::Events || self.enabled[category.index()]
     }
 
     /// Sends `message` as `logger(env, instanceName, status, category, "%s", message)`: the

@@ -1,0 +1,99 @@
+"""A thin, strict wrapper around fmpy's FMU2Slave for the tests and the tools/ scripts.
+
+It loads an FMU with a logger that keeps every message, maps variable names to value
+references, and raises fmpy's FMICallException on any status above fmi2Warning.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from ctypes import byref
+from pathlib import Path
+
+from fmpy import calloc, extract, free, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+from fmpy.logging import addLoggerProxy
+
+REPO = Path(__file__).resolve().parent.parent
+DIST = Path(os.environ.get("FMU_DIST", REPO / "dist"))
+
+
+def fmu_path(model: str) -> Path:
+    path = DIST / f"{model}.fmu"
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} is missing: run `cargo run --release -p fmu-pack` first")
+    return path
+
+
+class Slave:
+    """One FMU instance. `messages` collects (status, category, text) of every log call."""
+
+    def __init__(self, path, instance_name="instance", logging_on=False, unzip_dir=None):
+        self.path = Path(path)
+        self.md = read_model_description(str(self.path))
+        self.variables = {v.name: v for v in self.md.modelVariables}
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.own_dir = unzip_dir is None
+        self.unzip_dir = unzip_dir or extract(str(self.path))
+        self.messages: list[tuple[int, str, str]] = []
+
+        def log(_env, _name, status, category, message):
+            self.messages.append((status, category.decode(), message.decode()))
+
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(log)
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(self.callbacks))
+        self.fmu = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.unzip_dir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=instance_name,
+        )
+        self.fmu.instantiate(callbacks=self.callbacks, loggingOn=logging_on)
+        self.time = 0.0
+
+    # -- set-up ---------------------------------------------------------------------------
+    def set(self, **values):
+        """Sets variables by name, choosing setReal/setInteger/setBoolean by type."""
+        for name, value in values.items():
+            var = self.variables[name]
+            if var.type == "Real":
+                self.fmu.setReal([var.valueReference], [float(value)])
+            elif var.type == "Integer":
+                self.fmu.setInteger([var.valueReference], [int(value)])
+            elif var.type == "Boolean":
+                self.fmu.setBoolean([var.valueReference], [bool(value)])
+            else:
+                raise TypeError(name)
+
+    def initialize(self, start_time=0.0, stop_time=None, **parameters):
+        self.fmu.setupExperiment(startTime=start_time, stopTime=stop_time)
+        self.set(**parameters)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.time = start_time
+
+    # -- stepping ---------------------------------------------------------------------------
+    def get(self, *names):
+        return self.fmu.getReal([self.vr[n] for n in names])
+
+    def step(self, h):
+        self.fmu.doStep(currentCommunicationPoint=self.time, communicationStepSize=h)
+        self.time += h
+
+    def errors(self):
+        return [m for m in self.messages if m[0] >= 3]
+
+    def free(self):
+        self.fmu.freeInstance()
+        if self.own_dir:
+            shutil.rmtree(self.unzip_dir, ignore_errors=True)

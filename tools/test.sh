@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Every test: formatting, clippy, the Rust tests, packing, and the Python tests against the
+# packed FMUs through fmpy, fmu-manipulation-toolbox and libcosimpy.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/setup-venv.sh
+echo "== cargo fmt --check"
+cargo fmt --all --check
+echo "== cargo clippy --all-targets -- -D warnings"
+cargo clippy --all-targets -- -D warnings
+echo "== cargo test --release"
+cargo test --release --workspace
+echo "== fmu-pack"
+cargo run --release -q -p fmu-pack
+echo "== pytest python-tests"
+.venv/bin/python -m pytest python-tests -q -p no:cacheprovider
