@@ -44,7 +44,8 @@ pub static MODELS: &[ModelEntry] = &[ModelEntry {
 /// Marks a live component ("FJ-FMU" + version); cleared when the instance is freed.
 const MAGIC: u64 = 0x464A_2D46_4D55_0001;
 
-/// What an `fmi2Component` points to.
+/// What an `fmi2Component` points to (`repr(C)`: the magic number comes first).
+#[repr(C)]
 struct Component {
     magic: u64,
     slave: Box<dyn Slave>,

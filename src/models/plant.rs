@@ -556,6 +556,7 @@ mod tests {
             plant.step(0.001).unwrap();
             worst = worst.max((plant.energy() - e0).abs() / e0);
         }
+        println!("relative energy drift over 10 s: {worst:e}");
         assert!(worst <= 1e-6, "relative energy drift {worst:e}");
         // The motion is not trivial: the state travelled.
         assert!((plant.state()[0] - 0.3).abs() > 0.01);
@@ -718,6 +719,7 @@ mod tests {
         let e1 = (final_state(0.02) - reference).norm();
         let e2 = (final_state(0.01) - reference).norm();
         let order = (e1 / e2).log2();
+        println!("RK4 observed order {order:.3}");
         assert!(order > 3.7 && order < 4.5, "observed order {order}");
     }
 

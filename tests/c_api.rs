@@ -1,0 +1,307 @@
+//! The exported C API driven directly (through the rlib): the state machine against the
+//! standard's table in every reachable state, and instances on threads.
+
+use flexible_joint_fmu::export::*;
+use flexible_joint_fmu::fmi::state::{Call, State};
+use flexible_joint_fmu::fmi::types::*;
+use flexible_joint_fmu::md::flexible_joint_plant::{vr, GUID};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::sync::Mutex;
+
+/// Collected log messages: (status, category, text).
+type Log = Mutex<Vec<(i32, String, String)>>;
+
+/// The logger callback. FMI declares it variadic; defining a C-variadic function is not stable
+/// Rust, so this non-variadic function takes the one argument the FMU passes after the format
+/// (always "%s"). On x86-64 System V (and AArch64 Linux for pointer arguments) a non-variadic
+/// callee receives the same registers, so the call is well defined on the platforms this test
+/// runs on.
+unsafe extern "C" fn logger(
+    env: *mut c_void,
+    _name: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    format: *const c_char,
+    text: *const c_char,
+) {
+    assert_eq!(CStr::from_ptr(format).to_str().unwrap(), "%s");
+    let log = &*(env as *const Log);
+    log.lock().unwrap().push((
+        status,
+        CStr::from_ptr(category).to_string_lossy().into_owned(),
+        CStr::from_ptr(text).to_string_lossy().into_owned(),
+    ));
+}
+
+fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
+    type Fixed = unsafe extern "C" fn(
+        *mut c_void,
+        *const c_char,
+        c_int,
+        *const c_char,
+        *const c_char,
+        *const c_char,
+    );
+    Fmi2CallbackFunctions {
+        // SAFETY: see `logger`.
+        logger: Some(unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(logger) }),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: log as *const Log as *mut c_void,
+    }
+}
+
+fn instantiate(log: &Log) -> Fmi2Component {
+    let cb = callbacks(log);
+    let guid = CString::new(GUID).unwrap();
+    let c = unsafe {
+        fmi2Instantiate(
+            c"test".as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            FMI2_FALSE,
+            FMI2_FALSE,
+        )
+    };
+    assert!(!c.is_null());
+    c
+}
+
+/// Drives a fresh instance into `state`.
+unsafe fn reach(c: Fmi2Component, state: State) {
+    use Fmi2Status::*;
+    if state == State::Instantiated {
+        return;
+    }
+    assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Ok);
+    assert_eq!(fmi2EnterInitializationMode(c), Ok);
+    if state == State::InitializationMode {
+        return;
+    }
+    assert_eq!(fmi2ExitInitializationMode(c), Ok);
+    assert_eq!(fmi2DoStep(c, 0.0, 0.001, 1), Ok);
+    match state {
+        State::StepComplete => {}
+        State::Terminated => assert_eq!(fmi2Terminate(c), Ok),
+        State::StepFailed => {
+            // An enormous torque makes the state non-finite within the step.
+            let u = [1e307];
+            assert_eq!(fmi2SetReal(c, [vr::U1].as_ptr(), 1, u.as_ptr()), Ok);
+            assert_eq!(fmi2DoStep(c, 0.001, 0.001, 1), Discard);
+        }
+        s => panic!("{s:?} is not reachable"),
+    }
+}
+
+/// Calls the function behind `call` with harmless arguments and returns its status.
+unsafe fn invoke(c: Fmi2Component, call: Call, time: f64) -> Fmi2Status {
+    let vrs = [vr::THETA1];
+    let mut value = [0.0];
+    let mut real = 0.0;
+    let mut state: Fmi2FmuState = std::ptr::null_mut();
+    match call {
+        Call::SetDebugLogging => fmi2SetDebugLogging(c, FMI2_FALSE, 0, std::ptr::null()),
+        Call::SetupExperiment => fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+        Call::EnterInitializationMode => fmi2EnterInitializationMode(c),
+        Call::ExitInitializationMode => fmi2ExitInitializationMode(c),
+        Call::Terminate => fmi2Terminate(c),
+        Call::Reset => fmi2Reset(c),
+        Call::Get => fmi2GetReal(c, vrs.as_ptr(), 1, value.as_mut_ptr()),
+        Call::Set => fmi2SetReal(c, [vr::U2].as_ptr(), 1, [0.0].as_ptr()),
+        Call::GetFmuState => fmi2GetFMUstate(c, &mut state),
+        Call::SetFmuState => fmi2SetFMUstate(c, state),
+        Call::GetDirectionalDerivative => fmi2GetDirectionalDerivative(
+            c,
+            std::ptr::null(),
+            0,
+            std::ptr::null(),
+            0,
+            std::ptr::null(),
+            std::ptr::null_mut(),
+        ),
+        Call::SetRealInputDerivatives => {
+            fmi2SetRealInputDerivatives(c, std::ptr::null(), 0, std::ptr::null(), std::ptr::null())
+        }
+        Call::GetRealOutputDerivatives => fmi2GetRealOutputDerivatives(
+            c,
+            std::ptr::null(),
+            0,
+            std::ptr::null(),
+            std::ptr::null_mut(),
+        ),
+        Call::DoStep => fmi2DoStep(c, time, 0.001, 1),
+        Call::CancelStep => fmi2CancelStep(c),
+        Call::GetStatus => fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut real),
+        Call::FreeInstance => unreachable!(),
+    }
+}
+
+const CALLS: [Call; 16] = [
+    Call::SetDebugLogging,
+    Call::SetupExperiment,
+    Call::EnterInitializationMode,
+    Call::ExitInitializationMode,
+    Call::Terminate,
+    Call::Reset,
+    Call::Get,
+    Call::Set,
+    Call::GetFmuState,
+    Call::SetFmuState,
+    Call::GetDirectionalDerivative,
+    Call::SetRealInputDerivatives,
+    Call::GetRealOutputDerivatives,
+    Call::DoStep,
+    Call::CancelStep,
+    Call::GetStatus,
+];
+
+#[test]
+fn every_call_in_every_reachable_state_follows_the_standards_table() {
+    let reachable = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+    ];
+    for state in reachable {
+        for call in CALLS {
+            let log: Log = Mutex::new(Vec::new());
+            let c = instantiate(&log);
+            unsafe { reach(c, state) };
+            let time = match state {
+                State::StepComplete | State::Terminated | State::StepFailed => 0.001,
+                _ => 0.0,
+            };
+            log.lock().unwrap().clear();
+            let status = unsafe { invoke(c, call, time) };
+            let messages = log.lock().unwrap().clone();
+            let illegal = messages
+                .iter()
+                .any(|m| m.2.contains("illegal call sequence"));
+            if call.is_allowed_in(state) {
+                assert!(!illegal, "{call:?} in {state:?} is allowed: {messages:?}");
+            } else {
+                assert_eq!(status, Fmi2Status::Error, "{call:?} in {state:?}");
+                assert!(illegal, "{call:?} in {state:?}: {messages:?}");
+                assert!(
+                    messages
+                        .iter()
+                        .any(|m| m.2.contains(state.name()) && m.1 == "logStatusError"),
+                    "{call:?} in {state:?} must name the state: {messages:?}"
+                );
+            }
+            unsafe { fmi2FreeInstance(c) };
+        }
+    }
+}
+
+#[test]
+fn reset_works_from_every_state_it_is_allowed_in() {
+    for state in [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+    ] {
+        let log: Log = Mutex::new(Vec::new());
+        let c = instantiate(&log);
+        unsafe {
+            reach(c, state);
+            assert_eq!(fmi2Reset(c), Fmi2Status::Ok, "{state:?}");
+            reach(c, State::StepComplete);
+            let mut y = [f64::NAN];
+            assert_eq!(
+                fmi2GetReal(c, [vr::U1].as_ptr(), 1, y.as_mut_ptr()),
+                Fmi2Status::Ok
+            );
+            assert_eq!(y[0], 0.0, "reset restores the start value of u1");
+            fmi2FreeInstance(c);
+        }
+    }
+}
+
+fn closed_run(seed: i32) -> Vec<f64> {
+    let log: Log = Mutex::new(Vec::new());
+    let c = instantiate(&log);
+    let mut out = Vec::new();
+    unsafe {
+        assert_eq!(
+            fmi2SetInteger(c, [vr::NOISE_SEED].as_ptr(), 1, [seed].as_ptr()),
+            Fmi2Status::Ok
+        );
+        reach(c, State::InitializationMode);
+        assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
+        let mut t = 0.0;
+        for k in 0..2000 {
+            let u = [0.6 * (k as f64 * 0.003).sin(), 0.4];
+            assert_eq!(
+                fmi2SetReal(c, [vr::U1, vr::U2].as_ptr(), 2, u.as_ptr()),
+                Fmi2Status::Ok
+            );
+            assert_eq!(fmi2DoStep(c, t, 0.001, 1), Fmi2Status::Ok);
+            t += 0.001;
+            let mut y = [0.0; 2];
+            assert_eq!(
+                fmi2GetReal(c, [vr::THETA1, vr::THETA2].as_ptr(), 2, y.as_mut_ptr()),
+                Fmi2Status::Ok
+            );
+            out.extend(y);
+        }
+        fmi2FreeInstance(c);
+    }
+    out
+}
+
+#[test]
+fn four_instances_on_four_threads_equal_four_sequential_runs() {
+    let sequential: Vec<Vec<f64>> = (1..=4).map(closed_run).collect();
+    let threaded: Vec<Vec<f64>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (1..=4)
+            .map(|seed| s.spawn(move || closed_run(seed)))
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(sequential, threaded);
+    assert_ne!(sequential[0], sequential[1]);
+}
+
+#[test]
+fn get_types_platform_and_version() {
+    unsafe {
+        assert_eq!(
+            CStr::from_ptr(fmi2GetTypesPlatform()).to_str(),
+            Ok("default")
+        );
+        assert_eq!(CStr::from_ptr(fmi2GetVersion()).to_str(), Ok("2.0"));
+    }
+}
+
+#[test]
+fn a_freed_or_foreign_component_is_refused() {
+    let mut not_a_component = [0u64; 4];
+    let c = not_a_component.as_mut_ptr() as Fmi2Component;
+    unsafe {
+        assert_eq!(fmi2Terminate(c), Fmi2Status::Error);
+        assert_eq!(
+            fmi2DoStep(std::ptr::null_mut(), 0.0, 0.001, 1),
+            Fmi2Status::Error
+        );
+        fmi2FreeInstance(std::ptr::null_mut());
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn every_model_of_the_library_has_its_own_guid() {
+    let guids: std::collections::BTreeSet<_> = MODELS.iter().map(|m| m.guid).collect();
+    assert_eq!(guids.len(), MODELS.len());
+    for m in MODELS {
+        assert!(m.model_description_xml.contains(m.guid));
+        assert!(!m.model_description_xml.contains("@GUID@"));
+    }
+}
