@@ -212,6 +212,71 @@ impl<M: FmuModel> Instance<M> {
         Ok(())
     }
 
+    /// The common part of the fmi2GetXxx functions: state, value references, types, then
+    /// each value read and `validate`d.
+    fn get_values<T: Copy>(
+        &mut self,
+        function: &'static str,
+        base: BaseType,
+        vrs: &[u32],
+        values: &mut [T],
+        read: impl Fn(&mut M, u32) -> Option<T>,
+        validate: impl Fn(&Self, &Variable, T) -> Result<(), Fmi2Status>,
+    ) -> Fmi2Status {
+        if let Err(s) = self.check(Call::Get, function) {
+            return s;
+        }
+        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let var = match self.lookup(function, vr, base) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            let Some(x) = read(&mut self.model, vr) else {
+                return self.not_implemented(function, var);
+            };
+            if let Err(s) = validate(self, var, x) {
+                return s;
+            }
+            *out = x;
+        }
+        Fmi2Status::Ok
+    }
+
+    /// The common part of the fmi2SetXxx functions: everything is checked (state, value
+    /// reference, type, settable in this state, `validate`) before anything is written, so that
+    /// a refused call sets nothing.
+    fn set_values<T: Copy>(
+        &mut self,
+        function: &'static str,
+        base: BaseType,
+        vrs: &[u32],
+        values: &[T],
+        write: impl Fn(&mut M, u32, T) -> bool,
+        validate: impl Fn(&Self, &Variable, T) -> Result<(), Fmi2Status>,
+    ) -> Fmi2Status {
+        if let Err(s) = self.check(Call::Set, function) {
+            return s;
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let var = match self.lookup(function, vr, base) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let Err(s) = self.check_settable(function, var) {
+                return s;
+            }
+            if let Err(s) = validate(self, var, x) {
+                return s;
+            }
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            if !write(&mut self.model, vr, x) {
+                return self.not_implemented(function, &self.description().variables[vr as usize]);
+            }
+        }
+        Fmi2Status::Ok
+    }
+
     fn not_implemented(&self, function: &str, var: &Variable) -> Fmi2Status {
         self.refuse(
             Fmi2Status::Error,
@@ -406,151 +471,90 @@ impl<M: FmuModel> Slave for Instance<M> {
     }
 
     fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Fmi2Status {
-        const F: &str = "fmi2GetReal";
-        if let Err(s) = self.check(Call::Get, F) {
-            return s;
-        }
-        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let var = match self.lookup(F, vr, BaseType::Real) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            match self.model.get_real(vr) {
-                Some(x) if x.is_finite() => *out = x,
-                Some(x) => {
-                    return self.refuse(
-                        Fmi2Status::Error,
-                        F,
-                        format_args!(
-                            "variable '{}' (value reference {vr}) has the non-finite value {x} at t = {}",
-                            var.name, self.time
-                        ),
-                    )
+        self.get_values(
+            "fmi2GetReal",
+            BaseType::Real,
+            vrs,
+            values,
+            M::get_real,
+            |me, var, x| {
+                if x.is_finite() {
+                    return Ok(());
                 }
-                None => return self.not_implemented(F, var),
-            }
-        }
-        Fmi2Status::Ok
+                Err(me.refuse(
+                    Fmi2Status::Error,
+                    "fmi2GetReal",
+                    format_args!(
+                        "variable '{}' (value reference {}) has the non-finite value {x} at t = {}",
+                        var.name, var.vr, me.time
+                    ),
+                ))
+            },
+        )
     }
 
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Fmi2Status {
         const F: &str = "fmi2SetReal";
-        if let Err(s) = self.check(Call::Set, F) {
-            return s;
-        }
-        // Check everything first, so that a refused call sets nothing.
-        for (&vr, &x) in vrs.iter().zip(values) {
-            let var = match self.lookup(F, vr, BaseType::Real) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(F, var) {
-                return s;
-            }
+        self.set_values(F, BaseType::Real, vrs, values, M::set_real, |me, var, x| {
             if !x.is_finite() {
-                return self.refuse(
+                return Err(me.refuse(
                     Fmi2Status::Error,
                     F,
                     format_args!(
-                        "variable '{}' (value reference {vr}): value {x} is not finite; the value was not set",
-                        var.name
+                        "variable '{}' (value reference {}): value {x} is not finite; the value was not set",
+                        var.name, var.vr
                     ),
-                );
+                ));
             }
-            if let Err(s) = self.check_range(F, var, x) {
-                return s;
-            }
-        }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            if !self.model.set_real(vr, x) {
-                return self.not_implemented(F, &self.description().variables[vr as usize]);
-            }
-        }
-        Fmi2Status::Ok
+            me.check_range(F, var, x)
+        })
     }
 
     fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Fmi2Status {
-        const F: &str = "fmi2GetInteger";
-        if let Err(s) = self.check(Call::Get, F) {
-            return s;
-        }
-        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let var = match self.lookup(F, vr, BaseType::Integer) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            match self.model.get_integer(vr) {
-                Some(x) => *out = x,
-                None => return self.not_implemented(F, var),
-            }
-        }
-        Fmi2Status::Ok
+        self.get_values(
+            "fmi2GetInteger",
+            BaseType::Integer,
+            vrs,
+            values,
+            M::get_integer,
+            |_, _, _| Ok(()),
+        )
     }
 
     fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Fmi2Status {
-        const F: &str = "fmi2SetInteger";
-        if let Err(s) = self.check(Call::Set, F) {
-            return s;
-        }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            let var = match self.lookup(F, vr, BaseType::Integer) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(F, var) {
-                return s;
-            }
-            if let Err(s) = self.check_range(F, var, x as f64) {
-                return s;
-            }
-        }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            if !self.model.set_integer(vr, x) {
-                return self.not_implemented(F, &self.description().variables[vr as usize]);
-            }
-        }
-        Fmi2Status::Ok
+        self.set_values(
+            "fmi2SetInteger",
+            BaseType::Integer,
+            vrs,
+            values,
+            M::set_integer,
+            |me, var, x| me.check_range("fmi2SetInteger", var, x as f64),
+        )
     }
 
     fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Fmi2Status {
-        const F: &str = "fmi2GetBoolean";
-        if let Err(s) = self.check(Call::Get, F) {
-            return s;
-        }
-        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let var = match self.lookup(F, vr, BaseType::Boolean) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            match self.model.get_boolean(vr) {
-                Some(x) => *out = x as i32,
-                None => return self.not_implemented(F, var),
-            }
-        }
-        Fmi2Status::Ok
+        let read = |m: &mut M, vr| m.get_boolean(vr).map(i32::from);
+        self.get_values(
+            "fmi2GetBoolean",
+            BaseType::Boolean,
+            vrs,
+            values,
+            read,
+            |_, _, _| Ok(()),
+        )
     }
 
     fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Fmi2Status {
-        const F: &str = "fmi2SetBoolean";
-        if let Err(s) = self.check(Call::Set, F) {
-            return s;
-        }
-        for &vr in vrs {
-            let var = match self.lookup(F, vr, BaseType::Boolean) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(F, var) {
-                return s;
-            }
-        }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            // C truth: any non-zero fmi2Boolean is fmi2True.
-            if !self.model.set_boolean(vr, x != 0) {
-                return self.not_implemented(F, &self.description().variables[vr as usize]);
-            }
-        }
-        Fmi2Status::Ok
+        // C truth: any non-zero fmi2Boolean is fmi2True.
+        let write = |m: &mut M, vr, x: i32| m.set_boolean(vr, x != 0);
+        self.set_values(
+            "fmi2SetBoolean",
+            BaseType::Boolean,
+            vrs,
+            values,
+            write,
+            |_, _, _| Ok(()),
+        )
     }
 
     fn string_access(&mut self, function: &str, call: Call, vrs: &[u32]) -> Fmi2Status {
