@@ -3,3 +3,4 @@
 pub mod actuator;
 pub mod noise;
 pub mod plant;
+pub mod reference;
