@@ -33,8 +33,9 @@ def exported_symbols(tmp_path, model):
     return {line.split()[-1] for line in out.splitlines() if " T " in line}
 
 
-def test_all_34_functions_are_exported_and_nothing_else(tmp_path):
-    symbols = exported_symbols(tmp_path, "FlexibleJointPlant")
+@pytest.mark.parametrize("model", ["FlexibleJointPlant", "FlexibleJointController"])
+def test_all_34_functions_are_exported_and_nothing_else(tmp_path, model):
+    symbols = exported_symbols(tmp_path, model)
     assert len(COMMON) == 25 and len(CO_SIMULATION) == 9
     assert set(COMMON + CO_SIMULATION) <= symbols
     assert {s for s in symbols if not s.startswith("fmi2")} == set(), "no stray exports"

@@ -1,20 +1,23 @@
-"""The README's variable table matches the model description."""
+"""The README's variable tables match the model descriptions."""
 
 import re
 
+import pytest
 from fmpy import read_model_description
 
 from fmusim import REPO, fmu_path
 
 
-def test_readme_variable_table_matches_the_model_description():
+@pytest.mark.parametrize("model", ["FlexibleJointPlant", "FlexibleJointController"])
+def test_readme_variable_table_matches_the_model_description(model):
     text = (REPO / "README.md").read_text()
+    section = text.split(f"## {model} variables", 1)[1].split("\n## ", 1)[0]
     rows = {}
-    for line in text.splitlines():
+    for line in section.splitlines():
         m = re.match(r"\| `(\w+)` \| (\w+) \| (\w+) \| ([^|]*) \| ([^|]*) \| (.*) \|$", line)
         if m:
             rows[m.group(1)] = [g.strip() for g in m.groups()[1:]]
-    md = read_model_description(str(fmu_path("FlexibleJointPlant")))
+    md = read_model_description(str(fmu_path(model)))
     assert set(rows) == {v.name for v in md.modelVariables}
     for v in md.modelVariables:
         causality, typ, unit, start, description = rows[v.name]

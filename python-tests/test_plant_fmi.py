@@ -43,13 +43,18 @@ def last_error(s):
 
 # -- validity ---------------------------------------------------------------------------------
 
-def test_fmpy_validate_finds_no_problems():
-    assert validate_fmu(str(fmu_path(PLANT))) == []
+MODELS = [PLANT, "FlexibleJointController"]
 
 
-def test_fmutool_check_passes():
+@pytest.mark.parametrize("model", MODELS)
+def test_fmpy_validate_finds_no_problems(model):
+    assert validate_fmu(str(fmu_path(model))) == []
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_fmutool_check_passes(model):
     fmutool = Path(sys.executable).with_name("fmutool")
-    r = subprocess.run([str(fmutool), "-input", str(fmu_path(PLANT)), "-check"],
+    r = subprocess.run([str(fmutool), "-input", str(fmu_path(model)), "-check"],
                        capture_output=True, text=True)
     out = r.stdout + r.stderr
     assert r.returncode == 0, out

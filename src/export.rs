@@ -19,7 +19,7 @@ use crate::fmi::instance::{Instance, Slave};
 use crate::fmi::logger::{Category, Logger};
 use crate::fmi::state::Call;
 use crate::fmi::types::*;
-use crate::fmus::plant::PlantFmu;
+use crate::fmus::{controller::ControllerFmu, plant::PlantFmu};
 use libc::{c_char, size_t};
 use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -34,12 +34,20 @@ pub struct ModelEntry {
 }
 
 /// The models of this library (immutable data, no global state).
-pub static MODELS: &[ModelEntry] = &[ModelEntry {
-    model_identifier: crate::md::flexible_joint_plant::MODEL_IDENTIFIER,
-    guid: crate::md::flexible_joint_plant::GUID,
-    model_description_xml: crate::md::flexible_joint_plant::MODEL_DESCRIPTION_XML,
-    create: |logger| Box::new(Instance::<PlantFmu>::new(logger)),
-}];
+pub static MODELS: &[ModelEntry] = &[
+    ModelEntry {
+        model_identifier: crate::md::flexible_joint_plant::MODEL_IDENTIFIER,
+        guid: crate::md::flexible_joint_plant::GUID,
+        model_description_xml: crate::md::flexible_joint_plant::MODEL_DESCRIPTION_XML,
+        create: |logger| Box::new(Instance::<PlantFmu>::new(logger)),
+    },
+    ModelEntry {
+        model_identifier: crate::md::flexible_joint_controller::MODEL_IDENTIFIER,
+        guid: crate::md::flexible_joint_controller::GUID,
+        model_description_xml: crate::md::flexible_joint_controller::MODEL_DESCRIPTION_XML,
+        create: |logger| Box::new(Instance::<ControllerFmu>::new(logger)),
+    },
+];
 
 /// Marks a live component ("FJ-FMU" + version); cleared when the instance is freed.
 const MAGIC: u64 = 0x464A_2D46_4D55_0001;

@@ -53,6 +53,10 @@ pub trait FmuModel: Send + 'static {
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), ModelFailure>;
     /// Advances from `t` (the FMU's time) by `h` with the inputs held.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelFailure>;
+    /// A warning raised by the last step (logged, and `fmi2DoStep` answers fmi2Warning).
+    fn take_warning(&mut self) -> Option<String> {
+        None
+    }
 }
 
 /// The tolerance for `currentCommunicationPoint` against the FMU's own time: a master that adds
@@ -618,7 +622,10 @@ impl<M: FmuModel> Slave for Instance<M> {
         match self.model.do_step(current, step) {
             Ok(()) => {
                 self.time = current + step;
-                Fmi2Status::Ok
+                match self.model.take_warning() {
+                    None => Fmi2Status::Ok,
+                    Some(w) => self.refuse(Fmi2Status::Warning, F, format_args!("{w}")),
+                }
             }
             Err(failure) => {
                 self.state = if failure.status == Fmi2Status::Discard {

@@ -1,3 +1,55 @@
 //! The bindings of each model to its FMU variables.
 
+pub mod controller;
 pub mod plant;
+
+/// Checks every binding of a model against its generated variable table: each variable is
+/// bound, starts at its XML start value, and each input and parameter reads back what was set
+/// (a value inside its min/max).
+#[cfg(test)]
+pub(crate) fn check_bindings<M: crate::fmi::instance::FmuModel>() {
+    use crate::fmi::description::{BaseType, Causality};
+    use crate::fmi::logger::Category;
+    let description = M::description();
+    for c in Category::ALL {
+        assert!(
+            description.log_categories.contains(&c.name()),
+            "{}",
+            c.name()
+        );
+    }
+    let mut m = M::new();
+    for v in description.variables {
+        let value = match v.base {
+            BaseType::Real => m.get_real(v.vr),
+            BaseType::Integer => m.get_integer(v.vr).map(f64::from),
+            BaseType::Boolean => m.get_boolean(v.vr).map(|b| b as i32 as f64),
+        };
+        let value = value.unwrap_or_else(|| panic!("variable {} is not bound", v.name));
+        if let Some(start) = v.start {
+            assert_eq!(value, start, "start value of {}", v.name);
+        }
+    }
+    for v in description.variables {
+        if !matches!(v.causality, Causality::Parameter | Causality::Input) {
+            continue;
+        }
+        match v.base {
+            BaseType::Real => {
+                let x = v.start.unwrap() + 0.125;
+                assert!(m.set_real(v.vr, x), "{}", v.name);
+                assert_eq!(m.get_real(v.vr), Some(x), "{}", v.name);
+            }
+            BaseType::Integer => {
+                let x = v.max.unwrap_or(3.0) as i32;
+                assert!(m.set_integer(v.vr, x), "{}", v.name);
+                assert_eq!(m.get_integer(v.vr), Some(x), "{}", v.name);
+            }
+            BaseType::Boolean => {
+                let x = v.start != Some(1.0);
+                assert!(m.set_boolean(v.vr, x), "{}", v.name);
+                assert_eq!(m.get_boolean(v.vr), Some(x), "{}", v.name);
+            }
+        }
+    }
+}

@@ -209,59 +209,10 @@ impl FmuModel for PlantFmu {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::description::{BaseType, Causality};
-    use crate::fmi::logger::Category;
 
     #[test]
-    fn every_variable_is_bound_and_starts_at_its_xml_start_value() {
-        let mut m = PlantFmu::new();
-        for v in DESCRIPTION.variables {
-            let value = match v.base {
-                BaseType::Real => m.get_real(v.vr),
-                BaseType::Integer => m.get_integer(v.vr).map(f64::from),
-                BaseType::Boolean => m.get_boolean(v.vr).map(|b| b as i32 as f64),
-            };
-            let value = value.unwrap_or_else(|| panic!("variable {} is not bound", v.name));
-            if let Some(start) = v.start {
-                assert_eq!(value, start, "start value of {}", v.name);
-            }
-        }
-    }
-
-    #[test]
-    fn every_settable_variable_can_be_set_and_read_back() {
-        let mut m = PlantFmu::new();
-        for v in DESCRIPTION.variables {
-            if !matches!(v.causality, Causality::Parameter | Causality::Input) {
-                continue;
-            }
-            match v.base {
-                BaseType::Real => {
-                    let x = v.start.unwrap() + 0.125;
-                    assert!(m.set_real(v.vr, x), "{}", v.name);
-                    assert_eq!(m.get_real(v.vr), Some(x), "{}", v.name);
-                }
-                BaseType::Integer => {
-                    assert!(m.set_integer(v.vr, 3));
-                    assert_eq!(m.get_integer(v.vr), Some(3));
-                }
-                BaseType::Boolean => {
-                    assert!(m.set_boolean(v.vr, false));
-                    assert_eq!(m.get_boolean(v.vr), Some(false));
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn the_description_declares_the_layers_log_categories() {
-        for c in Category::ALL {
-            assert!(
-                DESCRIPTION.log_categories.contains(&c.name()),
-                "{}",
-                c.name()
-            );
-        }
+    fn every_variable_is_bound_to_the_model_description() {
+        crate::fmus::check_bindings::<PlantFmu>();
     }
 
     #[test]

@@ -1,6 +1,9 @@
 //! The models, in plain Rust: no FMI types.
 
 pub mod actuator;
+pub mod baseline;
+pub mod closed_loop;
+pub mod controller;
 pub mod noise;
 pub mod plant;
 pub mod reference;

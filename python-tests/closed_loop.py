@@ -1,0 +1,83 @@
+"""The closed loop of FlexibleJointPlant.fmu and FlexibleJointController.fmu, co-simulated with
+fmpy FMU2Slave, and its figures of merit.
+
+Master order at each communication point t_k (Gauss-Seidel, the controller's direct
+feedthrough declared in its modelDescription): read y_k from the plant, set it on the
+controller, read u_k, set it on the plant, then step both from t_k to t_k + h.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from fmusim import Slave, fmu_path
+
+PLANT_OUT = ["theta1", "theta2", "tau1", "tau2", "T1", "T2", "f21", "f22", "payload_scale"]
+CTRL_OUT = ["u1", "u2", "theta_d1", "theta_d2"]
+OPTIONAL_CTRL_OUT = ["f21_hat", "f22_hat"]
+
+
+@dataclass
+class Run:
+    columns: list[str]
+    data: np.ndarray
+    messages: list = field(default_factory=list)
+    status: str = "finished"
+
+    def __getitem__(self, name):
+        return self.data[:, self.columns.index(name)]
+
+
+def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, command=None):
+    """Runs the loop; `command(t) -> (r1, r2)` feeds the controller's external command."""
+    plant = Slave(fmu_path("FlexibleJointPlant"), instance_name="plant")
+    ctrl = Slave(fmu_path("FlexibleJointController"), instance_name="controller")
+    extra = [n for n in OPTIONAL_CTRL_OUT if n in ctrl.vr]
+    columns = ["time"] + PLANT_OUT + CTRL_OUT + extra
+    rows = []
+    status = "finished"
+    try:
+        plant.initialize(stop_time=stop, **(plant_params or {}))
+        ctrl.initialize(stop_time=stop, **(controller_params or {}))
+        n = int(round(stop / step))
+        for k in range(n + 1):
+            t = k * step
+            y = plant.get("theta1", "theta2")
+            ctrl.set(y1=y[0], y2=y[1])
+            if command is not None:
+                r = command(t)
+                ctrl.set(r1=r[0], r2=r[1])
+            c = ctrl.get(*CTRL_OUT, *extra)
+            plant.set(u1=c[0], u2=c[1])
+            p = plant.get(*PLANT_OUT)
+            rows.append([t] + p + c)
+            if k == n:
+                break
+            try:
+                ctrl.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+                plant.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+            except Exception as e:  # a failed step ends the run; the outputs so far are finite
+                status = f"stopped at t = {t:.3f}: {e}"
+                break
+    finally:
+        messages = plant.messages + ctrl.messages
+        plant.free()
+        ctrl.free()
+    return Run(columns, np.array(rows), messages, status)
+
+
+def metrics(run: Run, settle=2.0, u_max=15.0):
+    t = run["time"]
+    out = {"status": run.status, "end_time": float(t[-1])}
+    for j in (1, 2):
+        e = run[f"theta{j}"] - run[f"theta_d{j}"]
+        u = run[f"u{j}"]
+        out[f"rms{j}"] = float(np.sqrt(np.mean(e ** 2)))
+        late = e[t >= settle]
+        out[f"max_after_settle{j}"] = float(np.max(np.abs(late))) if late.size else math.nan
+        out[f"saturated{j}"] = float(np.mean(np.abs(u) >= u_max))
+        out[f"mean_du{j}"] = float(np.mean(np.abs(np.diff(u)))) if u.size > 1 else 0.0
+    return out

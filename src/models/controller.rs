@@ -1,0 +1,322 @@
+//! The sampled controller around a control law: the sample clock, the reference of Section IV
+//! (or an external command through the same prefilter), the saturation ±u_max of eq. (15)'s
+//! "input saturation", and health signals. Plain Rust, no FMI types.
+//!
+//! The control law runs once per sample instant t_k = t0 + k·T_s with the measurement y(t_k);
+//! its output u_k is held until the next instant.
+
+use super::baseline::{PdGains, PdState};
+use super::reference::{Prefilter, SquareWave};
+
+/// Where θd comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ReferenceSource {
+    /// The square wave of Section IV through 1/(s + p)³.
+    SquareWave,
+    /// The external command r (rad) through p³/(s + p)³ (unit DC gain).
+    External,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControllerParams {
+    /// T_s (Section IV: 1 ms).
+    pub sample_period: f64,
+    /// ±u_max (Section IV: 15 N·m).
+    pub u_max: f64,
+    pub reference_source: ReferenceSource,
+    /// Square-wave amplitude (Section IV: 10, giving θd = ±1.25 rad after the filter).
+    pub reference_amplitude: f64,
+    /// Square-wave period (Section IV: 20 s).
+    pub reference_period: f64,
+    /// p of the prefilter 1/(s + p)³ (Section IV: 2).
+    pub reference_pole: f64,
+    /// The link-angle PD law.
+    pub pd: PdGains,
+    /// |θi − θdi| above which the tracking alarm is raised (rad).
+    pub error_threshold: f64,
+}
+
+impl ControllerParams {
+    pub fn paper() -> Self {
+        ControllerParams {
+            sample_period: 0.001,
+            u_max: 15.0,
+            reference_source: ReferenceSource::SquareWave,
+            reference_amplitude: 10.0,
+            reference_period: 20.0,
+            reference_pole: 2.0,
+            pd: PdGains::DEFAULT,
+            error_threshold: 1.0,
+        }
+    }
+
+    /// The values are finite (the FMI layer refuses non-finite numbers).
+    pub fn validate(&self) -> Result<(), (&'static str, f64, &'static str)> {
+        if self.sample_period <= 0.0 {
+            return Err(("sample_period", self.sample_period, "must be positive"));
+        }
+        if self.u_max <= 0.0 {
+            return Err(("u_max", self.u_max, "must be positive"));
+        }
+        if self.reference_pole <= 0.0 {
+            return Err(("reference_pole", self.reference_pole, "must be positive"));
+        }
+        if self.reference_source == ReferenceSource::SquareWave && self.reference_period <= 0.0 {
+            return Err((
+                "reference_period",
+                self.reference_period,
+                "must be positive",
+            ));
+        }
+        if self.pd.derivative_time_constant < 0.0 {
+            return Err((
+                "pd_derivative_time_constant",
+                self.pd.derivative_time_constant,
+                "must not be negative",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Everything that changes from sample to sample (plain data: cheap to copy).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControllerState {
+    /// Index of the next sample instant.
+    pub next_sample: u64,
+    pub reference: [Prefilter; 2],
+    pub pd: PdState,
+    /// u_k, held between samples (saturated).
+    pub output: [f64; 2],
+    /// θd at the last sample.
+    pub theta_d: [f64; 2],
+    /// y − θd at the last sample.
+    pub tracking_error: [f64; 2],
+    pub saturated: bool,
+    /// Samples so far, and how many of them had |u| at the limit.
+    pub samples: u64,
+    pub saturated_samples: u64,
+    pub alarm: bool,
+    /// The time at which the alarm was first raised (for the warning).
+    pub alarm_time: Option<f64>,
+}
+
+/// The measured inputs of one sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Measurement {
+    /// y = θ1, θ2 (rad).
+    pub y: [f64; 2],
+    /// The external command (rad), used when the reference source is external.
+    pub command: [f64; 2],
+}
+
+#[derive(Debug, Clone)]
+pub struct SampledController {
+    pub params: ControllerParams,
+    start_time: f64,
+    pub state: ControllerState,
+}
+
+impl SampledController {
+    pub fn new(params: ControllerParams) -> Self {
+        let mut c = SampledController {
+            state: Self::initial_state(&params),
+            params,
+            start_time: 0.0,
+        };
+        c.initialize(0.0);
+        c
+    }
+
+    fn initial_state(p: &ControllerParams) -> ControllerState {
+        ControllerState {
+            next_sample: 0,
+            reference: [Prefilter::new(p.reference_pole); 2],
+            pd: PdState::default(),
+            output: [0.0; 2],
+            theta_d: [0.0; 2],
+            tracking_error: [0.0; 2],
+            saturated: false,
+            samples: 0,
+            saturated_samples: 0,
+            alarm: false,
+            alarm_time: None,
+        }
+    }
+
+    pub fn initialize(&mut self, start_time: f64) {
+        self.start_time = start_time;
+        self.state = Self::initial_state(&self.params);
+    }
+
+    /// The time of sample instant k.
+    pub fn sample_time(&self, k: u64) -> f64 {
+        self.start_time + k as f64 * self.params.sample_period
+    }
+
+    /// Whether the next sample instant is at `t` (within a millionth of a sample period).
+    pub fn sample_due_at(&self, t: f64) -> bool {
+        (self.sample_time(self.state.next_sample) - t).abs() <= 1e-6 * self.params.sample_period
+    }
+
+    /// Runs the sample instant due at t_k on `state` with measurement `m`.
+    fn sample(&self, state: &mut ControllerState, m: &Measurement) {
+        let p = &self.params;
+        let t = self.sample_time(state.next_sample);
+        let ts = p.sample_period;
+        // The reference at t_k: the prefilter's state (θd and derivatives), driven by the input
+        // held from t_k on.
+        let mut reference = [[0.0; 4]; 2];
+        for (i, filter) in state.reference.iter_mut().enumerate() {
+            let input = match p.reference_source {
+                ReferenceSource::SquareWave => SquareWave {
+                    amplitude: p.reference_amplitude,
+                    period: p.reference_period,
+                }
+                .value(t - self.start_time),
+                ReferenceSource::External => p.reference_pole.powi(3) * m.command[i],
+            };
+            filter.set_input(input);
+            reference[i] = filter.derivatives();
+        }
+        let raw = state
+            .pd
+            .control(&p.pd, ts, m.y, [reference[0], reference[1]]);
+        let mut saturated = false;
+        for i in 0..2 {
+            let u = raw[i].clamp(-p.u_max, p.u_max);
+            saturated |= u.abs() >= p.u_max;
+            state.output[i] = u;
+            state.theta_d[i] = reference[i][0];
+            state.tracking_error[i] = m.y[i] - reference[i][0];
+        }
+        state.saturated = saturated;
+        state.samples += 1;
+        state.saturated_samples += saturated as u64;
+        if !state.alarm
+            && state
+                .tracking_error
+                .iter()
+                .any(|e| e.abs() > p.error_threshold)
+        {
+            state.alarm = true;
+            state.alarm_time = Some(t);
+        }
+        for filter in state.reference.iter_mut() {
+            filter.advance(ts);
+        }
+        state.next_sample += 1;
+    }
+
+    /// The state after the sample due now, without changing `self` (for an output read before
+    /// the step: u_k from the present y_k).
+    pub fn tentative(&self, m: &Measurement) -> ControllerState {
+        let mut s = self.state;
+        self.sample(&mut s, m);
+        s
+    }
+
+    /// Runs every sample instant in [t, t + h) with the measurement held, then holds u.
+    /// `precomputed` is a state returned by `tentative` for the same measurement at t.
+    pub fn advance(
+        &mut self,
+        t: f64,
+        h: f64,
+        m: &Measurement,
+        precomputed: Option<ControllerState>,
+    ) {
+        let mut state = self.state;
+        if let Some(s) = precomputed {
+            state = s;
+        }
+        let end = t + h - 1e-6 * self.params.sample_period;
+        while self.sample_time(state.next_sample) < end {
+            self.sample(&mut state, m);
+        }
+        self.state = state;
+    }
+
+    /// The fraction of samples so far with |u| at the limit.
+    pub fn saturation_fraction(&self) -> f64 {
+        if self.state.samples == 0 {
+            0.0
+        } else {
+            self.state.saturated_samples as f64 / self.state.samples as f64
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn still(y: [f64; 2]) -> Measurement {
+        Measurement {
+            y,
+            command: [0.0; 2],
+        }
+    }
+
+    #[test]
+    fn one_sample_per_period_whatever_the_step() {
+        let mut a = SampledController::new(ControllerParams::paper());
+        let mut b = a.clone();
+        let m = still([0.1, -0.2]);
+        for k in 0..100 {
+            a.advance(k as f64 * 0.001, 0.001, &m, None);
+        }
+        for k in 0..20 {
+            b.advance(k as f64 * 0.005, 0.005, &m, None);
+        }
+        assert_eq!(a.state.samples, 100);
+        assert_eq!(a.state, b.state);
+    }
+
+    #[test]
+    fn a_tentative_sample_equals_the_committed_one() {
+        let mut a = SampledController::new(ControllerParams::paper());
+        let mut b = a.clone();
+        let m = still([0.3, 0.1]);
+        let pre = a.tentative(&m);
+        a.advance(0.0, 0.001, &m, Some(pre));
+        b.advance(0.0, 0.001, &m, None);
+        assert_eq!(a.state, b.state);
+    }
+
+    #[test]
+    fn output_is_saturated_at_u_max() {
+        let mut p = ControllerParams::paper();
+        p.u_max = 0.5;
+        let mut c = SampledController::new(p);
+        c.advance(0.0, 0.001, &still([-5.0, 5.0]), None);
+        assert_eq!(c.state.output, [0.5, -0.5]);
+        assert!(c.state.saturated);
+        assert_eq!(c.saturation_fraction(), 1.0);
+    }
+
+    #[test]
+    fn the_alarm_is_raised_once_with_its_time() {
+        let mut p = ControllerParams::paper();
+        p.error_threshold = 0.5;
+        let mut c = SampledController::new(p);
+        c.advance(0.0, 0.003, &still([0.0, 0.0]), None);
+        assert!(!c.state.alarm);
+        c.advance(0.003, 0.002, &still([0.0, 2.0]), None);
+        assert!(c.state.alarm);
+        assert_eq!(c.state.alarm_time, Some(0.003));
+    }
+
+    #[test]
+    fn external_command_is_tracked_with_unit_gain() {
+        let mut p = ControllerParams::paper();
+        p.reference_source = ReferenceSource::External;
+        let mut c = SampledController::new(p);
+        let m = Measurement {
+            y: [0.0; 2],
+            command: [0.7, -0.2],
+        };
+        c.advance(0.0, 10.0, &m, None);
+        assert!((c.state.theta_d[0] - 0.7).abs() < 1e-4);
+        assert!((c.state.theta_d[1] + 0.2).abs() < 1e-4);
+    }
+}
