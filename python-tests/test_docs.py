@@ -23,3 +23,13 @@ def test_readme_variable_table_matches_the_model_description(model):
         causality, typ, unit, start, description = rows[v.name]
         assert (causality, typ, unit, description) == (v.causality, v.type, v.unit or "", v.description), v.name
         assert start == ("" if v.start is None else str(v.start)), v.name
+
+
+def test_readme_fmpy_example_runs(monkeypatch, capsys):
+    text = (REPO / "README.md").read_text()
+    code = text.split("```python\n", 1)[1].split("```", 1)[0]
+    assert len(code.strip().splitlines()) == 5
+    monkeypatch.chdir(REPO)
+    exec(compile(code, "README.md", "exec"), {})
+    theta1, theta2 = (float(x) for x in capsys.readouterr().out.split())
+    assert theta1 > 0.1 and theta2 < -0.1  # the torques turn the links their way

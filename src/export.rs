@@ -772,3 +772,104 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
         }
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::description::ModelDescription;
+    use crate::fmi::instance::{FmuModel, ModelFailure};
+    use crate::fmi::state::State;
+    use std::ffi::c_int;
+    use std::sync::Mutex;
+
+    static LOG: Mutex<Vec<(i32, String)>> = Mutex::new(Vec::new());
+
+    /// Non-variadic stand-in for the variadic logger (see tests/c_api.rs for why this is sound
+    /// on the platforms the tests run on).
+    unsafe extern "C" fn logger(
+        _env: *mut std::ffi::c_void,
+        _name: *const c_char,
+        status: c_int,
+        _category: *const c_char,
+        _format: *const c_char,
+        text: *const c_char,
+    ) {
+        let text = CStr::from_ptr(text).to_string_lossy().into_owned();
+        LOG.lock().unwrap().push((status, text));
+    }
+
+    /// A model whose step panics, to check the guard of the exports.
+    struct Panicky;
+
+    impl FmuModel for Panicky {
+        fn description() -> &'static ModelDescription {
+            &crate::md::flexible_joint_plant::DESCRIPTION
+        }
+        fn new() -> Self {
+            Panicky
+        }
+        fn get_real(&mut self, _vr: u32) -> Option<f64> {
+            Some(0.0)
+        }
+        fn set_real(&mut self, _vr: u32, _value: f64) -> bool {
+            true
+        }
+        fn get_integer(&mut self, _vr: u32) -> Option<i32> {
+            Some(0)
+        }
+        fn set_integer(&mut self, _vr: u32, _value: i32) -> bool {
+            true
+        }
+        fn get_boolean(&mut self, _vr: u32) -> Option<bool> {
+            Some(false)
+        }
+        fn set_boolean(&mut self, _vr: u32, _value: bool) -> bool {
+            true
+        }
+        fn exit_initialization(&mut self, _start_time: f64) -> Result<(), ModelFailure> {
+            Ok(())
+        }
+        fn do_step(&mut self, _t: f64, _h: f64) -> Result<(), ModelFailure> {
+            panic!("deliberate panic in do_step");
+        }
+    }
+
+    #[test]
+    fn a_panic_is_caught_logged_and_answered_with_fatal() {
+        type Fixed = unsafe extern "C" fn(
+            *mut std::ffi::c_void,
+            *const c_char,
+            c_int,
+            *const c_char,
+            *const c_char,
+            *const c_char,
+        );
+        // SAFETY: see `logger`.
+        let callback = unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(logger) };
+        let logger = Logger::new(callback, std::ptr::null_mut(), "panicky", false);
+        let c = Box::into_raw(Box::new(Component {
+            magic: MAGIC,
+            slave: Box::new(Instance::<Panicky>::new(logger)),
+        })) as Fmi2Component;
+        unsafe {
+            assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
+            assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
+            assert_eq!(fmi2DoStep(c, 0.0, 0.001, 1), Fmi2Status::Fatal);
+            assert_eq!(component(c).unwrap().slave.state(), State::Fatal);
+            // Poisoned: nothing but fmi2FreeInstance is accepted.
+            assert_eq!(fmi2Reset(c), Fmi2Status::Error);
+            let mut y = [0.0];
+            assert_eq!(
+                fmi2GetReal(c, [0u32].as_ptr(), 1, y.as_mut_ptr()),
+                Fmi2Status::Error
+            );
+            fmi2FreeInstance(c);
+        }
+        let log = LOG.lock().unwrap();
+        assert!(log
+            .iter()
+            .any(|(status, text)| *status == Fmi2Status::Fatal as i32
+                && text.contains("fmi2DoStep")
+                && text.contains("deliberate panic")));
+    }
+}
