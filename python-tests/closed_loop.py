@@ -81,3 +81,19 @@ def metrics(run: Run, settle=2.0, u_max=15.0):
         out[f"saturated{j}"] = float(np.mean(np.abs(u) >= u_max))
         out[f"mean_du{j}"] = float(np.mean(np.abs(np.diff(u)))) if u.size > 1 else 0.0
     return out
+
+
+def load_parameter_sets(paths):
+    """Merges parameter files (parameters/*.json) into (plant, controller) start values."""
+    import json
+
+    plant, controller = {}, {}
+    for path in paths:
+        with open(path) as f:
+            data = json.load(f)
+        unknown = set(data) - {"description", "plant", "controller"}
+        if unknown:
+            raise ValueError(f"{path}: unknown keys {sorted(unknown)}")
+        plant.update(data.get("plant", {}))
+        controller.update(data.get("controller", {}))
+    return plant, controller

@@ -5,6 +5,7 @@ Writes out/closed_loop.csv and out/closed_loop_fig3.png (the twelve panels of Fi
 the figures of merit (error = theta_i - theta_di of the plant's link angles).
 
     .venv/bin/python tools/closed_loop.py [--atan-gain 0.01|1] [--stop 40] [--seed 1] [--out out]
+                                          [--parameters parameters/FILE.json ...]
 """
 
 import argparse
@@ -20,7 +21,7 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from closed_loop import metrics, simulate  # noqa: E402
+from closed_loop import load_parameter_sets, metrics, simulate  # noqa: E402
 from fmusim import REPO  # noqa: E402
 
 
@@ -73,11 +74,16 @@ def main():
     ap.add_argument("--step", type=float, default=0.001)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--out", type=Path, default=REPO / "out")
+    ap.add_argument("--parameters", type=Path, action="append", default=[],
+                    help="a parameter file (parameters/*.json), applied after the options above; repeatable")
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
 
-    run = simulate(stop=args.stop, step=args.step,
-                   plant_params={"disturbance_atan_gain": args.atan_gain, "noise_seed": args.seed})
+    plant_params = {"disturbance_atan_gain": args.atan_gain, "noise_seed": args.seed}
+    extra_plant, controller_params = load_parameter_sets(args.parameters)
+    plant_params.update(extra_plant)
+    run = simulate(stop=args.stop, step=args.step, plant_params=plant_params,
+                   controller_params=controller_params)
     m = metrics(run)
     csv_path = args.out / "closed_loop.csv"
     with open(csv_path, "w", newline="") as f:
@@ -85,8 +91,9 @@ def main():
         w.writerow(run.columns)
         w.writerows(run.data.tolist())
     png_path = args.out / "closed_loop_fig3.png"
-    fig3(run, png_path, f"Fig. 3 scenario, closed loop (disturbance_atan_gain = {args.atan_gain}, "
-                        f"noise_seed = {args.seed}): {run.status}")
+    fig3(run, png_path, f"Fig. 3 scenario, closed loop (disturbance_atan_gain = "
+                        f"{plant_params['disturbance_atan_gain']}, noise_seed = {plant_params['noise_seed']}"
+                        f"{', ' + ', '.join(p.name for p in args.parameters) if args.parameters else ''}): {run.status}")
     print(json.dumps(m, indent=2))
     warnings = [msg for msg in run.messages if msg[0] >= 1]
     for msg in warnings[:10]:
