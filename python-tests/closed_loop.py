@@ -69,9 +69,16 @@ def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, c
     return Run(columns, np.array(rows), messages, status)
 
 
+DIVERGED = 2 * math.pi  # rad: a tracking error beyond one turn of a link counts as divergence
+
+
 def metrics(run: Run, settle=2.0, u_max=15.0):
+    """The figures of merit (error = theta_i - theta_di of the plant's link angles). `diverged`:
+    the run stopped early, or a link got more than one turn (2 pi rad) away from its reference."""
     t = run["time"]
     out = {"status": run.status, "end_time": float(t[-1])}
+    worst = max(float(np.max(np.abs(run[f"theta{j}"] - run[f"theta_d{j}"]))) for j in (1, 2))
+    out["diverged"] = run.status != "finished" or worst > DIVERGED
     for j in (1, 2):
         e = run[f"theta{j}"] - run[f"theta_d{j}"]
         u = run[f"u{j}"]

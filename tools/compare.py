@@ -1,0 +1,53 @@
+"""Side-by-side figures of merit of controller configurations on both disturbance readings, as a
+Markdown table (the README's comparison table is written by this script).
+
+Each configuration is a parameter file (parameters/*.json) applied on top of the Fig. 3
+scenario; each runs with the arctan term of d_a1, d_a4 as printed (x1) and as x0.01.
+
+    .venv/bin/python tools/compare.py [--stop 40] [--config NAME=parameters/FILE.json ...]
+"""
+
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "python-tests"))
+
+from closed_loop import load_parameter_sets, metrics, simulate  # noqa: E402
+from fmusim import REPO  # noqa: E402
+
+DEFAULT_CONFIGS = [("PD baseline", REPO / "parameters" / "pd-baseline.json")]
+
+
+def row(name, reading, m):
+    def pair(key, fmt):
+        return " / ".join(format(m[f"{key}{j}"], fmt) for j in (1, 2))
+
+    if m["status"] != "finished":
+        finished = f"no ({m['status'][:40]})"
+    else:
+        finished = "no (error > 2π rad)" if m["diverged"] else "yes"
+    return (f"| {name} | {reading} | {finished} | {pair('rms', '.4f')} | {pair('max_after_settle', '.3f')} | "
+            f"{pair('saturated', '.1%')} | {pair('mean_du', '.4f')} |")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--stop", type=float, default=40.0)
+    ap.add_argument("--config", action="append", default=[],
+                    help="NAME=parameters/FILE.json; repeatable (default: the PD baseline)")
+    args = ap.parse_args()
+    configs = [tuple(c.split("=", 1)) for c in args.config] or DEFAULT_CONFIGS
+    print("| controller | arctan term | 40 s without divergence | RMS error (rad) j1 / j2 | "
+          "max error after 2 s (rad) | samples at ±u_max | mean abs(u_k − u_(k−1)) (N·m) |")
+    print("|---|---|---|---|---|---|---|")
+    for name, path in configs:
+        plant, controller = load_parameter_sets([path])
+        for reading, gain in (("×0.01", 0.01), ("as printed", 1.0)):
+            p = dict(plant, disturbance_atan_gain=gain)
+            run = simulate(stop=args.stop, plant_params=p, controller_params=controller)
+            print(row(name, reading, metrics(run)), flush=True)
+
+
+if __name__ == "__main__":
+    main()
