@@ -14,8 +14,8 @@
     canHandleVariableCommunicationStepSize="true"
     canNotUseMemoryManagementFunctions="true"
     canBeInstantiatedOnlyOncePerProcess="false"
-    canGetAndSetFMUstate="false"
-    canSerializeFMUstate="false"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
     providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>

@@ -307,8 +307,6 @@ def test_debug_logging_categories(plant):
 
 def test_unsupported_functions_say_so(plant):
     plant.initialize()
-    expect(ERROR, plant.fmu.getFMUstate)
-    assert "not supported" in last_error(plant) and "canGetAndSetFMUstate" in last_error(plant)
     f = plant.fmu._functions
     for name, args in [("fmi2CancelStep", ()),
                        ("fmi2GetRealOutputDerivatives", (None, 0, None, None)),

@@ -485,36 +485,119 @@ pub unsafe extern "C" fn fmi2SetString(
     })
 }
 
-const NO_FMU_STATE: &str =
-    "canGetAndSetFMUstate and canSerializeFMUstate are false in modelDescription.xml";
+/// What an `fmi2FMUstate` points to (`repr(C)`: the magic number comes first).
+#[repr(C)]
+struct StateHandle {
+    magic: u64,
+    snapshot: Box<dyn std::any::Any + Send>,
+}
 
-/// `fmi2Status fmi2GetFMUstate(fmi2Component, fmi2FMUstate*)`.
+/// Marks a live FMU state; cleared when it is freed.
+const STATE_MAGIC: u64 = 0x464A_2D53_5441_5445;
+
+/// The handle behind `state`, or None for NULL or a pointer that is not a live FMU state.
+///
+/// # Safety
+/// As for [`component`]: NULL or a pointer this library returned and did not free.
+unsafe fn state_handle<'a>(state: Fmi2FmuState) -> Option<&'a mut StateHandle> {
+    if state.is_null() || !(state as usize).is_multiple_of(std::mem::align_of::<StateHandle>()) {
+        return None;
+    }
+    let h = &mut *(state as *mut StateHandle);
+    (h.magic == STATE_MAGIC).then_some(h)
+}
+
+/// Stores `snapshot` in `*slot`: in the handle already there, or in a new one.
+unsafe fn store_state(slot: *mut Fmi2FmuState, snapshot: Box<dyn std::any::Any + Send>) {
+    match state_handle(*slot) {
+        Some(h) => h.snapshot = snapshot,
+        None => {
+            *slot = Box::into_raw(Box::new(StateHandle {
+                magic: STATE_MAGIC,
+                snapshot,
+            })) as Fmi2FmuState;
+        }
+    }
+}
+
+fn bad_state(s: &dyn Slave, function: &str) -> Fmi2Status {
+    s.refuse_call(
+        Fmi2Status::Error,
+        function,
+        "argument FMUstate is NULL or not an FMU state of this library (or was freed)",
+    )
+}
+
+/// `fmi2Status fmi2GetFMUstate(fmi2Component, fmi2FMUstate*)`: a new state in `*state` if it
+/// is NULL, else the state there is overwritten.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(
-    c: Fmi2Component,
-    _state: *mut Fmi2FmuState,
-) -> Fmi2Status {
-    with_slave(c, "fmi2GetFMUstate", |s| {
-        s.unsupported("fmi2GetFMUstate", Call::GetFmuState, NO_FMU_STATE)
+pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    const F: &str = "fmi2GetFMUstate";
+    with_slave(c, F, |s| {
+        if state.is_null() {
+            return s.refuse_call(Fmi2Status::Error, F, "argument FMUstate* is NULL");
+        }
+        if !(*state).is_null() {
+            match state_handle(*state) {
+                Some(h) if s.check_fmu_state(F, &*h.snapshot) == Fmi2Status::Ok => {}
+                Some(_) => return Fmi2Status::Error,
+                None => return bad_state(s, F),
+            }
+        }
+        match s.get_fmu_state() {
+            Ok(snapshot) => {
+                store_state(state, snapshot);
+                Fmi2Status::Ok
+            }
+            Err(status) => status,
+        }
     })
 }
 
 /// `fmi2Status fmi2SetFMUstate(fmi2Component, fmi2FMUstate)`.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, _state: Fmi2FmuState) -> Fmi2Status {
-    with_slave(c, "fmi2SetFMUstate", |s| {
-        s.unsupported("fmi2SetFMUstate", Call::SetFmuState, NO_FMU_STATE)
+pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+    const F: &str = "fmi2SetFMUstate";
+    with_slave(c, F, |s| {
+        let status = s.check_call(Call::SetFmuState, F);
+        if status != Fmi2Status::Ok {
+            return status;
+        }
+        match state_handle(state) {
+            Some(h) => s.set_fmu_state(&*h.snapshot),
+            None => bad_state(s, F),
+        }
     })
 }
 
-/// `fmi2Status fmi2FreeFMUstate(fmi2Component, fmi2FMUstate*)`.
+/// `fmi2Status fmi2FreeFMUstate(fmi2Component, fmi2FMUstate*)`: frees `*state` and sets it to
+/// NULL; a NULL `*state` is nothing to free.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: Fmi2Component,
-    _state: *mut Fmi2FmuState,
+    state: *mut Fmi2FmuState,
 ) -> Fmi2Status {
-    with_slave(c, "fmi2FreeFMUstate", |s| {
-        s.unsupported("fmi2FreeFMUstate", Call::SetFmuState, NO_FMU_STATE)
+    const F: &str = "fmi2FreeFMUstate";
+    with_slave(c, F, |s| {
+        let status = s.check_call(Call::SetFmuState, F);
+        if status != Fmi2Status::Ok {
+            return status;
+        }
+        if state.is_null() {
+            return s.refuse_call(Fmi2Status::Error, F, "argument FMUstate* is NULL");
+        }
+        if (*state).is_null() {
+            return Fmi2Status::Ok;
+        }
+        match state_handle(*state) {
+            Some(h) => {
+                h.magic = 0;
+                drop(Box::from_raw(*state as *mut StateHandle));
+                *state = std::ptr::null_mut();
+                Fmi2Status::Ok
+            }
+            None => bad_state(s, F),
+        }
     })
 }
 
@@ -522,15 +605,28 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: Fmi2Component,
-    _state: Fmi2FmuState,
-    _size: *mut size_t,
+    state: Fmi2FmuState,
+    size: *mut size_t,
 ) -> Fmi2Status {
-    with_slave(c, "fmi2SerializedFMUstateSize", |s| {
-        s.unsupported(
-            "fmi2SerializedFMUstateSize",
-            Call::SetFmuState,
-            NO_FMU_STATE,
-        )
+    const F: &str = "fmi2SerializedFMUstateSize";
+    with_slave(c, F, |s| {
+        let status = s.check_call(Call::SetFmuState, F);
+        if status != Fmi2Status::Ok {
+            return status;
+        }
+        let Some(h) = state_handle(state) else {
+            return bad_state(s, F);
+        };
+        if size.is_null() {
+            return s.refuse_call(Fmi2Status::Error, F, "argument size is NULL");
+        }
+        match s.serialize_fmu_state(F, &*h.snapshot) {
+            Ok(bytes) => {
+                *size = bytes.len();
+                Fmi2Status::Ok
+            }
+            Err(status) => status,
+        }
     })
 }
 
@@ -538,12 +634,40 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: Fmi2Component,
-    _state: Fmi2FmuState,
-    _bytes: *mut Fmi2Byte,
-    _size: size_t,
+    state: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: size_t,
 ) -> Fmi2Status {
-    with_slave(c, "fmi2SerializeFMUstate", |s| {
-        s.unsupported("fmi2SerializeFMUstate", Call::SetFmuState, NO_FMU_STATE)
+    const F: &str = "fmi2SerializeFMUstate";
+    with_slave(c, F, |s| {
+        let status = s.check_call(Call::SetFmuState, F);
+        if status != Fmi2Status::Ok {
+            return status;
+        }
+        let Some(h) = state_handle(state) else {
+            return bad_state(s, F);
+        };
+        let data = match s.serialize_fmu_state(F, &*h.snapshot) {
+            Ok(d) => d,
+            Err(status) => return status,
+        };
+        if size < data.len() {
+            return s.refuse_call(
+                Fmi2Status::Error,
+                F,
+                &format!(
+                    "the buffer holds {size} bytes, the state needs {} (ask fmi2SerializedFMUstateSize)",
+                    data.len()
+                ),
+            );
+        }
+        let Some(out) = array_mut(bytes, data.len()) else {
+            return null_array(s, F, "serializedState", size);
+        };
+        for (o, d) in out.iter_mut().zip(&data) {
+            *o = *d as Fmi2Byte;
+        }
+        Fmi2Status::Ok
     })
 }
 
@@ -551,12 +675,32 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: Fmi2Component,
-    _bytes: *const Fmi2Byte,
-    _size: size_t,
-    _state: *mut Fmi2FmuState,
+    bytes: *const Fmi2Byte,
+    size: size_t,
+    state: *mut Fmi2FmuState,
 ) -> Fmi2Status {
-    with_slave(c, "fmi2DeSerializeFMUstate", |s| {
-        s.unsupported("fmi2DeSerializeFMUstate", Call::SetFmuState, NO_FMU_STATE)
+    const F: &str = "fmi2DeSerializeFMUstate";
+    with_slave(c, F, |s| {
+        let status = s.check_call(Call::SetFmuState, F);
+        if status != Fmi2Status::Ok {
+            return status;
+        }
+        if state.is_null() {
+            return s.refuse_call(Fmi2Status::Error, F, "argument FMUstate* is NULL");
+        }
+        if !(*state).is_null() && state_handle(*state).is_none() {
+            return bad_state(s, F);
+        }
+        let Some(data) = array(bytes as *const u8, size) else {
+            return null_array(s, F, "serializedState", size);
+        };
+        match s.deserialize_fmu_state(data) {
+            Ok(snapshot) => {
+                store_state(state, snapshot);
+                Fmi2Status::Ok
+            }
+            Err(status) => status,
+        }
     })
 }
 
@@ -799,7 +943,9 @@ mod tests {
     }
 
     /// A model whose step panics, to check the guard of the exports.
+    #[derive(Clone)]
     struct Panicky;
+    crate::impl_codec!(Panicky {});
 
     impl FmuModel for Panicky {
         fn description() -> &'static ModelDescription {

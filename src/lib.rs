@@ -10,6 +10,7 @@
 //!   `build.rs` generates from `modelDescription/*.xml`;
 //! - [`export`]: the exported `extern "C"` symbols.
 
+pub mod codec;
 pub mod export;
 pub mod fmi;
 pub mod fmus;

@@ -305,3 +305,128 @@ fn every_model_of_the_library_has_its_own_guid() {
         assert!(!m.model_description_xml.contains("@GUID@"));
     }
 }
+
+/// Steps `n` times from `t` with a torque that varies with time, returns the link angles.
+unsafe fn run_for(c: Fmi2Component, t: &mut f64, n: usize) -> Vec<f64> {
+    let mut out = Vec::new();
+    for _ in 0..n {
+        let u = [0.5 * (3.0 * *t).sin(), 0.3];
+        assert_eq!(
+            fmi2SetReal(c, [vr::U1, vr::U2].as_ptr(), 2, u.as_ptr()),
+            Fmi2Status::Ok
+        );
+        assert_eq!(fmi2DoStep(c, *t, 0.001, 1), Fmi2Status::Ok);
+        *t += 0.001;
+        let mut y = [0.0; 2];
+        fmi2GetReal(c, [vr::THETA1, vr::DTHETA2].as_ptr(), 2, y.as_mut_ptr());
+        out.extend(y);
+    }
+    out
+}
+
+unsafe fn serialize(c: Fmi2Component, state: Fmi2FmuState) -> Vec<u8> {
+    let mut size = 0;
+    assert_eq!(
+        fmi2SerializedFMUstateSize(c, state, &mut size),
+        Fmi2Status::Ok
+    );
+    let mut bytes = vec![0 as c_char; size];
+    assert_eq!(
+        fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr(), size),
+        Fmi2Status::Ok
+    );
+    bytes.into_iter().map(|b| b as u8).collect()
+}
+
+#[test]
+fn a_restored_state_continues_bit_identically_also_through_bytes_and_another_instance() {
+    let log: Log = Mutex::new(Vec::new());
+    let (a, b) = (instantiate(&log), instantiate(&log));
+    unsafe {
+        for c in [a, b] {
+            reach(c, State::InitializationMode);
+            assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
+        }
+        let mut t = 0.0;
+        run_for(a, &mut t, 300);
+        let mut state: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(a, &mut state), Fmi2Status::Ok);
+        let t_saved = t;
+        let first = run_for(a, &mut t, 500);
+        // Back in time, same instance.
+        assert_eq!(fmi2SetFMUstate(a, state), Fmi2Status::Ok);
+        t = t_saved;
+        assert_eq!(run_for(a, &mut t, 500), first);
+        // Through bytes into the other instance.
+        let bytes = serialize(a, state);
+        let mut restored: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(
+            fmi2DeSerializeFMUstate(
+                b,
+                bytes.as_ptr() as *const c_char,
+                bytes.len(),
+                &mut restored
+            ),
+            Fmi2Status::Ok
+        );
+        assert_eq!(fmi2SetFMUstate(b, restored), Fmi2Status::Ok);
+        t = t_saved;
+        assert_eq!(run_for(b, &mut t, 500), first);
+        for mut s in [state, restored] {
+            assert_eq!(fmi2FreeFMUstate(a, &mut s), Fmi2Status::Ok);
+            assert!(s.is_null());
+        }
+        fmi2FreeInstance(a);
+        fmi2FreeInstance(b);
+    }
+}
+
+#[test]
+fn bad_serialized_states_are_refused_and_change_nothing() {
+    let log: Log = Mutex::new(Vec::new());
+    let c = instantiate(&log);
+    unsafe {
+        reach(c, State::StepComplete);
+        let mut state: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut state), Fmi2Status::Ok);
+        let good = serialize(c, state);
+        let mut cases: Vec<(&str, Vec<u8>)> = vec![
+            ("truncated", good[..good.len() - 3].to_vec()),
+            ("magic", [b"XX".to_vec(), good[2..].to_vec()].concat()),
+            ("0 bytes: truncated", Vec::new()),
+        ];
+        let mut corrupted = good.clone();
+        let last = corrupted.len() - 1;
+        corrupted[last] ^= 0x40;
+        cases.push(("checksum", corrupted));
+        let mut version = good.clone();
+        version[8] = 99;
+        cases.push(("format version 99", version));
+        let mut padded = good.clone();
+        padded.push(0);
+        cases.push(("follow", padded));
+        let mut other_guid = good.clone();
+        other_guid[13] ^= 1; // inside the GUID text
+        cases.push(("belongs to the FMU with GUID", other_guid));
+        for (expected, bytes) in cases {
+            log.lock().unwrap().clear();
+            let mut out: Fmi2FmuState = std::ptr::null_mut();
+            let status =
+                fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const c_char, bytes.len(), &mut out);
+            assert_eq!(status, Fmi2Status::Error, "{expected}");
+            assert!(out.is_null(), "{expected}");
+            let messages = log.lock().unwrap().clone();
+            assert!(
+                messages
+                    .iter()
+                    .any(|m| m.2.contains(expected) && m.2.contains("not changed")),
+                "{expected}: {messages:?}"
+            );
+        }
+        // The instance went on as if nothing had happened.
+        let mut t = 0.001;
+        run_for(c, &mut t, 10);
+        assert_eq!(fmi2FreeFMUstate(c, &mut state), Fmi2Status::Ok);
+        fmi2FreeInstance(c);
+    }
+}

@@ -10,6 +10,8 @@ use super::description::{BaseType, Causality, Initial, ModelDescription, Variabi
 use super::logger::{Category, Logger};
 use super::state::{Call, State};
 use super::types::Fmi2Status;
+use crate::codec::{fnv1a64, Codec, DecodeError, Reader};
+use std::any::Any;
 
 /// Why a model could not do what it was asked.
 #[derive(Debug, Clone, PartialEq)]
@@ -39,7 +41,7 @@ impl ModelFailure {
 /// What a model provides to the FMI layer. Value references passed in are known to exist and
 /// to be of the method's base type; `None`/`false` means "not implemented" (a defect, reported
 /// as fmi2Error; a test of each model checks that every variable is implemented).
-pub trait FmuModel: Send + 'static {
+pub trait FmuModel: Send + Clone + Codec + 'static {
     fn description() -> &'static ModelDescription;
     /// A model with every variable at its start value.
     fn new() -> Self;
@@ -58,6 +60,46 @@ pub trait FmuModel: Send + 'static {
         None
     }
 }
+
+/// A saved FMU state: everything of the instance that a simulation depends on (the logger,
+/// which belongs to the importer, is not part of it).
+#[derive(Clone)]
+struct Snapshot<M> {
+    state: State,
+    start_time: f64,
+    stop_time: Option<f64>,
+    time: f64,
+    model: M,
+}
+
+impl<M: FmuModel> Codec for Snapshot<M> {
+    fn encode(&self, out: &mut Vec<u8>) {
+        (self.state as u16 as u32).encode(out);
+        self.start_time.encode(out);
+        self.stop_time.encode(out);
+        self.time.encode(out);
+        self.model.encode(out);
+    }
+    fn decode(r: &mut Reader) -> Result<Self, DecodeError> {
+        let bits = u32::decode(r)?;
+        let state = State::ALL
+            .into_iter()
+            .find(|s| *s as u16 as u32 == bits)
+            .ok_or_else(|| DecodeError(format!("bad state-machine state {bits}")))?;
+        Ok(Snapshot {
+            state,
+            start_time: Codec::decode(r)?,
+            stop_time: Codec::decode(r)?,
+            time: Codec::decode(r)?,
+            model: Codec::decode(r)?,
+        })
+    }
+}
+
+/// The first bytes of every serialized FMU state.
+pub const SERIALIZED_STATE_MAGIC: &[u8; 8] = b"FJ-FMUst";
+/// The version of the serialized format; bytes of another version are refused.
+pub const SERIALIZED_STATE_VERSION: u32 = 1;
 
 /// The tolerance for `currentCommunicationPoint` against the FMU's own time: a master that adds
 /// step sizes in floating point drifts by a few ulps per step.
@@ -327,6 +369,20 @@ pub trait Slave: Send {
     fn last_successful_time(&self) -> f64;
     /// Functions whose capability flag is false: state check, then fmi2Error with the reason.
     fn unsupported(&mut self, function: &str, call: Call, reason: &str) -> Fmi2Status;
+    /// fmi2GetFMUstate: a copy of everything the simulation depends on.
+    fn get_fmu_state(&mut self) -> Result<Box<dyn Any + Send>, Fmi2Status>;
+    /// fmi2SetFMUstate: restores a state taken from an instance of the same model.
+    fn set_fmu_state(&mut self, state: &(dyn Any + Send)) -> Fmi2Status;
+    /// Checks that `state` was taken from an instance of this model.
+    fn check_fmu_state(&self, function: &str, state: &(dyn Any + Send)) -> Fmi2Status;
+    /// fmi2SerializeFMUstate: the versioned, checksummed bytes of `state`.
+    fn serialize_fmu_state(
+        &self,
+        function: &str,
+        state: &(dyn Any + Send),
+    ) -> Result<Vec<u8>, Fmi2Status>;
+    /// fmi2DeSerializeFMUstate: a state from bytes; the instance itself is not changed.
+    fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, Fmi2Status>;
 }
 
 impl<M: FmuModel> Slave for Instance<M> {
@@ -651,5 +707,131 @@ impl<M: FmuModel> Slave for Instance<M> {
             function,
             format_args!("not supported: {reason}"),
         )
+    }
+
+    fn get_fmu_state(&mut self) -> Result<Box<dyn Any + Send>, Fmi2Status> {
+        self.check(Call::GetFmuState, "fmi2GetFMUstate")?;
+        Ok(Box::new(Snapshot {
+            state: self.state,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            time: self.time,
+            model: self.model.clone(),
+        }))
+    }
+
+    fn set_fmu_state(&mut self, state: &(dyn Any + Send)) -> Fmi2Status {
+        const F: &str = "fmi2SetFMUstate";
+        if let Err(s) = self.check(Call::SetFmuState, F) {
+            return s;
+        }
+        let Some(snapshot) = state.downcast_ref::<Snapshot<M>>() else {
+            return self.check_fmu_state(F, state);
+        };
+        let snapshot = snapshot.clone();
+        self.state = snapshot.state;
+        self.start_time = snapshot.start_time;
+        self.stop_time = snapshot.stop_time;
+        self.time = snapshot.time;
+        self.model = snapshot.model;
+        Fmi2Status::Ok
+    }
+
+    fn check_fmu_state(&self, function: &str, state: &(dyn Any + Send)) -> Fmi2Status {
+        if state.is::<Snapshot<M>>() {
+            return Fmi2Status::Ok;
+        }
+        self.refuse(
+            Fmi2Status::Error,
+            function,
+            format_args!(
+                "the FMU state was not taken from a {} instance",
+                self.description().model_identifier
+            ),
+        )
+    }
+
+    fn serialize_fmu_state(
+        &self,
+        function: &str,
+        state: &(dyn Any + Send),
+    ) -> Result<Vec<u8>, Fmi2Status> {
+        self.check(Call::SetFmuState, function)?;
+        let Some(snapshot) = state.downcast_ref::<Snapshot<M>>() else {
+            return Err(self.check_fmu_state(function, state));
+        };
+        let mut payload = Vec::new();
+        snapshot.encode(&mut payload);
+        let guid = self.description().guid.as_bytes();
+        let mut out = Vec::with_capacity(payload.len() + 64);
+        out.extend_from_slice(SERIALIZED_STATE_MAGIC);
+        SERIALIZED_STATE_VERSION.encode(&mut out);
+        (guid.len() as u32).encode(&mut out);
+        out.extend_from_slice(guid);
+        (payload.len() as u64).encode(&mut out);
+        fnv1a64(&payload).encode(&mut out);
+        out.extend_from_slice(&payload);
+        Ok(out)
+    }
+
+    fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, Fmi2Status> {
+        const F: &str = "fmi2DeSerializeFMUstate";
+        self.check(Call::SetFmuState, F)?;
+        let fail = |why: String| {
+            self.refuse(
+                Fmi2Status::Error,
+                F,
+                format_args!("{why}; the instance was not changed"),
+            )
+        };
+        let mut r = Reader::new(bytes);
+        let header = (|| -> Result<(u32, Vec<u8>, u64, u64), DecodeError> {
+            let magic = r.take(8)?;
+            if magic != SERIALIZED_STATE_MAGIC {
+                return Err(DecodeError(
+                    "not a serialized state of this library (bad magic bytes)".into(),
+                ));
+            }
+            let version = u32::decode(&mut r)?;
+            let guid_len = u32::decode(&mut r)? as usize;
+            let guid = r.take(guid_len.min(256))?.to_vec();
+            Ok((version, guid, u64::decode(&mut r)?, u64::decode(&mut r)?))
+        })();
+        let (version, guid, length, checksum) = match header {
+            Ok(h) => h,
+            Err(e) => return Err(fail(format!("{} bytes: {}", bytes.len(), e.0))),
+        };
+        if version != SERIALIZED_STATE_VERSION {
+            return Err(fail(format!(
+                "format version {version}, this FMU reads version {SERIALIZED_STATE_VERSION}"
+            )));
+        }
+        let ours = self.description().guid;
+        if guid != ours.as_bytes() {
+            return Err(fail(format!(
+                "the state belongs to the FMU with GUID {}, this is {} {ours}",
+                String::from_utf8_lossy(&guid),
+                self.description().model_identifier
+            )));
+        }
+        if length != r.remaining() as u64 {
+            return Err(fail(format!(
+                "the header announces {length} bytes of state, {} follow (truncated or padded)",
+                r.remaining()
+            )));
+        }
+        let payload = r.take(r.remaining()).expect("length checked");
+        if fnv1a64(payload) != checksum {
+            return Err(fail("checksum mismatch: the bytes are corrupted".into()));
+        }
+        let mut pr = Reader::new(payload);
+        match Snapshot::<M>::decode(&mut pr) {
+            Ok(s) if pr.remaining() == 0 => Ok(Box::new(s)),
+            Ok(_) => Err(fail(format!(
+                "{} unexpected bytes after the state",
+                pr.remaining()
+            ))),
+            Err(e) => Err(fail(format!("cannot decode the state: {}", e.0))),
+        }
     }
 }

@@ -6,6 +6,7 @@
 //! u1, u2 gets u_k computed from y_k, without a sample of delay. The sample is computed on that
 //! read into a tentative state, and `fmi2DoStep` commits it (or computes it, if no output was read).
 
+use crate::codec::{Codec, DecodeError, Reader};
 use crate::fmi::description::ModelDescription;
 use crate::fmi::instance::{FmuModel, ModelFailure};
 use crate::md::flexible_joint_controller::{vr, DESCRIPTION};
@@ -13,6 +14,7 @@ use crate::models::controller::{
     ControllerParams, ControllerState, Measurement, ReferenceSource, SampledController,
 };
 
+#[derive(Clone)]
 pub struct ControllerFmu {
     controller: SampledController,
     measurement: Measurement,
@@ -21,6 +23,27 @@ pub struct ControllerFmu {
     time: f64,
     initialized: bool,
     warning: Option<String>,
+}
+
+/// The FMU state: everything but a pending warning (already logged when the state is taken).
+impl Codec for ControllerFmu {
+    fn encode(&self, out: &mut Vec<u8>) {
+        self.controller.encode(out);
+        self.measurement.encode(out);
+        self.tentative.encode(out);
+        self.time.encode(out);
+        self.initialized.encode(out);
+    }
+    fn decode(r: &mut Reader) -> Result<Self, DecodeError> {
+        Ok(ControllerFmu {
+            controller: Codec::decode(r)?,
+            measurement: Codec::decode(r)?,
+            tentative: Codec::decode(r)?,
+            time: Codec::decode(r)?,
+            initialized: Codec::decode(r)?,
+            warning: None,
+        })
+    }
 }
 
 fn real_parameter(p: &mut ControllerParams, vr: u32) -> Option<&mut f64> {

@@ -6,12 +6,15 @@ use crate::fmi::instance::{FmuModel, ModelFailure};
 use crate::md::flexible_joint_plant::{vr, DESCRIPTION};
 use crate::models::plant::{Plant, PlantParams};
 
+#[derive(Clone)]
 pub struct PlantFmu {
     plant: Plant,
     /// Set by fmi2ExitInitializationMode; before it, changing a parameter re-applies the
     /// initial state so that the initial outputs are those of the new parameters.
     initialized: bool,
 }
+
+crate::impl_codec!(PlantFmu { plant, initialized });
 
 /// The Real parameters, by value reference.
 fn real_parameter(p: &mut PlantParams, vr: u32) -> Option<&mut f64> {

@@ -66,6 +66,14 @@ impl Backlash {
     }
 }
 
+crate::impl_codec!(Deadzone {
+    d_minus,
+    d_plus,
+    m_minus,
+    m_plus
+});
+crate::impl_codec!(Backlash { d_minus, d_plus, m });
+
 #[cfg(test)]
 mod tests {
     use super::*;

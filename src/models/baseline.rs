@@ -58,6 +58,17 @@ impl PdState {
     }
 }
 
+crate::impl_codec!(PdGains {
+    kp,
+    kd,
+    derivative_time_constant
+});
+crate::impl_codec!(PdState {
+    previous,
+    velocity,
+    started
+});
+
 #[cfg(test)]
 mod tests {
     use super::*;

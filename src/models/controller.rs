@@ -246,6 +246,50 @@ impl SampledController {
     }
 }
 
+impl crate::codec::Codec for ReferenceSource {
+    fn encode(&self, out: &mut Vec<u8>) {
+        (*self as u32).encode(out);
+    }
+    fn decode(r: &mut crate::codec::Reader) -> Result<Self, crate::codec::DecodeError> {
+        match u32::decode(r)? {
+            0 => Ok(ReferenceSource::SquareWave),
+            1 => Ok(ReferenceSource::External),
+            v => Err(crate::codec::DecodeError(format!(
+                "bad reference source {v}"
+            ))),
+        }
+    }
+}
+crate::impl_codec!(ControllerParams {
+    sample_period,
+    u_max,
+    reference_source,
+    reference_amplitude,
+    reference_period,
+    reference_pole,
+    pd,
+    error_threshold
+});
+crate::impl_codec!(ControllerState {
+    next_sample,
+    reference,
+    pd,
+    output,
+    theta_d,
+    tracking_error,
+    saturated,
+    samples,
+    saturated_samples,
+    alarm,
+    alarm_time
+});
+crate::impl_codec!(Measurement { y, command });
+crate::impl_codec!(SampledController {
+    params,
+    start_time,
+    state
+});
+
 #[cfg(test)]
 mod tests {
     use super::*;

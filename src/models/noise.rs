@@ -51,6 +51,8 @@ impl WhiteNoise {
     }
 }
 
+crate::impl_codec!(WhiteNoise { key });
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -531,6 +531,53 @@ fn solve2(a: &Matrix2<f64>, b: &Vector2<f64>) -> Vector2<f64> {
     )
 }
 
+crate::impl_codec!(PayloadSchedule {
+    enabled,
+    factor,
+    first_on,
+    duration,
+    period,
+    count
+});
+crate::impl_codec!(PlantParams {
+    m11_const,
+    m11_cos,
+    m12_const,
+    m12_cos,
+    m22,
+    v_coeff,
+    k1,
+    k2,
+    j,
+    b1,
+    b2,
+    f1,
+    f2,
+    deadzone_enabled,
+    deadzone,
+    backlash_enabled,
+    backlash,
+    disturbance_enabled,
+    disturbance_sin_gain,
+    disturbance_atan_gain,
+    noise_std,
+    noise_sample_period,
+    noise_seed,
+    payload,
+    initial_state,
+    initial_backlash_output,
+    max_substep
+});
+crate::impl_codec!(Plant {
+    params,
+    state,
+    backlash_memory,
+    input,
+    time,
+    start_time,
+    noise
+});
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -94,6 +94,8 @@ impl Prefilter {
     }
 }
 
+crate::impl_codec!(Prefilter { pole, state, input });
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,0 +1,109 @@
+"""FMU state of both FMUs through fmpy: a closed loop restored at t = 1 s continues
+bit-identically, also from bytes written by another process; bad bytes are refused."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy.fmi1 import FMICallException
+
+from fmusim import Slave, fmu_path
+
+H = 0.001
+HERE = Path(__file__).resolve().parent
+
+
+class Loop:
+    """Plant + controller, the master order of closed_loop.py."""
+
+    def __init__(self):
+        self.plant = Slave(fmu_path("FlexibleJointPlant"), instance_name="plant")
+        self.ctrl = Slave(fmu_path("FlexibleJointController"), instance_name="controller")
+        self.plant.initialize(disturbance_atan_gain=0.01)
+        self.ctrl.initialize()
+        self.t = 0.0
+
+    def run(self, n):
+        out = []
+        for _ in range(n):
+            y = self.plant.get("theta1", "theta2")
+            self.ctrl.set(y1=y[0], y2=y[1])
+            u = self.ctrl.get("u1", "u2")
+            self.plant.set(u1=u[0], u2=u[1])
+            for s in (self.ctrl, self.plant):
+                s.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=H)
+            self.t += H
+            out.append(y + u)
+        return np.array(out)
+
+    def save(self):
+        return [s.fmu.serializeFMUstate(s.fmu.getFMUstate()) for s in (self.plant, self.ctrl)], self.t
+
+    def restore(self, saved):
+        blobs, t = saved
+        for s, blob in zip((self.plant, self.ctrl), blobs):
+            s.fmu.setFMUstate(s.fmu.deSerializeFMUstate(blob))
+        self.t = t
+
+    def free(self):
+        self.plant.free()
+        self.ctrl.free()
+
+
+def test_restore_is_bit_identical_in_process():
+    loop = Loop()
+    try:
+        loop.run(1000)
+        saved = loop.save()
+        reference = loop.run(1000)
+        loop.restore(saved)
+        again = loop.run(1000)
+        assert np.array_equal(reference, again)
+        assert np.abs(reference).max() > 0.05  # something happened
+    finally:
+        loop.free()
+
+
+WRITER = r"""
+import sys
+sys.path.insert(0, sys.argv[1])
+from test_fmu_state import Loop
+loop = Loop()
+loop.run(1000)
+(blobs, t) = loop.save()
+for name, blob in zip(("plant", "controller"), blobs):
+    open(sys.argv[2] + "." + name, "wb").write(blob)
+loop.free()
+"""
+
+
+def test_restore_from_bytes_written_by_another_process(tmp_path):
+    subprocess.run([sys.executable, "-c", WRITER, str(HERE), str(tmp_path / "state")], check=True)
+    blobs = [(tmp_path / f"state.{n}").read_bytes() for n in ("plant", "controller")]
+    loop = Loop()
+    try:
+        loop.run(1000)
+        reference = loop.run(500)
+        fresh = Loop()
+        try:
+            fresh.restore((blobs, 1.0))
+            assert np.array_equal(fresh.run(500), reference)
+        finally:
+            fresh.free()
+    finally:
+        loop.free()
+
+
+def test_a_state_of_the_other_fmu_is_refused():
+    loop = Loop()
+    try:
+        loop.run(10)
+        (plant_blob, _), _ = loop.save()
+        with pytest.raises(FMICallException):
+            loop.ctrl.fmu.deSerializeFMUstate(plant_blob)
+        assert "belongs to the FMU" in loop.ctrl.errors()[-1][2]
+        loop.run(10)  # still usable
+    finally:
+        loop.free()
