@@ -528,6 +528,21 @@ fn bad_state(s: &dyn Slave, function: &str) -> Fmi2Status {
     )
 }
 
+/// [`with_slave`] for the FMU-state functions that share the allowed states of
+/// fmi2SetFMUstate: the state-machine check first.
+fn with_state_call(
+    c: Fmi2Component,
+    function: &'static str,
+    f: impl FnOnce(&mut dyn Slave) -> Fmi2Status,
+) -> Fmi2Status {
+    with_slave(c, function, |s| {
+        match s.check_call(Call::SetFmuState, function) {
+            Fmi2Status::Ok => f(s),
+            status => status,
+        }
+    })
+}
+
 /// `fmi2Status fmi2GetFMUstate(fmi2Component, fmi2FMUstate*)`: a new state in `*state` if it
 /// is NULL, else the state there is overwritten.
 #[no_mangle]
@@ -558,15 +573,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
     const F: &str = "fmi2SetFMUstate";
-    with_slave(c, F, |s| {
-        let status = s.check_call(Call::SetFmuState, F);
-        if status != Fmi2Status::Ok {
-            return status;
-        }
-        match state_handle(state) {
-            Some(h) => s.set_fmu_state(&*h.snapshot),
-            None => bad_state(s, F),
-        }
+    with_state_call(c, F, |s| match state_handle(state) {
+        Some(h) => s.set_fmu_state(&*h.snapshot),
+        None => bad_state(s, F),
     })
 }
 
@@ -578,11 +587,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     state: *mut Fmi2FmuState,
 ) -> Fmi2Status {
     const F: &str = "fmi2FreeFMUstate";
-    with_slave(c, F, |s| {
-        let status = s.check_call(Call::SetFmuState, F);
-        if status != Fmi2Status::Ok {
-            return status;
-        }
+    with_state_call(c, F, |s| {
         if state.is_null() {
             return s.refuse_call(Fmi2Status::Error, F, "argument FMUstate* is NULL");
         }
@@ -609,11 +614,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut size_t,
 ) -> Fmi2Status {
     const F: &str = "fmi2SerializedFMUstateSize";
-    with_slave(c, F, |s| {
-        let status = s.check_call(Call::SetFmuState, F);
-        if status != Fmi2Status::Ok {
-            return status;
-        }
+    with_state_call(c, F, |s| {
         let Some(h) = state_handle(state) else {
             return bad_state(s, F);
         };
@@ -639,11 +640,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: size_t,
 ) -> Fmi2Status {
     const F: &str = "fmi2SerializeFMUstate";
-    with_slave(c, F, |s| {
-        let status = s.check_call(Call::SetFmuState, F);
-        if status != Fmi2Status::Ok {
-            return status;
-        }
+    with_state_call(c, F, |s| {
         let Some(h) = state_handle(state) else {
             return bad_state(s, F);
         };
@@ -680,11 +677,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     state: *mut Fmi2FmuState,
 ) -> Fmi2Status {
     const F: &str = "fmi2DeSerializeFMUstate";
-    with_slave(c, F, |s| {
-        let status = s.check_call(Call::SetFmuState, F);
-        if status != Fmi2Status::Ok {
-            return status;
-        }
+    with_state_call(c, F, |s| {
         if state.is_null() {
             return s.refuse_call(Fmi2Status::Error, F, "argument FMUstate* is NULL");
         }
