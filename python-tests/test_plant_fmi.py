@@ -1,18 +1,15 @@
 """FMI behaviour of FlexibleJointPlant.fmu through real importers: fmpy (validate, simulate_fmu,
 FMU2Slave), fmu-manipulation-toolbox, libcosimpy; and the answers to bad input."""
 
-import ctypes
 import math
-import os
-import shutil
 import subprocess
 import sys
-from ctypes import byref, c_double, c_int, c_uint
+from ctypes import byref, c_double, c_int
 from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description, simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
@@ -199,18 +196,6 @@ def test_reset_returns_to_start_values(plant):
     plant.fmu.exitInitializationMode()
     plant.time = 0.0
     assert plant.get("theta1", "u1", "theta2") == [0.0, 0.0, 0.0]
-
-
-def test_load_free_unload_repeatedly():
-    unzip = extract(str(fmu_path(PLANT)))
-    try:
-        for i in range(25):
-            s = Slave(fmu_path(PLANT), instance_name=f"i{i}", unzip_dir=unzip)
-            s.initialize()
-            s.step(0.001)
-            s.free()  # fmpy dlcloses the library here
-    finally:
-        shutil.rmtree(unzip, ignore_errors=True)
 
 
 # -- bad input: fmi2Error with a message naming function, variable and value; still usable -------

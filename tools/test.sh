@@ -10,7 +10,8 @@ echo "== cargo clippy --all-targets -- -D warnings"
 cargo clippy --all-targets -- -D warnings
 echo "== cargo test --release"
 cargo test --release --workspace
-echo "== fmu-pack"
+echo "== fmu-pack, fmu-cosim"
 cargo run --release -q -p fmu-pack
+cargo build --release -q -p fmu-cosim
 echo "== pytest python-tests"
 .venv/bin/python -m pytest python-tests -q -p no:cacheprovider
