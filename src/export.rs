@@ -791,7 +791,7 @@ fn status_query(
     s: &mut dyn Slave,
     function: &'static str,
     kind: Fmi2StatusKind,
-    supported: Fmi2StatusKind,
+    supported: Option<Fmi2StatusKind>,
     value_is_null: bool,
 ) -> Result<(), Fmi2Status> {
     let status = s.check_call(Call::GetStatus, function);
@@ -801,7 +801,7 @@ fn status_query(
     if value_is_null {
         return Err(s.refuse_call(Fmi2Status::Error, function, "argument value is NULL"));
     }
-    if kind != supported {
+    if Some(kind) != supported {
         return Err(s.refuse_call(
             Fmi2Status::Discard,
             function,
@@ -820,7 +820,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
 ) -> Fmi2Status {
     const F: &str = "fmi2GetStatus";
     with_slave(c, F, |s| {
-        match status_query(s, F, kind, FMI2_DO_STEP_STATUS, value.is_null()) {
+        match status_query(s, F, kind, Some(FMI2_DO_STEP_STATUS), value.is_null()) {
             Err(status) => status,
             Ok(()) => s.refuse_call(
                 Fmi2Status::Discard,
@@ -840,7 +840,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
 ) -> Fmi2Status {
     const F: &str = "fmi2GetRealStatus";
     with_slave(c, F, |s| {
-        match status_query(s, F, kind, FMI2_LAST_SUCCESSFUL_TIME, value.is_null()) {
+        match status_query(s, F, kind, Some(FMI2_LAST_SUCCESSFUL_TIME), value.is_null()) {
             Err(status) => status,
             Ok(()) => {
                 *value = s.last_successful_time();
@@ -859,10 +859,10 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 ) -> Fmi2Status {
     const F: &str = "fmi2GetIntegerStatus";
     with_slave(c, F, |s| {
-        // The standard defines no Integer status kind.
-        match status_query(s, F, kind, -1, value.is_null()) {
+        // The standard defines no Integer status kind: every kind is refused.
+        match status_query(s, F, kind, None, value.is_null()) {
             Err(status) => status,
-            Ok(()) => Fmi2Status::Discard,
+            Ok(()) => unreachable!("no kind is supported"),
         }
     })
 }
@@ -879,7 +879,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 ) -> Fmi2Status {
     const F: &str = "fmi2GetBooleanStatus";
     with_slave(c, F, |s| {
-        match status_query(s, F, kind, FMI2_TERMINATED, value.is_null()) {
+        match status_query(s, F, kind, Some(FMI2_TERMINATED), value.is_null()) {
             Err(status) => status,
             Ok(()) => {
                 let failed = s.state() == crate::fmi::state::State::StepFailed;
@@ -899,7 +899,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 ) -> Fmi2Status {
     const F: &str = "fmi2GetStringStatus";
     with_slave(c, F, |s| {
-        match status_query(s, F, kind, FMI2_PENDING_STATUS, value.is_null()) {
+        match status_query(s, F, kind, Some(FMI2_PENDING_STATUS), value.is_null()) {
             Err(status) => status,
             Ok(()) => s.refuse_call(
                 Fmi2Status::Discard,

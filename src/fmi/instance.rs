@@ -55,6 +55,12 @@ pub trait FmuModel: Send + Clone + Codec + 'static {
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), ModelFailure>;
     /// Advances from `t` (the FMU's time) by `h` with the inputs held.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelFailure>;
+    /// Checks, before anything is computed, that a step of `h` is one the model can take (for
+    /// example not so long that its internal steps would not finish in reasonable time). An
+    /// `Err` refuses the step with fmi2Error and changes nothing.
+    fn check_step(&self, _h: f64) -> Result<(), String> {
+        Ok(())
+    }
     /// A warning raised by the last step (logged, and `fmi2DoStep` answers fmi2Warning).
     fn take_warning(&mut self) -> Option<String> {
         None
@@ -674,6 +680,13 @@ impl<M: FmuModel> Slave for Instance<M> {
                     ),
                 );
             }
+        }
+        if let Err(why) = self.model.check_step(step) {
+            return self.refuse(
+                Fmi2Status::Error,
+                F,
+                format_args!("communicationStepSize {step}: {why}; nothing was computed"),
+            );
         }
         match self.model.do_step(current, step) {
             Ok(()) => {

@@ -210,6 +210,17 @@ impl FmuModel for ControllerFmu {
         Ok(())
     }
 
+    fn check_step(&self, h: f64) -> Result<(), String> {
+        if self.controller.step_is_tractable(h) {
+            return Ok(());
+        }
+        Err(format!(
+            "it spans more than {} sample instants of sample_period = {} s",
+            SampledController::MAX_SAMPLES_PER_STEP,
+            self.controller.params.sample_period
+        ))
+    }
+
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelFailure> {
         self.time = t;
         let alarm_before = self.controller.state.alarm;

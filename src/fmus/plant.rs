@@ -194,6 +194,17 @@ impl FmuModel for PlantFmu {
         Ok(())
     }
 
+    fn check_step(&self, h: f64) -> Result<(), String> {
+        match self.plant.substeps(h) {
+            Some(_) => Ok(()),
+            None => Err(format!(
+                "it would take more than {} RK4 substeps of max_substep = {} s",
+                Plant::MAX_SUBSTEPS,
+                self.plant.params.max_substep
+            )),
+        }
+    }
+
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelFailure> {
         self.plant.set_time(t);
         self.plant.step(h).map_err(|f| {

@@ -216,6 +216,14 @@ impl SampledController {
         s
     }
 
+    /// The most sample instants one call of [`SampledController::advance`] runs.
+    pub const MAX_SAMPLES_PER_STEP: f64 = 1e7;
+
+    /// Whether a step of `h` has at most [`Self::MAX_SAMPLES_PER_STEP`] sample instants.
+    pub fn step_is_tractable(&self, h: f64) -> bool {
+        h / self.params.sample_period <= Self::MAX_SAMPLES_PER_STEP
+    }
+
     /// Runs every sample instant in [t, t + h) with the measurement held, then holds u.
     /// `precomputed` is a state returned by `tentative` for the same measurement at t.
     pub fn advance(

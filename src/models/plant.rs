@@ -452,6 +452,17 @@ impl Plant {
         )
     }
 
+    /// The most RK4 substeps one call of [`Plant::step`] takes (about a second of CPU time).
+    pub const MAX_SUBSTEPS: f64 = 1e7;
+
+    /// The number of substeps a step of `h` takes, if it is at most [`Plant::MAX_SUBSTEPS`].
+    pub fn substeps(&self, h: f64) -> Option<u64> {
+        let n = ((h / self.params.max_substep) * (1.0 - 1e-12))
+            .ceil()
+            .max(1.0);
+        (n <= Self::MAX_SUBSTEPS).then_some(n as u64)
+    }
+
     /// Advances from the present time by `h` with the present input held: RK4 in equal
     /// substeps no longer than `max_substep`, the substep times start + i·h/n. The payload factor
     /// and the noise are taken at each substep's start and held over it. On a non-finite state
