@@ -325,20 +325,34 @@ struct Options {
     sets: Vec<(String, String, String)>,
     csv: Option<PathBuf>,
     repeat: usize,
+    profile: bool,
+}
+
+/// The resident set size of this process (KiB), from /proc/self/status.
+fn rss_kib() -> u64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmRSS:"))
+                .and_then(|l| l.split_whitespace().nth(1)?.parse().ok())
+        })
+        .unwrap_or(0)
 }
 
 const USAGE: &str = "\
 fmu-cosim: co-simulate FlexibleJointPlant.fmu and FlexibleJointController.fmu natively
 
 Usage: fmu-cosim [--dist DIR] [--stop SECONDS] [--step SECONDS] [--set plant.NAME=VALUE]...
-                 [--set controller.NAME=VALUE]... [--csv FILE] [--repeat N]
+                 [--set controller.NAME=VALUE]... [--csv FILE] [--repeat N] [--profile]
 
   --dist DIR     where the .fmu files are (default: dist)
   --stop         simulated time (default 40)
   --step         communication step (default 0.001)
   --set          a start value of the plant or the controller, e.g. plant.disturbance_atan_gain=0.01
   --csv FILE     write time, theta1, theta2, u1, u2, theta_d1, theta_d2 at every communication point
-  --repeat N     run N times and report the fastest (for timing)";
+  --repeat N     run N times and report the fastest (for timing)
+  --profile      print the cost per step and the resident set size at every tenth of the run";
 
 fn parse() -> Result<Option<Options>, String> {
     let mut o = Options {
@@ -348,6 +362,7 @@ fn parse() -> Result<Option<Options>, String> {
         sets: Vec::new(),
         csv: None,
         repeat: 1,
+        profile: false,
     };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -359,6 +374,7 @@ fn parse() -> Result<Option<Options>, String> {
             "--step" => o.step = value()?.parse().map_err(|e| format!("--step: {e}"))?,
             "--repeat" => o.repeat = value()?.parse().map_err(|e| format!("--repeat: {e}"))?,
             "--csv" => o.csv = Some(PathBuf::from(value()?)),
+            "--profile" => o.profile = true,
             "--set" => {
                 let v = value()?;
                 let (target, assignment) = v
@@ -417,9 +433,18 @@ fn run(o: &Options) -> Result<(Vec<[f64; 7]>, f64), String> {
     ];
     let n = (o.stop / o.step).round() as usize;
     let mut rows = Vec::with_capacity(if o.csv.is_some() { n + 1 } else { 0 });
+    let tenth = (n / 10).max(1);
+    let mut segments: Vec<(f64, f64, u64)> = Vec::new();
     let start = Instant::now();
+    let mut segment_start = start;
     for k in 0..=n {
         let t = k as f64 * o.step;
+        if o.profile && k > 0 && k % tenth == 0 {
+            let now = Instant::now();
+            let per_step = (now - segment_start).as_secs_f64() / tenth as f64;
+            segments.push((t, per_step, rss_kib()));
+            segment_start = now;
+        }
         let mut y = [0.0; 2];
         let mut c = [0.0; 4];
         unsafe {
@@ -458,6 +483,12 @@ fn run(o: &Options) -> Result<(Vec<[f64; 7]>, f64), String> {
         }
     }
     let wall = start.elapsed().as_secs_f64();
+    for (t, per_step, rss) in &segments {
+        println!(
+            "t = {t:>10.1} s: {:.3} us per communication step (both FMUs), RSS {rss} KiB",
+            per_step * 1e6
+        );
+    }
     for fmu in [&plant, &ctrl] {
         unsafe {
             fmu.check("fmi2Terminate", (fmu.functions.terminate)(fmu.component))?;
