@@ -4,7 +4,7 @@
 //! cargo run --release --example pd_sweep [-- ATAN_GAIN]
 
 use flexible_joint_fmu::models::closed_loop::simulate;
-use flexible_joint_fmu::models::controller::{ControllerParams, SampledController};
+use flexible_joint_fmu::models::controller::{ControlLaw, ControllerParams, SampledController};
 use flexible_joint_fmu::models::plant::{Plant, PlantParams};
 
 fn main() {
@@ -21,7 +21,8 @@ fn main() {
                         let mut pp = PlantParams::paper();
                         pp.disturbance_atan_gain = atan;
                         let mut plant = Plant::new(pp);
-                        let mut cp = ControllerParams::paper();
+                        let mut cp = ControllerParams::default_configuration();
+                        cp.law = ControlLaw::Pd;
                         cp.pd.kp = [kp1, kp2];
                         cp.pd.kd = [kp1 * zeta1, kp2 * zeta2];
                         cp.pd.derivative_time_constant = tau;

@@ -1,7 +1,5 @@
-"""Plant FMU + controller FMU in closed loop through fmpy (the master of tools/closed_loop.py).
-
-The controller FMU so far carries the link-angle PD baseline only (issue 3 adds the paper's law);
-these tests check the co-simulation mechanics that every control law relies on."""
+"""Plant FMU + controller FMU in closed loop through fmpy (the master of tools/closed_loop.py):
+the co-simulation mechanics every control law relies on."""
 
 import math
 
@@ -26,10 +24,11 @@ def test_the_loop_runs_finite_and_quiet_for_five_seconds():
 
 
 def test_u_is_computed_from_the_present_measurement():
-    """Direct feedthrough: reading u after setting y gives u(y_k), with no sample of delay."""
+    """Direct feedthrough: reading u after setting y gives u(y_k), with no sample of delay
+    (checked on the PD law, whose u is known in closed form)."""
     c = Slave(fmu_path("FlexibleJointController"))
     try:
-        c.initialize()
+        c.initialize(control_law=1)
         c.set(y1=0.0)
         u_zero = c.get("u1")[0]
         c.set(y1=-1.0)
@@ -41,7 +40,7 @@ def test_u_is_computed_from_the_present_measurement():
 
 
 def test_the_tracking_alarm_is_a_warning_with_the_time():
-    run = simulate(stop=3.0, controller_params={"error_threshold": 0.05},
+    run = simulate(stop=3.0, controller_params={"error_threshold": 0.05, "control_law": 1},
                    plant_params={"disturbance_atan_gain": 0.01})
     warnings = [m for m in run.messages if m[0] == 1]
     assert len(warnings) == 1 and "error_threshold = 0.05" in warnings[0][2] and "t = " in warnings[0][2]

@@ -105,6 +105,16 @@ impl<T: Codec> Codec for Option<T> {
     }
 }
 
+impl<A: Codec, B: Codec> Codec for (A, B) {
+    fn encode(&self, out: &mut Vec<u8>) {
+        self.0.encode(out);
+        self.1.encode(out);
+    }
+    fn decode(r: &mut Reader) -> Result<Self, DecodeError> {
+        Ok((A::decode(r)?, B::decode(r)?))
+    }
+}
+
 impl<const R: usize, const C: usize> Codec for nalgebra::SMatrix<f64, R, C> {
     fn encode(&self, out: &mut Vec<u8>) {
         for x in self.iter() {

@@ -4,15 +4,18 @@
 //! The controller's outputs at a sample instant depend on the measurement of that instant
 //! (direct feedthrough, declared in `<ModelStructure>`): a master that sets y1, y2 and then reads
 //! u1, u2 gets u_k computed from y_k, without a sample of delay. The sample is computed on that
-//! read into a tentative state, and `fmi2DoStep` commits it (or computes it, if no output was read).
+//! read into a tentative state, and `fmi2DoStep` commits it (or computes it, if no output was
+//! read). A sample whose u is not finite is never shown: the outputs keep the last good sample
+//! and `fmi2DoStep` answers fmi2Discard naming the cause and the time.
 
 use crate::codec::{Codec, DecodeError, Reader};
 use crate::fmi::description::ModelDescription;
 use crate::fmi::instance::{FmuModel, ModelFailure};
 use crate::md::flexible_joint_controller::{vr, DESCRIPTION};
 use crate::models::controller::{
-    ControllerParams, ControllerState, Measurement, ReferenceSource, SampledController,
+    ControlLaw, ControllerParams, ControllerState, Measurement, ReferenceSource, SampledController,
 };
+use crate::models::hodnn::{CrossTerm, DerivativeMode, ObserverMode};
 
 #[derive(Clone)]
 pub struct ControllerFmu {
@@ -46,7 +49,9 @@ impl Codec for ControllerFmu {
     }
 }
 
+/// The Real parameters, by value reference.
 fn real_parameter(p: &mut ControllerParams, vr: u32) -> Option<&mut f64> {
+    let h = &mut p.hodnn;
     Some(match vr {
         vr::SAMPLE_PERIOD => &mut p.sample_period,
         vr::U_MAX => &mut p.u_max,
@@ -59,24 +64,135 @@ fn real_parameter(p: &mut ControllerParams, vr: u32) -> Option<&mut f64> {
         vr::PD_KD1 => &mut p.pd.kd[0],
         vr::PD_KD2 => &mut p.pd.kd[1],
         vr::PD_DERIVATIVE_TIME_CONSTANT => &mut p.pd.derivative_time_constant,
+        vr::VSC_K_MAX => &mut p.vsc_k_max,
+        vr::G_PROJECTION_FRACTION => &mut p.g_projection_fraction,
+        vr::G_PROJECTION_DET_RATIO => &mut p.g_projection_det_ratio,
+        vr::A11 => &mut h.a[0][0],
+        vr::A12 => &mut h.a[0][1],
+        vr::A21 => &mut h.a[1][0],
+        vr::A22 => &mut h.a[1][1],
+        vr::A31 => &mut h.a[2][0],
+        vr::A32 => &mut h.a[2][1],
+        vr::A41 => &mut h.a[3][0],
+        vr::A42 => &mut h.a[3][1],
+        vr::KAPPA1 => &mut h.logistic_scale[0],
+        vr::KAPPA2 => &mut h.logistic_scale[1],
+        vr::KAPPA3 => &mut h.logistic_scale[2],
+        vr::KAPPA4 => &mut h.logistic_scale[3],
+        vr::THETA_H11 => &mut h.theta_h1[0],
+        vr::THETA_H12 => &mut h.theta_h1[1],
+        vr::THETA_H31 => &mut h.theta_h3[0],
+        vr::THETA_H32 => &mut h.theta_h3[1],
+        vr::THETA_H21_1 => &mut h.theta_h2[0][0],
+        vr::THETA_H21_2 => &mut h.theta_h2[0][1],
+        vr::THETA_H21_3 => &mut h.theta_h2[0][2],
+        vr::THETA_H21_4 => &mut h.theta_h2[0][3],
+        vr::THETA_H21_5 => &mut h.theta_h2[0][4],
+        vr::THETA_H21_6 => &mut h.theta_h2[0][5],
+        vr::THETA_H21_7 => &mut h.theta_h2[0][6],
+        vr::THETA_H21_8 => &mut h.theta_h2[0][7],
+        vr::THETA_H21_9 => &mut h.theta_h2[0][8],
+        vr::THETA_H22_1 => &mut h.theta_h2[1][0],
+        vr::THETA_H22_2 => &mut h.theta_h2[1][1],
+        vr::THETA_H22_3 => &mut h.theta_h2[1][2],
+        vr::THETA_H22_4 => &mut h.theta_h2[1][3],
+        vr::THETA_H22_5 => &mut h.theta_h2[1][4],
+        vr::THETA_H22_6 => &mut h.theta_h2[1][5],
+        vr::THETA_H22_7 => &mut h.theta_h2[1][6],
+        vr::THETA_H22_8 => &mut h.theta_h2[1][7],
+        vr::THETA_H22_9 => &mut h.theta_h2[1][8],
+        vr::THETA_H41_1 => &mut h.theta_h4[0][0],
+        vr::THETA_H41_2 => &mut h.theta_h4[0][1],
+        vr::THETA_H41_3 => &mut h.theta_h4[0][2],
+        vr::THETA_H41_4 => &mut h.theta_h4[0][3],
+        vr::THETA_H42_1 => &mut h.theta_h4[1][0],
+        vr::THETA_H42_2 => &mut h.theta_h4[1][1],
+        vr::THETA_H42_3 => &mut h.theta_h4[1][2],
+        vr::THETA_H42_4 => &mut h.theta_h4[1][3],
+        vr::THETA_G111 => &mut h.theta_g[0][0][0],
+        vr::THETA_G112 => &mut h.theta_g[0][0][1],
+        vr::THETA_G121 => &mut h.theta_g[0][1][0],
+        vr::THETA_G122 => &mut h.theta_g[0][1][1],
+        vr::THETA_G211 => &mut h.theta_g[1][0][0],
+        vr::THETA_G212 => &mut h.theta_g[1][0][1],
+        vr::THETA_G221 => &mut h.theta_g[1][1][0],
+        vr::THETA_G222 => &mut h.theta_g[1][1][1],
+        vr::THETA_G311 => &mut h.theta_g[2][0][0],
+        vr::THETA_G312 => &mut h.theta_g[2][0][1],
+        vr::THETA_G321 => &mut h.theta_g[2][1][0],
+        vr::THETA_G322 => &mut h.theta_g[2][1][1],
+        vr::THETA_G411 => &mut h.theta_g[3][0][0],
+        vr::THETA_G412 => &mut h.theta_g[3][0][1],
+        vr::THETA_G421 => &mut h.theta_g[3][1][0],
+        vr::THETA_G422 => &mut h.theta_g[3][1][1],
+        vr::L1 => &mut h.observer_l[0],
+        vr::L2 => &mut h.observer_l[1],
+        vr::L3 => &mut h.observer_l[2],
+        vr::L4 => &mut h.observer_l[3],
+        vr::ETA => &mut h.observer_eta,
+        vr::OBSERVER_POLE1 => &mut h.observer_poles[0],
+        vr::OBSERVER_POLE2 => &mut h.observer_poles[1],
+        vr::OBSERVER_POLE3 => &mut h.observer_poles[2],
+        vr::OBSERVER_POLE4 => &mut h.observer_poles[3],
+        vr::C1 => &mut h.c[0],
+        vr::C2 => &mut h.c[1],
+        vr::C3 => &mut h.c[2],
+        vr::C4 => &mut h.c[3],
+        vr::MU1 => &mut h.mu[0],
+        vr::MU2 => &mut h.mu[1],
+        vr::MU3 => &mut h.mu[2],
+        vr::MU4 => &mut h.mu[3],
+        vr::G111U => &mut h.g_upper[0][0][0],
+        vr::G112U => &mut h.g_upper[0][0][1],
+        vr::G121U => &mut h.g_upper[0][1][0],
+        vr::G122U => &mut h.g_upper[0][1][1],
+        vr::G211U => &mut h.g_upper[1][0][0],
+        vr::G212U => &mut h.g_upper[1][0][1],
+        vr::G221U => &mut h.g_upper[1][1][0],
+        vr::G222U => &mut h.g_upper[1][1][1],
+        vr::G311U => &mut h.g_upper[2][0][0],
+        vr::G312U => &mut h.g_upper[2][0][1],
+        vr::G321U => &mut h.g_upper[2][1][0],
+        vr::G322U => &mut h.g_upper[2][1][1],
+        vr::JACOBIAN_STEP => &mut h.jac_step,
+        vr::GAMMA_K => &mut h.gamma_k,
+        vr::SIGMA_K => &mut h.sigma_k,
+        vr::GAMMA_H => &mut h.gamma_h,
+        vr::SIGMA_H => &mut h.sigma_h,
+        vr::GAMMA_G => &mut h.gamma_g,
+        vr::SIGMA_G => &mut h.sigma_g,
+        vr::ADAPT_DEADBAND => &mut h.adapt_deadband,
+        vr::REFERENCE_JERK_TAU => &mut h.ref_jerk_tau,
+        vr::U_FILTER_TAU => &mut h.u_filter_tau,
+        _ => return None,
+    })
+}
+
+/// The Boolean parameters, by value reference.
+fn boolean_parameter(p: &mut ControllerParams, vr: u32) -> Option<&mut bool> {
+    let h = &mut p.hodnn;
+    Some(match vr {
+        vr::G_PROJECTION => &mut p.g_projection,
+        vr::OBSERVER_INIT_FROM_Y => &mut h.observer_init_from_y,
+        vr::F2_MOTOR_RATE_TERMS => &mut h.f2_motor_rate_terms,
+        vr::ADAPT_KINEMATIC_ROWS => &mut h.adapt_kinematic_rows,
+        vr::VSC_ENABLED => &mut h.vsc_enabled,
+        vr::LEAK_TO_INITIAL => &mut h.leak_to_initial,
         _ => return None,
     })
 }
 
 impl ControllerFmu {
     /// The state whose outputs are visible now: the tentative sample if one is due at the
-    /// present time, else the held state.
-    fn view(&mut self) -> ControllerState {
-        if !self.controller.sample_due_at(self.time) {
-            return self.controller.state;
+    /// present time and its u is finite, else the held state.
+    fn view(&mut self) -> &ControllerState {
+        let due = self.controller.sample_due_at(self.time);
+        if due && self.tentative.is_none() {
+            self.tentative = Some(self.controller.tentative(&self.measurement));
         }
-        match self.tentative {
-            Some(s) => s,
-            None => {
-                let s = self.controller.tentative(&self.measurement);
-                self.tentative = Some(s);
-                s
-            }
+        match &self.tentative {
+            Some(s) if due && s.output.iter().all(|u| u.is_finite()) => s,
+            _ => &self.controller.state,
         }
     }
 
@@ -103,7 +219,7 @@ impl FmuModel for ControllerFmu {
 
     fn new() -> Self {
         ControllerFmu {
-            controller: SampledController::new(ControllerParams::paper()),
+            controller: SampledController::new(ControllerParams::default_configuration()),
             measurement: Measurement {
                 y: [0.0; 2],
                 command: [0.0; 2],
@@ -117,26 +233,60 @@ impl FmuModel for ControllerFmu {
 
     fn get_real(&mut self, vr: u32) -> Option<f64> {
         let m = self.measurement;
+        if let Some(v) = match vr {
+            vr::Y1 => Some(m.y[0]),
+            vr::Y2 => Some(m.y[1]),
+            vr::R1 => Some(m.command[0]),
+            vr::R2 => Some(m.command[1]),
+            _ => None,
+        } {
+            return Some(v);
+        }
+        if let Some(slot) = real_parameter(&mut self.controller.params, vr) {
+            return Some(*slot);
+        }
+        let s = self.view();
+        let h = &s.hodnn;
         Some(match vr {
-            vr::Y1 => m.y[0],
-            vr::Y2 => m.y[1],
-            vr::R1 => m.command[0],
-            vr::R2 => m.command[1],
-            vr::U1 => self.view().output[0],
-            vr::U2 => self.view().output[1],
-            vr::THETA_D1 => self.view().theta_d[0],
-            vr::THETA_D2 => self.view().theta_d[1],
-            vr::TRACKING_ERROR1 => self.view().tracking_error[0],
-            vr::TRACKING_ERROR2 => self.view().tracking_error[1],
+            vr::U1 => s.output[0],
+            vr::U2 => s.output[1],
+            vr::THETA_D1 => s.theta_d[0],
+            vr::THETA_D2 => s.theta_d[1],
+            vr::TRACKING_ERROR1 => s.tracking_error[0],
+            vr::TRACKING_ERROR2 => s.tracking_error[1],
+            vr::XHAT11 => h.x_hat[0],
+            vr::XHAT12 => h.x_hat[1],
+            vr::XHAT21 => h.x_hat[2],
+            vr::XHAT22 => h.x_hat[3],
+            vr::XHAT31 => h.x_hat[4],
+            vr::XHAT32 => h.x_hat[5],
+            vr::XHAT41 => h.x_hat[6],
+            vr::XHAT42 => h.x_hat[7],
+            vr::ZETA1 => h.xi[0],
+            vr::ZETA2 => h.xi[1],
+            vr::F21_HAT => h.diag.f2_hat[0],
+            vr::F22_HAT => h.diag.f2_hat[1],
+            vr::E11 => h.diag.e[0][0],
+            vr::E12 => h.diag.e[0][1],
+            vr::E21 => h.diag.e[1][0],
+            vr::E22 => h.diag.e[1][1],
+            vr::E31 => h.diag.e[2][0],
+            vr::E32 => h.diag.e[2][1],
+            vr::E41 => h.diag.e[3][0],
+            vr::E42 => h.diag.e[3][1],
+            vr::DET_G2_HAT => h.diag.det_g2,
+            vr::DET_G4_HAT => h.diag.det_g4,
+            vr::THETA_H_NORM => h.weight_norms().0,
+            vr::THETA_G_NORM => h.weight_norms().1,
+            vr::VSC_GAIN_MAX => h.vsc_gain_max(),
             vr::SATURATION_FRACTION => {
-                let s = self.view();
                 if s.samples == 0 {
                     0.0
                 } else {
                     s.saturated_samples as f64 / s.samples as f64
                 }
             }
-            _ => return real_parameter(&mut self.controller.params, vr).map(|v| *v),
+            _ => return None,
         })
     }
 
@@ -158,25 +308,70 @@ impl FmuModel for ControllerFmu {
     }
 
     fn get_integer(&mut self, vr: u32) -> Option<i32> {
-        match vr {
-            vr::CONTROL_LAW => Some(1),
-            vr::REFERENCE_SOURCE => Some(match self.controller.params.reference_source {
+        let p = &self.controller.params;
+        Some(match vr {
+            vr::CONTROL_LAW => match p.law {
+                ControlLaw::Hodnn => 0,
+                ControlLaw::Pd => 1,
+            },
+            vr::REFERENCE_SOURCE => match p.reference_source {
                 ReferenceSource::SquareWave => 0,
                 ReferenceSource::External => 1,
-            }),
-            _ => None,
-        }
+            },
+            vr::OBSERVER_MODE => match p.hodnn.observer_mode {
+                ObserverMode::Continuous => 0,
+                ObserverMode::Sampled => 1,
+            },
+            vr::CROSS_TERM => match p.hodnn.cross_term {
+                CrossTerm::PaperBound => 0,
+                CrossTerm::ModelTranspose => 1,
+                CrossTerm::None => 2,
+            },
+            vr::DERIVATIVE_MODE => match p.hodnn.derivative_mode {
+                DerivativeMode::ModelFlowPrevU => 0,
+                DerivativeMode::ModelFlowSolve => 1,
+            },
+            _ => return None,
+        })
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> bool {
+        // The XML's min/max restrict the values; the layer checked them.
+        let p = &mut self.controller.params;
         match vr {
-            // Only the PD baseline exists so far; the XML restricts the value to 1.
-            vr::CONTROL_LAW => {}
+            vr::CONTROL_LAW => {
+                p.law = if value == 1 {
+                    ControlLaw::Pd
+                } else {
+                    ControlLaw::Hodnn
+                }
+            }
             vr::REFERENCE_SOURCE => {
-                self.controller.params.reference_source = if value == 1 {
+                p.reference_source = if value == 1 {
                     ReferenceSource::External
                 } else {
                     ReferenceSource::SquareWave
+                }
+            }
+            vr::OBSERVER_MODE => {
+                p.hodnn.observer_mode = if value == 1 {
+                    ObserverMode::Sampled
+                } else {
+                    ObserverMode::Continuous
+                }
+            }
+            vr::CROSS_TERM => {
+                p.hodnn.cross_term = match value {
+                    1 => CrossTerm::ModelTranspose,
+                    2 => CrossTerm::None,
+                    _ => CrossTerm::PaperBound,
+                }
+            }
+            vr::DERIVATIVE_MODE => {
+                p.hodnn.derivative_mode = if value == 1 {
+                    DerivativeMode::ModelFlowSolve
+                } else {
+                    DerivativeMode::ModelFlowPrevU
                 }
             }
             _ => return false,
@@ -186,6 +381,9 @@ impl FmuModel for ControllerFmu {
     }
 
     fn get_boolean(&mut self, vr: u32) -> Option<bool> {
+        if let Some(b) = boolean_parameter(&mut self.controller.params, vr) {
+            return Some(*b);
+        }
         match vr {
             vr::SATURATED => Some(self.view().saturated),
             vr::TRACKING_ALARM => Some(self.view().alarm),
@@ -193,8 +391,15 @@ impl FmuModel for ControllerFmu {
         }
     }
 
-    fn set_boolean(&mut self, _vr: u32, _value: bool) -> bool {
-        false
+    fn set_boolean(&mut self, vr: u32, value: bool) -> bool {
+        match boolean_parameter(&mut self.controller.params, vr) {
+            Some(slot) => {
+                *slot = value;
+                self.parameters_changed();
+                true
+            }
+            None => false,
+        }
     }
 
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), ModelFailure> {
@@ -229,8 +434,13 @@ impl FmuModel for ControllerFmu {
         } else {
             None
         };
-        self.controller.advance(t, h, &self.measurement, pre);
         self.tentative = None;
+        if let Err(f) = self.controller.advance(t, h, &self.measurement, pre) {
+            return Err(ModelFailure::discard(format!(
+                "the control law failed at t = {}: {}; the outputs keep the last finite sample",
+                f.time, f.cause
+            )));
+        }
         self.time = t + h;
         let s = &self.controller.state;
         if s.alarm && !alarm_before {
@@ -241,12 +451,6 @@ impl FmuModel for ControllerFmu {
                 s.tracking_error[0],
                 s.tracking_error[1]
             ));
-        }
-        if let Some(bad) = s.output.iter().position(|u| !u.is_finite()) {
-            return Err(ModelFailure::error(format!(
-                "u{} became non-finite at t = {t}",
-                bad + 1
-            )));
         }
         Ok(())
     }

@@ -42,7 +42,9 @@ pub fn simulate(
             y,
             command: [0.0; 2],
         };
-        controller.advance(t, ts, &meas, None);
+        if controller.advance(t, ts, &meas, None).is_err() {
+            return m;
+        }
         let u = controller.state.output;
         for i in 0..2 {
             let e = y[i] - controller.state.theta_d[i];

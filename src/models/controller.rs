@@ -1,12 +1,23 @@
 //! The sampled controller around a control law: the sample clock, the reference of Section IV
-//! (or an external command through the same prefilter), the saturation ±u_max of eq. (15)'s
-//! "input saturation", and health signals. Plain Rust, no FMI types.
+//! (or an external command through the same prefilter), the input saturation ±u_max of
+//! Section IV, and health signals. Plain Rust, no FMI types.
 //!
-//! The control law runs once per sample instant t_k = t0 + k·T_s with the measurement y(t_k);
-//! its output u_k is held until the next instant.
+//! The control law, the paper's backstepping HODNN output feedback ([`super::hodnn`]) or the
+//! link-angle PD baseline, runs once per sample instant t_k = t0 + k·T_s with the measurement
+//! y(t_k); its output u_k is held until the next instant.
 
 use super::baseline::{PdGains, PdState};
+use super::hodnn::{HodnnController, HodnnParams};
 use super::reference::{Prefilter, SquareWave};
+
+/// The control law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ControlLaw {
+    /// Section III: HODNN identifier (4)–(5), observer (7), backstepping (8), adaptation (9).
+    Hodnn,
+    /// The link-angle PD baseline (not in the paper).
+    Pd,
+}
 
 /// Where θd comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -17,8 +28,17 @@ pub enum ReferenceSource {
     External,
 }
 
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct ControllerParams {
+    pub law: ControlLaw,
+    /// The HODNN law's parameters (its `dt` and `u_max` are set from the fields here).
+    pub hodnn: HodnnParams,
+    /// Upper bound on the adaptive VSC gains K; 0 = unbounded (Section IV).
+    pub vsc_k_max: f64,
+    /// Projection of the ĝ2, ĝ4 weights (not in the paper): on/off, box fraction, det ratio.
+    pub g_projection: bool,
+    pub g_projection_fraction: f64,
+    pub g_projection_det_ratio: f64,
     /// T_s (Section IV: 1 ms).
     pub sample_period: f64,
     /// ±u_max (Section IV: 15 N·m).
@@ -37,8 +57,29 @@ pub struct ControllerParams {
 }
 
 impl ControllerParams {
-    pub fn paper() -> Self {
+    /// The FMU's start values: the paper's architecture with the deviations of
+    /// docs/paper-notes.md ([`HodnnParams::recommended`]).
+    pub fn default_configuration() -> Self {
+        Self::with_hodnn(HodnnParams::recommended())
+    }
+
+    /// Section IV exactly as printed.
+    pub fn paper_literal() -> Self {
+        Self::with_hodnn(HodnnParams::paper())
+    }
+
+    fn with_hodnn(hodnn: HodnnParams) -> Self {
         ControllerParams {
+            law: ControlLaw::Hodnn,
+            vsc_k_max: if hodnn.k_max.is_finite() {
+                hodnn.k_max
+            } else {
+                0.0
+            },
+            g_projection: hodnn.g_projection.is_some(),
+            g_projection_fraction: hodnn.g_projection.map_or(0.5, |g| g.0),
+            g_projection_det_ratio: hodnn.g_projection.map_or(0.25, |g| g.1),
+            hodnn,
             sample_period: 0.001,
             u_max: 15.0,
             reference_source: ReferenceSource::SquareWave,
@@ -48,6 +89,23 @@ impl ControllerParams {
             pd: PdGains::DEFAULT,
             error_threshold: 1.0,
         }
+    }
+
+    /// The HODNN parameters as the law uses them: sample period, saturation, K bound and
+    /// projection from the fields of `self`.
+    pub fn hodnn_effective(&self) -> HodnnParams {
+        let mut h = self.hodnn.clone();
+        h.dt = self.sample_period;
+        h.u_max = self.u_max;
+        h.k_max = if self.vsc_k_max > 0.0 {
+            self.vsc_k_max
+        } else {
+            f64::INFINITY
+        };
+        h.g_projection = self
+            .g_projection
+            .then_some((self.g_projection_fraction, self.g_projection_det_ratio));
+        h
     }
 
     /// The values are finite (the FMI layer refuses non-finite numbers).
@@ -79,9 +137,11 @@ impl ControllerParams {
     }
 }
 
-/// Everything that changes from sample to sample (plain data: cheap to copy).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Everything that changes from sample to sample (plain data, no heap: cloning is a copy).
+#[derive(Debug, Clone, PartialEq)]
 pub struct ControllerState {
+    /// The HODNN law (observer, identifier, weights).
+    pub hodnn: HodnnController,
     /// Index of the next sample instant.
     pub next_sample: u64,
     pub reference: [Prefilter; 2],
@@ -99,6 +159,15 @@ pub struct ControllerState {
     pub alarm: bool,
     /// The time at which the alarm was first raised (for the warning).
     pub alarm_time: Option<f64>,
+}
+
+/// A sample whose control u is not finite.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SampleFailure {
+    /// The sample instant.
+    pub time: f64,
+    /// What broke: the matrix or state, named.
+    pub cause: String,
 }
 
 /// The measured inputs of one sample.
@@ -130,6 +199,7 @@ impl SampledController {
 
     fn initial_state(p: &ControllerParams) -> ControllerState {
         ControllerState {
+            hodnn: HodnnController::new(p.hodnn_effective()),
             next_sample: 0,
             reference: [Prefilter::new(p.reference_pole); 2],
             pd: PdState::default(),
@@ -167,6 +237,7 @@ impl SampledController {
         // The reference at t_k: the prefilter's state (θd and derivatives), driven by the input
         // held from t_k on.
         let mut reference = [[0.0; 4]; 2];
+        let mut reference5 = [[0.0; 5]; 2];
         for (i, filter) in state.reference.iter_mut().enumerate() {
             let input = match p.reference_source {
                 ReferenceSource::SquareWave => SquareWave {
@@ -178,10 +249,15 @@ impl SampledController {
             };
             filter.set_input(input);
             reference[i] = filter.derivatives();
+            let [r0, r1, r2, r3] = reference[i];
+            reference5[i] = [r0, r1, r2, r3, filter.snap()];
         }
-        let raw = state
-            .pd
-            .control(&p.pd, ts, m.y, [reference[0], reference[1]]);
+        let raw = match p.law {
+            ControlLaw::Pd => state
+                .pd
+                .control(&p.pd, ts, m.y, [reference[0], reference[1]]),
+            ControlLaw::Hodnn => state.hodnn.sample(t, m.y, reference5),
+        };
         let mut saturated = false;
         for i in 0..2 {
             let u = raw[i].clamp(-p.u_max, p.u_max);
@@ -211,7 +287,7 @@ impl SampledController {
     /// The state after the sample due now, without changing `self` (for an output read before
     /// the step: u_k from the present y_k).
     pub fn tentative(&self, m: &Measurement) -> ControllerState {
-        let mut s = self.state;
+        let mut s = self.state.clone();
         self.sample(&mut s, m);
         s
     }
@@ -225,23 +301,43 @@ impl SampledController {
     }
 
     /// Runs every sample instant in [t, t + h) with the measurement held, then holds u.
-    /// `precomputed` is a state returned by `tentative` for the same measurement at t.
+    /// `precomputed` is a state returned by `tentative` for the same measurement at t. If a
+    /// sample yields a non-finite u, nothing changes and the cause is returned.
     pub fn advance(
         &mut self,
         t: f64,
         h: f64,
         m: &Measurement,
         precomputed: Option<ControllerState>,
-    ) {
-        let mut state = self.state;
-        if let Some(s) = precomputed {
-            state = s;
+    ) -> Result<(), SampleFailure> {
+        let mut state = precomputed.unwrap_or_else(|| self.state.clone());
+        if let Some(f) = self.failure(&state) {
+            return Err(f);
         }
         let end = t + h - 1e-6 * self.params.sample_period;
         while self.sample_time(state.next_sample) < end {
             self.sample(&mut state, m);
+            if let Some(f) = self.failure(&state) {
+                return Err(f);
+            }
         }
         self.state = state;
+        Ok(())
+    }
+
+    /// The cause, if the last sample of `state` produced a non-finite u.
+    fn failure(&self, state: &ControllerState) -> Option<SampleFailure> {
+        if state.output.iter().all(|u| u.is_finite()) {
+            return None;
+        }
+        let cause = match self.params.law {
+            ControlLaw::Hodnn => state.hodnn.failure_cause(),
+            ControlLaw::Pd => "the PD law".to_string(),
+        };
+        Some(SampleFailure {
+            time: self.sample_time(state.next_sample.saturating_sub(1)),
+            cause,
+        })
     }
 
     /// The fraction of samples so far with |u| at the limit.
@@ -268,7 +364,29 @@ impl crate::codec::Codec for ReferenceSource {
         }
     }
 }
+impl crate::codec::Codec for ControlLaw {
+    fn encode(&self, out: &mut Vec<u8>) {
+        let v: u32 = match self {
+            ControlLaw::Hodnn => 0,
+            ControlLaw::Pd => 1,
+        };
+        v.encode(out);
+    }
+    fn decode(r: &mut crate::codec::Reader) -> Result<Self, crate::codec::DecodeError> {
+        match u32::decode(r)? {
+            0 => Ok(ControlLaw::Hodnn),
+            1 => Ok(ControlLaw::Pd),
+            v => Err(crate::codec::DecodeError(format!("bad control law {v}"))),
+        }
+    }
+}
 crate::impl_codec!(ControllerParams {
+    law,
+    hodnn,
+    vsc_k_max,
+    g_projection,
+    g_projection_fraction,
+    g_projection_det_ratio,
     sample_period,
     u_max,
     reference_source,
@@ -279,6 +397,7 @@ crate::impl_codec!(ControllerParams {
     error_threshold
 });
 crate::impl_codec!(ControllerState {
+    hodnn,
     next_sample,
     reference,
     pd,
@@ -311,14 +430,14 @@ mod tests {
 
     #[test]
     fn one_sample_per_period_whatever_the_step() {
-        let mut a = SampledController::new(ControllerParams::paper());
+        let mut a = SampledController::new(ControllerParams::default_configuration());
         let mut b = a.clone();
         let m = still([0.1, -0.2]);
         for k in 0..100 {
-            a.advance(k as f64 * 0.001, 0.001, &m, None);
+            a.advance(k as f64 * 0.001, 0.001, &m, None).unwrap();
         }
         for k in 0..20 {
-            b.advance(k as f64 * 0.005, 0.005, &m, None);
+            b.advance(k as f64 * 0.005, 0.005, &m, None).unwrap();
         }
         assert_eq!(a.state.samples, 100);
         assert_eq!(a.state, b.state);
@@ -326,21 +445,21 @@ mod tests {
 
     #[test]
     fn a_tentative_sample_equals_the_committed_one() {
-        let mut a = SampledController::new(ControllerParams::paper());
+        let mut a = SampledController::new(ControllerParams::default_configuration());
         let mut b = a.clone();
         let m = still([0.3, 0.1]);
         let pre = a.tentative(&m);
-        a.advance(0.0, 0.001, &m, Some(pre));
-        b.advance(0.0, 0.001, &m, None);
+        a.advance(0.0, 0.001, &m, Some(pre)).unwrap();
+        b.advance(0.0, 0.001, &m, None).unwrap();
         assert_eq!(a.state, b.state);
     }
 
     #[test]
     fn output_is_saturated_at_u_max() {
-        let mut p = ControllerParams::paper();
+        let mut p = ControllerParams::default_configuration();
         p.u_max = 0.5;
         let mut c = SampledController::new(p);
-        c.advance(0.0, 0.001, &still([-5.0, 5.0]), None);
+        c.advance(0.0, 0.001, &still([-5.0, 5.0]), None).unwrap();
         assert_eq!(c.state.output, [0.5, -0.5]);
         assert!(c.state.saturated);
         assert_eq!(c.saturation_fraction(), 1.0);
@@ -348,26 +467,26 @@ mod tests {
 
     #[test]
     fn the_alarm_is_raised_once_with_its_time() {
-        let mut p = ControllerParams::paper();
+        let mut p = ControllerParams::default_configuration();
         p.error_threshold = 0.5;
         let mut c = SampledController::new(p);
-        c.advance(0.0, 0.003, &still([0.0, 0.0]), None);
+        c.advance(0.0, 0.003, &still([0.0, 0.0]), None).unwrap();
         assert!(!c.state.alarm);
-        c.advance(0.003, 0.002, &still([0.0, 2.0]), None);
+        c.advance(0.003, 0.002, &still([0.0, 2.0]), None).unwrap();
         assert!(c.state.alarm);
         assert_eq!(c.state.alarm_time, Some(0.003));
     }
 
     #[test]
     fn external_command_is_tracked_with_unit_gain() {
-        let mut p = ControllerParams::paper();
+        let mut p = ControllerParams::default_configuration();
         p.reference_source = ReferenceSource::External;
         let mut c = SampledController::new(p);
         let m = Measurement {
             y: [0.0; 2],
             command: [0.7, -0.2],
         };
-        c.advance(0.0, 10.0, &m, None);
+        c.advance(0.0, 10.0, &m, None).unwrap();
         assert!((c.state.theta_d[0] - 0.7).abs() < 1e-4);
         assert!((c.state.theta_d[1] + 0.2).abs() < 1e-4);
     }

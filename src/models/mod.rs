@@ -4,6 +4,7 @@ pub mod actuator;
 pub mod baseline;
 pub mod closed_loop;
 pub mod controller;
+pub mod hodnn;
 pub mod noise;
 pub mod plant;
 pub mod reference;

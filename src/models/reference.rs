@@ -85,6 +85,13 @@ impl Prefilter {
         self.state = target + self.transition(h) * (self.state - target);
     }
 
+    /// y⁽⁴⁾ with the present input held: the derivative of y⃛ = r − p³y − 3p²ẏ − 3pÿ.
+    pub fn snap(&self) -> f64 {
+        let p = self.pole;
+        let [_, dy, ddy, dddy] = self.derivatives();
+        -p * p * p * dy - 3.0 * p * p * ddy - 3.0 * p * dddy
+    }
+
     /// [y, ẏ, ÿ, y⃛]: the output and its first three derivatives with the present input.
     pub fn derivatives(&self) -> [f64; 4] {
         let p = self.pole;

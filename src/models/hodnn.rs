@@ -1,0 +1,1297 @@
+//! Output-feedback backstepping HODNN controller of Chatlatanagulchai & Meckl,
+//! "Backstepping High-Order Differential Neural Network Control of Flexible-Joint
+//! Manipulator": identifier (4)-(5), observer (7), backstepping (8), adaptation (9).
+//!
+//! Plain Rust and nalgebra, no globals, no heap allocation in [`HodnnController::sample`].
+//! State ordering everywhere: `x = [x11, x12, x21, x22, x31, x32, x41, x42]` (x1 link angles,
+//! x2 link rates, x3 motor angles, x4 motor rates). The reference θd and its derivatives come
+//! from the caller ([`super::controller::SampledController`] generates them); the saturation
+//! limit is the caller's too.
+//!
+//! Written first as a standalone study (docs/controller-study.md), where every deviation from
+//! Section IV was measured; `HodnnParams::recommended()` is the configuration it chose and
+//! `HodnnParams::paper()` is Section IV as printed.
+//!
+//! Map of the paper's symbols:
+//! - ξ̇_i = f̂_i + ĝ_i ξ_(i+1), f̂_io = −a_io ξ_io + θ_hioᵀ z_hio, ĝ_iop = θ_giopᵀ z_giop (eq. 5):
+//!   [`Identifier::terms`], weights in [`Identifier`], regressors `regressor_h2/h4/g`.
+//! - Ĥ (eq. 6), [∂Ĥ/∂x̂] and the observer (7): [`Identifier::output_derivative_map`],
+//!   [`Identifier::output_derivative_jacobian`], `HodnnController::observer_predict`/`observer_correct`.
+//! - e_i = x̂_i − x_id, x_(i+1)d and u of (8): `HodnnController::virtual_controls`, `control_law`.
+//! - Smooth VSC u_(i+1)dvsc = K_ioᵀ φ̄_io (8): `HodnnController::vsc_jet`.
+//! - Adaptation laws (9) for K, θ_h, θ_g: `HodnnController::adaptation`.
+//! - ẋ_id (derivatives of the virtual controls) are exact time derivatives along the identifier
+//!   flow, computed with truncated Taylor series ([`Jet`]).
+
+#![allow(clippy::needless_range_loop)] // the index loops mirror the paper's subscripts i, o, p, k
+
+use nalgebra::{Matrix2, Matrix4, SMatrix, SVector, Vector2, Vector4};
+
+pub type Vec8 = SVector<f64, 8>;
+pub type Mat8 = SMatrix<f64, 8, 8>;
+
+/// How the observer (7) is discretised.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ObserverMode {
+    /// Paper eq. (7) literally: x̂̇ = model + [∂Ĥ/∂x̂]⁻¹ ε⁻¹ L (y − x̂1), integrated with RK4
+    /// over each sample with y and u held, gains from `observer_l`, `observer_eta`.
+    Continuous,
+    /// Predict with the model over the sample (RK4, u held), then correct at the sample in
+    /// output-derivative coordinates ζ = Ĥ(x̂): Δx̂ = [∂Ĥ/∂x̂]⁻¹ K (y − x̂1), K placing the
+    /// discrete poles of the per-joint 4-integrator chain at exp(−p·dt), p = `observer_poles`.
+    Sampled,
+}
+
+/// Cross-coupling term of step i of (8).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum CrossTerm {
+    /// Paper: g_(i−1)U e_(i−1) with the bound matrices `g_upper`.
+    PaperBound,
+    /// Standard backstepping: ĝ_(i−1)ᵀ e_(i−1).
+    ModelTranspose,
+    /// No cross term: triangular error dynamics ė_i = −c_i e_i + ĝ_i e_(i+1) (poles at −c_i).
+    None,
+}
+
+/// How the virtual-control derivatives ẋ_(i)d of (8) are obtained.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum DerivativeMode {
+    /// Exact time derivative along the identifier model flow (and the reference filter),
+    /// by Taylor-mode differentiation ([`Jet`]); u in the flow = previous sample's u.
+    ModelFlowPrevU,
+    /// As above, but the algebraic loop u = Φ(u) (u enters x4d through ∂f̂2/∂x4, relative
+    /// degree 3) is solved by one Newton step.
+    ModelFlowSolve,
+}
+
+/// Every tunable of the controller. `HodnnParams::paper()` is Section IV literally.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HodnnParams {
+    /// Sampling period (paper: 1 ms).
+    pub dt: f64,
+    /// a_io of (5), rows i = 1..4 (paper: 15 for all).
+    pub a: [[f64; 2]; 4],
+    /// Input scale κ_i of the logistic regressors z = s(ξ_io/κ_i), per subvector i (paper: 1).
+    pub logistic_scale: [f64; 4],
+    /// θ_h1o, θ_h3o (regressor 1) (paper 0).
+    pub theta_h1: [f64; 2],
+    pub theta_h3: [f64; 2],
+    /// θ_h2o, regressor z_h2o = [z1,z2,z3,z4,z3z4,z3²,z4²,z7,z8] (paper 0).
+    pub theta_h2: [[f64; 9]; 2],
+    /// θ_h4o, regressors z_h41 = [z1,z3,z5,z7], z_h42 = [z2,z4,z6,z8] (paper "θf4o(0) = 0.5").
+    pub theta_h4: [[f64; 4]; 2],
+    /// θ_g iop: ĝ1, ĝ3, ĝ4 constant (regressor 1), ĝ2 = θ_g2 · z2 (paper: θg1 = θg3 = 0,
+    /// θg2 = [[6,−5],[2,20]], θg4 = diag(60, 70)).
+    pub theta_g: [[[f64; 2]; 2]; 4],
+    /// Keep the motor-rate regressors z7, z8 in f̂2 (paper: yes). With `false` their weights
+    /// are held at 0: the model becomes a strict-feedback chain (relative degree 4), u no
+    /// longer enters x4d, and the plant's B1(x2 − x4) path is left to the robustness margin.
+    pub f2_motor_rate_terms: bool,
+    /// Adapt θ_h1, θ_h3, θ_g1, θ_g3 (paper: yes, all weights adapt).
+    pub adapt_kinematic_rows: bool,
+    /// Observer discretisation and gains (paper: Continuous, l = (113,3332,9220,6000), η = 0.1).
+    pub observer_mode: ObserverMode,
+    pub observer_l: [f64; 4],
+    pub observer_eta: f64,
+    /// Continuous poles (rad/s) of the per-joint output-derivative chain, Sampled mode.
+    pub observer_poles: [f64; 4],
+    /// Backstepping gains c_i of (8) (paper 50 each) and VSC widths μ_i (paper 0.1).
+    pub c: [f64; 4],
+    pub mu: [f64; 4],
+    /// g_(i)U bounds used in the cross term (paper: g1U = g3U = I, g2U = [[4,8],[8,30]]).
+    pub g_upper: [[[f64; 2]; 2]; 3],
+    pub cross_term: CrossTerm,
+    pub derivative_mode: DerivativeMode,
+    /// Step of the central differences of the Ĥ Jacobian (state units).
+    pub jac_step: f64,
+    /// Smooth VSC of (8) on/off, and an upper bound on every adaptive K entry (paper: on, ∞).
+    pub vsc_enabled: bool,
+    pub k_max: f64,
+    /// Adaptation laws (9): Γ and σ (paper Γk = 10, σk = 1, Γh = 10, σh = 1, Γg = 0.01, σg = 0).
+    pub gamma_k: f64,
+    pub sigma_k: f64,
+    pub gamma_h: f64,
+    pub sigma_h: f64,
+    pub gamma_g: f64,
+    pub sigma_g: f64,
+    /// Leakage σ(θ − θ(0)) instead of σθ (paper: σθ).
+    pub leak_to_initial: bool,
+    /// Projection of ĝ2, ĝ4 weights: each entry within ±frac·|θ(0)| of θ(0) (entries with
+    /// θ(0) = 0 within ±frac·max|θ(0)|), and det ≥ det_ratio·det(θ(0)). None = paper (none).
+    pub g_projection: Option<(f64, f64)>,
+    /// Adaptation paused while max|e1| < this (rad); 0 = never paused (paper).
+    pub adapt_deadband: f64,
+    /// Time constant τj (s) of a critically damped 2nd-order filter applied to the reference
+    /// jerk θ⃛d (and hence snap) used in the x4d and u feed-forward; θd, θ̇d, θ̈d stay exact.
+    /// 0 = exact jets (the square-wave edges then demand an impulsive motor velocity).
+    pub ref_jerk_tau: f64,
+    /// Time constant (s) of a first-order low-pass on the saturated u; 0 = off (paper).
+    pub u_filter_tau: f64,
+    /// Saturation limit (paper ±15).
+    pub u_max: f64,
+    /// Start the observer and the identifier at x̂1(0) = ξ1(0) = y(0), the first measurement
+    /// (paper: all initial values zero, x̂(0) = 0; identical when the arm starts at θ = 0).
+    pub observer_init_from_y: bool,
+}
+
+impl HodnnParams {
+    /// Section IV exactly (derivatives of the virtual controls: exact along the model flow,
+    /// the paper does not say how they are formed).
+    pub fn paper() -> Self {
+        HodnnParams {
+            dt: 1e-3,
+            a: [[15.0; 2]; 4],
+            logistic_scale: [1.0; 4],
+            theta_h1: [0.0; 2],
+            theta_h3: [0.0; 2],
+            theta_h2: [[0.0; 9]; 2],
+            theta_h4: [[0.5; 4]; 2],
+            theta_g: [
+                [[0.0, 0.0], [0.0, 0.0]],
+                [[6.0, -5.0], [2.0, 20.0]],
+                [[0.0, 0.0], [0.0, 0.0]],
+                [[60.0, 0.0], [0.0, 70.0]],
+            ],
+            f2_motor_rate_terms: true,
+            adapt_kinematic_rows: true,
+            observer_mode: ObserverMode::Continuous,
+            observer_l: [113.0, 3332.0, 9220.0, 6000.0],
+            observer_eta: 0.1,
+            observer_poles: [100.0; 4],
+            c: [50.0; 4],
+            mu: [0.1; 4],
+            g_upper: [
+                [[1.0, 0.0], [0.0, 1.0]],
+                [[4.0, 8.0], [8.0, 30.0]],
+                [[1.0, 0.0], [0.0, 1.0]],
+            ],
+            cross_term: CrossTerm::PaperBound,
+            derivative_mode: DerivativeMode::ModelFlowPrevU,
+            jac_step: 1e-6,
+            vsc_enabled: true,
+            k_max: f64::INFINITY,
+            gamma_k: 10.0,
+            sigma_k: 1.0,
+            gamma_h: 10.0,
+            sigma_h: 1.0,
+            gamma_g: 0.01,
+            sigma_g: 0.0,
+            leak_to_initial: false,
+            g_projection: None,
+            adapt_deadband: 0.0,
+            u_filter_tau: 0.0,
+            ref_jerk_tau: 0.0,
+            u_max: 15.0,
+            observer_init_from_y: false,
+        }
+    }
+}
+
+impl HodnnParams {
+    /// The configuration recommended by this study (REPORT.md): Section IV values except the
+    /// named deviations, each marked `DEV` below. The identifier numbers come from
+    /// `fit::fit_identifier_opts(p, 4000, 7, 1.3, false)` (least squares on the nominal plant
+    /// with M, V scaled by 1.3; θh(0) left at the paper's 0).
+    pub fn recommended() -> Self {
+        let mut p = HodnnParams::paper();
+        // DEV kinematic rows: the plant has ẋ1 = x2, ẋ3 = x4 exactly.
+        p.a[0] = [0.0; 2];
+        p.a[2] = [0.0; 2];
+        p.theta_g[0] = [[1.0, 0.0], [0.0, 1.0]];
+        p.theta_g[2] = [[1.0, 0.0], [0.0, 1.0]];
+        p.adapt_kinematic_rows = false;
+        // DEV a_io of rows 2, 4 and θg2(0), θg4(0) fitted (paper: 15; [[6,−5],[2,20]]; diag(60,70)).
+        p.a[1] = [0.2093469148119581, 1.4348993723301808];
+        p.a[3] = [3.452623238694103, 4.286702584535317];
+        p.theta_g[1] = [
+            [3.1920168970337897, -5.3750290658283335],
+            [-5.482289863578892, 28.095748300213284],
+        ];
+        p.theta_g[3] = [[58.8235294117647, 0.0], [0.0, 71.42857142857143]];
+        p.theta_h4 = [[0.0; 4]; 2];
+        // DEV logistic input scale (paper 1).
+        p.logistic_scale = [2.0, 2.0, 4.0, 4.0];
+        // DEV sampled observer with pole placement of the output-derivative chain.
+        p.observer_mode = ObserverMode::Sampled;
+        p.observer_poles = [150.0, 180.0, 210.0, 240.0];
+        // DEV backstepping gains per step (paper 50 each).
+        p.c = [12.0, 6.0, 12.0, 4.0];
+        // DEV smooth VSC off (paper on, K unbounded).
+        p.vsc_enabled = false;
+        // DEV σg from the paper's own rule σ ≥ min(2c_i)/Γ = 8/0.01, leaking toward θ(0).
+        p.sigma_g = 800.0;
+        p.leak_to_initial = true;
+        // DEV reference jerk feed-forward smoothed (paper: not specified).
+        p.ref_jerk_tau = 0.02;
+        // DEV the observer starts at the first measurement (paper: x̂(0) = 0).
+        p.observer_init_from_y = true;
+        p
+    }
+}
+
+/// HODNN identifier (5): weights and evaluation of f̂_i, ĝ_i.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Identifier {
+    pub a: [[f64; 2]; 4],
+    pub kappa: [f64; 4],
+    pub theta_h1: [f64; 2],
+    pub theta_h2: [[f64; 9]; 2],
+    pub theta_h3: [f64; 2],
+    pub theta_h4: [[f64; 4]; 2],
+    pub theta_g: [[[f64; 2]; 2]; 4],
+}
+
+/// f̂_i and ĝ_i evaluated at one state, plus the logistic inputs z.
+#[derive(Clone, Copy, Debug)]
+pub struct ModelTerms {
+    pub z: [f64; 8],
+    pub f: [Vector2<f64>; 4],
+    pub g: [Matrix2<f64>; 4],
+}
+
+#[inline]
+fn sub(x: &Vec8, i: usize) -> Vector2<f64> {
+    Vector2::new(x[2 * i], x[2 * i + 1])
+}
+
+impl Identifier {
+    fn from_params(p: &HodnnParams) -> Self {
+        Identifier {
+            a: p.a,
+            kappa: p.logistic_scale,
+            theta_h1: p.theta_h1,
+            theta_h2: p.theta_h2,
+            theta_h3: p.theta_h3,
+            theta_h4: p.theta_h4,
+            theta_g: p.theta_g,
+        }
+    }
+    /// z_j = s(ξ_io / κ_i), j = 2i + o (the paper's z1..z8).
+    #[inline]
+    pub fn logistic_inputs(&self, x: &Vec8) -> [f64; 8] {
+        let mut z = [0.0; 8];
+        for j in 0..8 {
+            let v = x[j] / self.kappa[j / 2];
+            // The two forms of s(v) that cannot overflow.
+            z[j] = if v >= 0.0 {
+                1.0 / (1.0 + (-v).exp())
+            } else {
+                let e = v.exp();
+                e / (1.0 + e)
+            };
+        }
+        z
+    }
+    /// z_h2o = [z1, z2, z3, z4, z3 z4, z3², z4², z7, z8] (Section IV).
+    #[inline]
+    pub fn regressor_h2(z: &[f64; 8]) -> [f64; 9] {
+        [
+            z[0],
+            z[1],
+            z[2],
+            z[3],
+            z[2] * z[3],
+            z[2] * z[2],
+            z[3] * z[3],
+            z[6],
+            z[7],
+        ]
+    }
+    /// z_h41 = [z1, z3, z5, z7], z_h42 = [z2, z4, z6, z8] (Section IV).
+    #[inline]
+    pub fn regressor_h4(z: &[f64; 8], o: usize) -> [f64; 4] {
+        [z[o], z[2 + o], z[4 + o], z[6 + o]]
+    }
+    /// Regressor of ĝ_iop: z2 for i = 2, 1 otherwise (Section IV).
+    #[inline]
+    pub fn regressor_g(z: &[f64; 8], i: usize) -> f64 {
+        if i == 1 {
+            z[1]
+        } else {
+            1.0
+        }
+    }
+    pub fn terms(&self, x: &Vec8) -> ModelTerms {
+        let z = self.logistic_inputs(x);
+        let zh2 = Self::regressor_h2(&z);
+        let mut f = [Vector2::zeros(); 4];
+        let mut g = [Matrix2::zeros(); 4];
+        for o in 0..2 {
+            f[0][o] = -self.a[0][o] * x[o] + self.theta_h1[o];
+            let mut s2 = 0.0;
+            for k in 0..9 {
+                s2 += self.theta_h2[o][k] * zh2[k];
+            }
+            f[1][o] = -self.a[1][o] * x[2 + o] + s2;
+            f[2][o] = -self.a[2][o] * x[4 + o] + self.theta_h3[o];
+            let zh4 = Self::regressor_h4(&z, o);
+            let mut s4 = 0.0;
+            for k in 0..4 {
+                s4 += self.theta_h4[o][k] * zh4[k];
+            }
+            f[3][o] = -self.a[3][o] * x[6 + o] + s4;
+        }
+        for i in 0..4 {
+            let r = Self::regressor_g(&z, i);
+            for o in 0..2 {
+                for p in 0..2 {
+                    g[i][(o, p)] = self.theta_g[i][o][p] * r;
+                }
+            }
+        }
+        ModelTerms { z, f, g }
+    }
+    /// Identifier vector field (5) with the observer state in place of ξ: ẋ̂ = f̂ + ĝ x̂_(i+1).
+    pub fn flow(&self, x: &Vec8, u: &Vector2<f64>) -> Vec8 {
+        let m = self.terms(x);
+        let mut d = Vec8::zeros();
+        for i in 0..4 {
+            let next = if i < 3 { sub(x, i + 1) } else { *u };
+            let v = m.f[i] + m.g[i] * next;
+            d[2 * i] = v[0];
+            d[2 * i + 1] = v[1];
+        }
+        d
+    }
+    /// Identifier terms evaluated on Taylor jets (same formulas as [`Identifier::terms`]).
+    pub fn terms_jet(&self, x: &[Jet; 8]) -> ([[Jet; 2]; 4], [[[Jet; 2]; 2]; 4]) {
+        let mut z = [Jet::cst(0.0); 8];
+        for j in 0..8 {
+            z[j] = (x[j] * (1.0 / self.kappa[j / 2])).logistic();
+        }
+        let zh2 = [
+            z[0],
+            z[1],
+            z[2],
+            z[3],
+            z[2] * z[3],
+            z[2] * z[2],
+            z[3] * z[3],
+            z[6],
+            z[7],
+        ];
+        let mut f = [[Jet::cst(0.0); 2]; 4];
+        let mut g = [[[Jet::cst(0.0); 2]; 2]; 4];
+        for o in 0..2 {
+            f[0][o] = x[o] * (-self.a[0][o]) + Jet::cst(self.theta_h1[o]);
+            let mut s2 = x[2 + o] * (-self.a[1][o]);
+            for k in 0..9 {
+                s2 = s2 + zh2[k] * self.theta_h2[o][k];
+            }
+            f[1][o] = s2;
+            f[2][o] = x[4 + o] * (-self.a[2][o]) + Jet::cst(self.theta_h3[o]);
+            let zh4 = [z[o], z[2 + o], z[4 + o], z[6 + o]];
+            let mut s4 = x[6 + o] * (-self.a[3][o]);
+            for k in 0..4 {
+                s4 = s4 + zh4[k] * self.theta_h4[o][k];
+            }
+            f[3][o] = s4;
+        }
+        for i in 0..4 {
+            for o in 0..2 {
+                for p in 0..2 {
+                    g[i][o][p] = if i == 1 {
+                        z[1] * self.theta_g[i][o][p]
+                    } else {
+                        Jet::cst(self.theta_g[i][o][p])
+                    };
+                }
+            }
+        }
+        (f, g)
+    }
+    /// Model vector field on jets.
+    fn flow_jet(&self, x: &[Jet; 8], u: &Vector2<f64>) -> [Jet; 8] {
+        let (f, g) = self.terms_jet(x);
+        let mut d = [Jet::cst(0.0); 8];
+        for i in 0..4 {
+            for o in 0..2 {
+                let (n0, n1) = if i < 3 {
+                    (x[2 * i + 2], x[2 * i + 3])
+                } else {
+                    (Jet::cst(u[0]), Jet::cst(u[1]))
+                };
+                d[2 * i + o] = f[i][o] + g[i][o][0] * n0 + g[i][o][1] * n1;
+            }
+        }
+        d
+    }
+    /// Taylor expansion (orders 0..4) of the model trajectory through x with u held:
+    /// exact time derivatives along the identifier flow.
+    pub fn trajectory_jets(&self, x: &Vec8, u: &Vector2<f64>) -> [Jet; 8] {
+        let mut xj = [Jet::cst(0.0); 8];
+        for i in 0..8 {
+            xj[i] = Jet::cst(x[i]);
+        }
+        for k in 0..JN - 1 {
+            let d = self.flow_jet(&xj, u);
+            for i in 0..8 {
+                xj[i].c[k + 1] = d[i].c[k] / (k + 1) as f64;
+            }
+        }
+        xj
+    }
+    /// Output-derivative map Ĥ of (6): per joint [ζ, ζ̇, ζ̈, ζ⃛] for fixed u, ordered
+    /// [ζ1, ζ̇1, ζ̈1, ζ⃛1, ζ2, ζ̇2, ζ̈2, ζ⃛2] (exact, from the trajectory jets).
+    pub fn output_derivative_map(&self, x: &Vec8, u: &Vector2<f64>) -> Vec8 {
+        let xj = self.trajectory_jets(x, u);
+        let mut z = Vec8::zeros();
+        for o in 0..2 {
+            z[4 * o] = xj[o].c[0];
+            z[4 * o + 1] = xj[o].c[1];
+            z[4 * o + 2] = 2.0 * xj[o].c[2];
+            z[4 * o + 3] = 6.0 * xj[o].c[3];
+        }
+        z
+    }
+    /// Jacobian ∂Ĥ/∂x̂ (central differences of the exact map, step hj).
+    pub fn output_derivative_jacobian(&self, x: &Vec8, u: &Vector2<f64>, hj: f64) -> Mat8 {
+        let mut j = Mat8::zeros();
+        for c in 0..8 {
+            let mut xp = *x;
+            let mut xm = *x;
+            xp[c] += hj;
+            xm[c] -= hj;
+            let col = (self.output_derivative_map(&xp, u) - self.output_derivative_map(&xm, u))
+                / (2.0 * hj);
+            j.set_column(c, &col);
+        }
+        j
+    }
+}
+
+/// Number of Taylor coefficients carried by a [`Jet`].
+pub const JN: usize = 5;
+
+/// Truncated Taylor series in time, c_k = f^(k)(t)/k!, k = 0..JN−1. Used to take the exact
+/// derivatives ẋ_id of the virtual controls along the model flow (no finite differences).
+#[derive(Clone, Copy, Debug)]
+pub struct Jet {
+    pub c: [f64; JN],
+}
+
+impl Jet {
+    pub fn cst(v: f64) -> Self {
+        let mut c = [0.0; JN];
+        c[0] = v;
+        Jet { c }
+    }
+    /// Time derivative (the top coefficient becomes 0: validity drops by one order).
+    pub fn deriv(self) -> Self {
+        let mut c = [0.0; JN];
+        for k in 0..JN - 1 {
+            c[k] = (k + 1) as f64 * self.c[k + 1];
+        }
+        Jet { c }
+    }
+    pub fn exp(self) -> Self {
+        let mut e = [0.0; JN];
+        e[0] = self.c[0].exp();
+        for k in 1..JN {
+            let mut s = 0.0;
+            for j in 1..=k {
+                s += j as f64 * self.c[j] * e[k - j];
+            }
+            e[k] = s / k as f64;
+        }
+        Jet { c: e }
+    }
+    /// The logistic function s(x) = 1/(1 + e^(−x)), in the form that cannot overflow:
+    /// e^x/(1 + e^x) for x < 0 (the same function, so the same jet).
+    pub fn logistic(self) -> Self {
+        if self.c[0] >= 0.0 {
+            Jet::cst(1.0) / (Jet::cst(1.0) + (-self).exp())
+        } else {
+            let e = self.exp();
+            e / (Jet::cst(1.0) + e)
+        }
+    }
+    pub fn atan(self) -> Self {
+        let w = Jet::cst(1.0) / (Jet::cst(1.0) + self * self);
+        let mut d = [0.0; JN];
+        d[0] = self.c[0].atan();
+        for k in 1..JN {
+            let mut s = 0.0;
+            for j in 1..=k {
+                s += j as f64 * self.c[j] * w.c[k - j];
+            }
+            d[k] = s / k as f64;
+        }
+        Jet { c: d }
+    }
+}
+
+impl std::ops::Add for Jet {
+    type Output = Jet;
+    fn add(self, o: Jet) -> Jet {
+        let mut c = self.c;
+        for k in 0..JN {
+            c[k] += o.c[k];
+        }
+        Jet { c }
+    }
+}
+impl std::ops::Sub for Jet {
+    type Output = Jet;
+    fn sub(self, o: Jet) -> Jet {
+        let mut c = self.c;
+        for k in 0..JN {
+            c[k] -= o.c[k];
+        }
+        Jet { c }
+    }
+}
+impl std::ops::Neg for Jet {
+    type Output = Jet;
+    fn neg(self) -> Jet {
+        let mut c = self.c;
+        for k in 0..JN {
+            c[k] = -c[k];
+        }
+        Jet { c }
+    }
+}
+impl std::ops::Mul<f64> for Jet {
+    type Output = Jet;
+    fn mul(self, s: f64) -> Jet {
+        let mut c = self.c;
+        for k in 0..JN {
+            c[k] *= s;
+        }
+        Jet { c }
+    }
+}
+impl std::ops::Mul for Jet {
+    type Output = Jet;
+    fn mul(self, o: Jet) -> Jet {
+        let mut c = [0.0; JN];
+        for k in 0..JN {
+            for i in 0..=k {
+                c[k] += self.c[i] * o.c[k - i];
+            }
+        }
+        Jet { c }
+    }
+}
+impl std::ops::Div for Jet {
+    type Output = Jet;
+    fn div(self, b: Jet) -> Jet {
+        let mut q = [0.0; JN];
+        for k in 0..JN {
+            let mut s = self.c[k];
+            for i in 1..=k {
+                s -= b.c[i] * q[k - i];
+            }
+            q[k] = s / b.c[0];
+        }
+        Jet { c: q }
+    }
+}
+
+/// 2-vector of jets.
+type J2 = [Jet; 2];
+/// 2×2 matrix of jets, row-major.
+type JM = [[Jet; 2]; 2];
+
+fn jm_vec(m: &JM, v: &J2) -> J2 {
+    [
+        m[0][0] * v[0] + m[0][1] * v[1],
+        m[1][0] * v[0] + m[1][1] * v[1],
+    ]
+}
+fn jm_t_vec(m: &JM, v: &J2) -> J2 {
+    [
+        m[0][0] * v[0] + m[1][0] * v[1],
+        m[0][1] * v[0] + m[1][1] * v[1],
+    ]
+}
+/// −m⁻¹ v (NaN if m is singular at order 0).
+fn jm_neg_solve(m: &JM, v: &J2) -> J2 {
+    let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    if det.c[0] == 0.0 || !det.c[0].is_finite() {
+        return [Jet::cst(f64::NAN); 2];
+    }
+    let a = (m[1][1] * v[0] - m[0][1] * v[1]) / det;
+    let b = (m[0][0] * v[1] - m[1][0] * v[0]) / det;
+    [-a, -b]
+}
+
+/// Backstepping of (8) evaluated on jets: virtual controls x2d, x3d, x4d, u (`xd[0..4]`) and
+/// the errors e1..e4 (`e[0..4]`).
+struct Chain {
+    xd: [J2; 4],
+    e: [J2; 4],
+}
+
+/// Diagnostics of the last sample (for studies; not needed by a caller).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Diagnostics {
+    /// e_i = x̂_i − x_id, i = 1..4.
+    pub e: [[f64; 2]; 4],
+    /// x2d, x3d, x4d, u (unsaturated).
+    pub virtual_controls: [[f64; 2]; 4],
+    pub det_g2: f64,
+    pub det_g4: f64,
+    pub k_max_entry: f64,
+    pub f2_hat: [f64; 2],
+}
+
+/// The controller: call [`HodnnController::sample`] once per sample.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HodnnController {
+    pub params: HodnnParams,
+    pub identifier: Identifier,
+    identifier0: Identifier,
+    /// Adaptive VSC gains K_io (5 entries each), i = 1..4.
+    k_vsc: [[[f64; 5]; 2]; 4],
+    /// Observer state x̂.
+    pub x_hat: Vec8,
+    /// The identifier's own state ξ of (4)–(5), integrated open loop with the applied u from
+    /// ξ(0) = 0; its output is ζ = ξ1. Re-synchronized to x̂ if it ever becomes non-finite.
+    pub xi: Vec8,
+    /// How many times ξ was re-synchronized to x̂.
+    pub xi_resets: u64,
+    /// Per joint, [θd, θ̇d, θ̈d, θd⁽³⁾, θd⁽⁴⁾] at the present sample (from the caller).
+    reference: [[f64; 5]; 2],
+    /// Per joint, the smoothed reference jerk and its derivative (see `ref_jerk_tau`).
+    jerk_filter: [[f64; 2]; 2],
+    /// Per-joint sampled-observer gain K (ζ coordinates).
+    observer_gain: Vector4<f64>,
+    /// u applied over the last sample (after saturation and optional filter).
+    pub u_applied: Vector2<f64>,
+    /// Virtual controls of the previous sample (for the |x_(i+1)d| entries of φ̄).
+    xd_prev: [Vector2<f64>; 4],
+    y_prev: Vector2<f64>,
+    last_t: f64,
+    pub started: bool,
+    pub diag: Diagnostics,
+}
+
+/// Discrete current-estimator gain for the 4-integrator chain: eig((I − K C) Φ) = exp(−p dt).
+fn observer_chain_gain(poles: &[f64; 4], dt: f64) -> Vector4<f64> {
+    let h = dt;
+    let phi = Matrix4::new(
+        1.0,
+        h,
+        h * h / 2.0,
+        h * h * h / 6.0,
+        0.0,
+        1.0,
+        h,
+        h * h / 2.0,
+        0.0,
+        0.0,
+        1.0,
+        h,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+    );
+    let mut phid = Matrix4::<f64>::identity();
+    for p in poles {
+        phid *= phi - Matrix4::identity() * (-p * dt).exp();
+    }
+    let c = nalgebra::RowVector4::new(1.0, 0.0, 0.0, 0.0);
+    let mut o = Matrix4::zeros();
+    let mut cp = c * phi;
+    for r in 0..4 {
+        o.set_row(r, &cp);
+        cp *= phi;
+    }
+    let oinv = o.try_inverse().expect("observability");
+    phid * oinv * Vector4::new(0.0, 0.0, 0.0, 1.0)
+}
+
+#[inline]
+fn atan_sat(v: f64) -> f64 {
+    std::f64::consts::FRAC_2_PI * v.atan()
+}
+
+impl HodnnController {
+    pub fn new(params: HodnnParams) -> Self {
+        let id = Identifier::from_params(&params);
+        let observer_gain = observer_chain_gain(&params.observer_poles, params.dt);
+        HodnnController {
+            identifier0: id.clone(),
+            identifier: id,
+            k_vsc: [[[0.0; 5]; 2]; 4],
+            x_hat: Vec8::zeros(),
+            xi: Vec8::zeros(),
+            xi_resets: 0,
+            reference: [[0.0; 5]; 2],
+            jerk_filter: [[0.0; 2]; 2],
+            observer_gain,
+            u_applied: Vector2::zeros(),
+            xd_prev: [Vector2::zeros(); 4],
+            y_prev: Vector2::zeros(),
+            last_t: 0.0,
+            started: false,
+            diag: Diagnostics::default(),
+            params,
+        }
+    }
+
+    /// One controller sample: measured link angles y(t) and the reference of each joint,
+    /// [θd, θ̇d, θ̈d, θd⁽³⁾, θd⁽⁴⁾], → saturated torque command u(t).
+    pub fn sample(&mut self, t: f64, y: [f64; 2], reference: [[f64; 5]; 2]) -> [f64; 2] {
+        let yv = Vector2::new(y[0], y[1]);
+        if !self.started && self.params.observer_init_from_y {
+            for o in 0..2 {
+                self.x_hat[o] = y[o];
+                self.xi[o] = y[o];
+            }
+        }
+        if self.started {
+            let h = t - self.last_t;
+            self.observer_predict(h);
+            self.identifier_predict(h);
+        }
+        self.reference = reference;
+        self.observer_correct(&yv);
+        if self.params.ref_jerk_tau > 0.0 && self.started {
+            // critically damped 2nd-order filter of the jerk, advanced over the last sample
+            let tau = self.params.ref_jerk_tau;
+            let n = 10;
+            let h = (t - self.last_t) / n as f64;
+            for (o, filter) in self.jerk_filter.iter_mut().enumerate() {
+                let jerk = reference[o][3];
+                for _ in 0..n {
+                    let [j, dj] = *filter;
+                    let ddj = (jerk - j - 2.0 * tau * dj) / (tau * tau);
+                    *filter = [j + h * dj, dj + h * ddj];
+                }
+            }
+        }
+        let u_raw = self.control_law();
+        let lim = self.params.u_max;
+        let u_sat = Vector2::new(u_raw[0].clamp(-lim, lim), u_raw[1].clamp(-lim, lim));
+        let u_sat = if u_sat[0].is_finite() && u_sat[1].is_finite() {
+            u_sat
+        } else {
+            Vector2::new(f64::NAN, f64::NAN)
+        };
+        self.adaptation(&u_sat);
+        let u_out = if self.params.u_filter_tau > 0.0 && self.started {
+            let a = self.params.dt / (self.params.u_filter_tau + self.params.dt);
+            self.u_applied + (u_sat - self.u_applied) * a
+        } else {
+            u_sat
+        };
+        self.u_applied = u_out;
+        self.y_prev = yv;
+        self.last_t = t;
+        self.started = true;
+        [u_out[0], u_out[1]]
+    }
+
+    /// Observer prediction over one sample with the model (5) and the held u (Sampled), or
+    /// integration of (7) with y and u held (Continuous). RK4.
+    fn observer_predict(&mut self, h: f64) {
+        let u = self.u_applied;
+        let id = &self.identifier;
+        let p = &self.params;
+        let y = self.y_prev;
+        let rhs = |x: &Vec8| -> Vec8 {
+            let mut d = id.flow(x, &u);
+            if p.observer_mode == ObserverMode::Continuous {
+                let jac = id.output_derivative_jacobian(x, &u, p.jac_step);
+                let mut v = Vec8::zeros();
+                for o in 0..2 {
+                    let r = y[o] - x[o];
+                    for k in 0..4 {
+                        v[4 * o + k] = p.observer_l[k] / p.observer_eta.powi(k as i32 + 1) * r;
+                    }
+                }
+                match jac.lu().solve(&v) {
+                    Some(dx) => d += dx,
+                    None => d.fill(f64::NAN),
+                }
+            }
+            d
+        };
+        let x0 = self.x_hat;
+        let k1 = rhs(&x0);
+        let k2 = rhs(&(x0 + k1 * (h / 2.0)));
+        let k3 = rhs(&(x0 + k2 * (h / 2.0)));
+        let k4 = rhs(&(x0 + k3 * h));
+        self.x_hat = x0 + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+    }
+
+    /// What made the last sample's u non-finite: the first of the observer state, a singular
+    /// ĝ_i at the observer state, the VSC gains K or the weights that is not finite, with its
+    /// value.
+    pub fn failure_cause(&self) -> String {
+        const STATES: [&str; 8] = [
+            "x^11", "x^12", "x^21", "x^22", "x^31", "x^32", "x^41", "x^42",
+        ];
+        if let Some(k) = self.x_hat.iter().position(|v| !v.is_finite()) {
+            return format!("the observer state {} is {}", STATES[k], self.x_hat[k]);
+        }
+        let terms = self.identifier.terms(&self.x_hat);
+        for (i, g) in terms.g.iter().enumerate() {
+            let det = g.determinant();
+            if det == 0.0 || !det.is_finite() {
+                return format!(
+                    "g^{} is singular at the observer state (det = {det}): x{}d = -g^{}^-1(...) has no value",
+                    i + 1,
+                    i + 2,
+                    i + 1
+                );
+            }
+        }
+        let k_max = self
+            .k_vsc
+            .iter()
+            .flatten()
+            .flatten()
+            .fold(0.0f64, |m, k| m.max(k.abs()));
+        if !k_max.is_finite() {
+            return "the adaptive VSC gains K of eq. (9) are not finite".into();
+        }
+        let id = &self.identifier;
+        let weights_finite = id
+            .theta_h1
+            .iter()
+            .chain(&id.theta_h3)
+            .chain(id.theta_h2.iter().flatten())
+            .chain(id.theta_h4.iter().flatten())
+            .chain(id.theta_g.iter().flatten().flatten())
+            .all(|w| w.is_finite());
+        if !weights_finite {
+            return "the identifier weights theta_h, theta_g of eq. (9) are not finite".into();
+        }
+        let v = self.diag.virtual_controls;
+        format!(
+            "the virtual controls of eq. (8) overflowed (x2d = {:?}, x3d = {:?}, x4d = {:?}, largest VSC gain K = {k_max:.3e})",
+            v[0], v[1], v[2]
+        )
+    }
+
+    /// Euclidean norms of the θh and θg weights (health outputs).
+    pub fn weight_norms(&self) -> (f64, f64) {
+        let id = &self.identifier;
+        let h: f64 = id
+            .theta_h1
+            .iter()
+            .chain(&id.theta_h3)
+            .chain(id.theta_h2.iter().flatten())
+            .chain(id.theta_h4.iter().flatten())
+            .map(|w| w * w)
+            .sum();
+        let g: f64 = id.theta_g.iter().flatten().flatten().map(|w| w * w).sum();
+        (h.sqrt(), g.sqrt())
+    }
+
+    /// The largest adaptive VSC gain K.
+    pub fn vsc_gain_max(&self) -> f64 {
+        self.k_vsc
+            .iter()
+            .flatten()
+            .flatten()
+            .fold(0.0f64, |m, k| m.max(*k))
+    }
+
+    /// The identifier (5) over one sample with the held u, open loop (RK4).
+    fn identifier_predict(&mut self, h: f64) {
+        let u = self.u_applied;
+        let id = &self.identifier;
+        let x0 = self.xi;
+        let k1 = id.flow(&x0, &u);
+        let k2 = id.flow(&(x0 + k1 * (h / 2.0)), &u);
+        let k3 = id.flow(&(x0 + k2 * (h / 2.0)), &u);
+        let k4 = id.flow(&(x0 + k3 * h), &u);
+        self.xi = x0 + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+        if !self.xi.iter().all(|v| v.is_finite() && v.abs() < 1e12) {
+            self.xi = self.x_hat;
+            self.xi_resets += 1;
+        }
+    }
+
+    /// Sampled-observer correction through the inverse Jacobian of Ĥ (eq. (7) type).
+    fn observer_correct(&mut self, y: &Vector2<f64>) {
+        if self.params.observer_mode != ObserverMode::Sampled {
+            return;
+        }
+        let p = &self.params;
+        let jac =
+            self.identifier
+                .output_derivative_jacobian(&self.x_hat, &self.u_applied, p.jac_step);
+        let mut dz = Vec8::zeros();
+        for o in 0..2 {
+            let r = y[o] - self.x_hat[o];
+            for k in 0..4 {
+                dz[4 * o + k] = self.observer_gain[k] * r;
+            }
+        }
+        match jac.lu().solve(&dz) {
+            Some(dx) => self.x_hat += dx,
+            None => self.x_hat.fill(f64::NAN),
+        }
+    }
+
+    /// Taylor jet (orders 0..4) of the reference θd(t) of joint `o`.
+    fn reference_jet(&self, o: usize) -> Jet {
+        let r = self.reference[o];
+        if self.params.ref_jerk_tau > 0.0 {
+            let f = self.jerk_filter[o];
+            return Jet {
+                c: [r[0], r[1], r[2] / 2.0, f[0] / 6.0, f[1] / 24.0],
+            };
+        }
+        Jet {
+            c: [r[0], r[1], r[2] / 2.0, r[3] / 6.0, r[4] / 24.0],
+        }
+    }
+
+    /// Smooth VSC term u_(i+1)dvsc,o = K_ioᵀ φ̄_io of (8), on jets.
+    fn vsc_jet(&self, i: usize, e: &J2) -> J2 {
+        let mut v = [Jet::cst(0.0); 2];
+        if !self.params.vsc_enabled {
+            return v;
+        }
+        for o in 0..2 {
+            let mu = self.params.mu[i];
+            let a = self.identifier.a[i][o].abs();
+            let xd = self.xd_prev[i];
+            let scales = [1.0, a, 1.0, xd[0].abs(), xd[1].abs()];
+            let amp = [1.0, a, 1.0, xd[0].abs(), xd[1].abs()];
+            for m in 0..5 {
+                let k = self.k_vsc[i][o][m];
+                if k != 0.0 {
+                    let phi =
+                        (e[o] * (scales[m] / mu)).atan() * (std::f64::consts::FRAC_2_PI * amp[m]);
+                    v[o] = v[o] + phi * k;
+                }
+            }
+        }
+        v
+    }
+
+    /// Backstepping (8) on the jets of the model trajectory through x̂ (u held = `u_flow`):
+    /// x_(i+1)d = −ĝ_i⁻¹(C_(i−1) e_(i−1) + c_i e_i + f̂_i − ẋ_id + u_vsc), e_i = x̂_i − x_id,
+    /// ẋ_id the exact time derivative of the previous virtual control along the model flow.
+    fn virtual_controls(&self, u_flow: &Vector2<f64>) -> Chain {
+        let xj = self.identifier.trajectory_jets(&self.x_hat, u_flow);
+        let (f, g) = self.identifier.terms_jet(&xj);
+        let rj = [self.reference_jet(0), self.reference_jet(1)];
+        let mut xd_prev: J2 = rj;
+        let mut e_prev: J2 = [Jet::cst(0.0); 2];
+        let mut xd = [[Jet::cst(0.0); 2]; 4];
+        let mut e = [[Jet::cst(0.0); 2]; 4];
+        for i in 0..4 {
+            let ei: J2 = [xj[2 * i] - xd_prev[0], xj[2 * i + 1] - xd_prev[1]];
+            let dxd: J2 = [xd_prev[0].deriv(), xd_prev[1].deriv()];
+            let cross: J2 = if i == 0 {
+                [Jet::cst(0.0); 2]
+            } else {
+                match self.params.cross_term {
+                    CrossTerm::PaperBound => {
+                        let gu = &self.params.g_upper[i - 1];
+                        let m: JM = [
+                            [Jet::cst(gu[0][0]), Jet::cst(gu[0][1])],
+                            [Jet::cst(gu[1][0]), Jet::cst(gu[1][1])],
+                        ];
+                        jm_vec(&m, &e_prev)
+                    }
+                    CrossTerm::ModelTranspose => jm_t_vec(&g[i - 1], &e_prev),
+                    CrossTerm::None => [Jet::cst(0.0); 2],
+                }
+            };
+            let vs = self.vsc_jet(i, &ei);
+            let c = self.params.c[i];
+            let rhs: J2 = [
+                cross[0] + ei[0] * c + f[i][0] - dxd[0] + vs[0],
+                cross[1] + ei[1] * c + f[i][1] - dxd[1] + vs[1],
+            ];
+            let v = jm_neg_solve(&g[i], &rhs);
+            xd[i] = v;
+            e[i] = ei;
+            xd_prev = v;
+            e_prev = ei;
+        }
+        Chain { xd, e }
+    }
+
+    /// Actual control u of (8), with the chosen treatment of the u-dependence of x4d.
+    fn control_law(&mut self) -> Vector2<f64> {
+        let u0 = if self.u_applied[0].is_finite() {
+            self.u_applied
+        } else {
+            Vector2::zeros()
+        };
+        let phi = |s: &Self, u: &Vector2<f64>| {
+            let ch = s.virtual_controls(u);
+            Vector2::new(ch.xd[3][0].c[0], ch.xd[3][1].c[0])
+        };
+        match self.params.derivative_mode {
+            DerivativeMode::ModelFlowPrevU => phi(self, &u0),
+            DerivativeMode::ModelFlowSolve => {
+                let phi0 = phi(self, &u0);
+                let du = 1e-3;
+                let mut d = Matrix2::zeros();
+                for c in 0..2 {
+                    let mut up = u0;
+                    up[c] += du;
+                    let col = (phi(self, &up) - phi0) / du;
+                    d.set_column(c, &col);
+                }
+                match (Matrix2::identity() - d).try_inverse() {
+                    Some(m) => u0 + m * (phi0 - u0),
+                    None => phi0,
+                }
+            }
+        }
+    }
+
+    /// Adaptation laws (9), Euler over one sample, with the optional leakage target,
+    /// projection, K bound and dead band.
+    fn adaptation(&mut self, u: &Vector2<f64>) {
+        let uf = if u[0].is_finite() {
+            *u
+        } else {
+            Vector2::zeros()
+        };
+        let ch = self.virtual_controls(&uf);
+        let mut e = [Vector2::zeros(); 4];
+        let mut xd = [Vector2::zeros(); 4];
+        for i in 0..4 {
+            e[i] = Vector2::new(ch.e[i][0].c[0], ch.e[i][1].c[0]);
+            xd[i] = Vector2::new(ch.xd[i][0].c[0], ch.xd[i][1].c[0]);
+        }
+        xd[3] = *u;
+        let m = self.identifier.terms(&self.x_hat);
+        self.diag.e = [
+            [e[0][0], e[0][1]],
+            [e[1][0], e[1][1]],
+            [e[2][0], e[2][1]],
+            [e[3][0], e[3][1]],
+        ];
+        self.diag.virtual_controls = [
+            [xd[0][0], xd[0][1]],
+            [xd[1][0], xd[1][1]],
+            [xd[2][0], xd[2][1]],
+            [xd[3][0], xd[3][1]],
+        ];
+        self.diag.det_g2 = m.g[1].determinant();
+        self.diag.det_g4 = m.g[3].determinant();
+        self.diag.f2_hat = [m.f[1][0], m.f[1][1]];
+        let p = self.params.clone_scalars();
+        let dt = self.params.dt;
+        let paused = self.params.adapt_deadband > 0.0 && e[0].amax() < self.params.adapt_deadband;
+        if !paused && e.iter().all(|v| v[0].is_finite() && v[1].is_finite()) {
+            let z = m.z;
+            let id0 = &self.identifier0;
+            let id = &mut self.identifier;
+            let lt = self.params.leak_to_initial;
+            for o in 0..2 {
+                // θ_h
+                if self.params.adapt_kinematic_rows {
+                    let t0 = if lt { id0.theta_h1[o] } else { 0.0 };
+                    id.theta_h1[o] +=
+                        dt * p.gamma_h * (e[0][o] - p.sigma_h * (id.theta_h1[o] - t0));
+                    let t0 = if lt { id0.theta_h3[o] } else { 0.0 };
+                    id.theta_h3[o] +=
+                        dt * p.gamma_h * (e[2][o] - p.sigma_h * (id.theta_h3[o] - t0));
+                }
+                let zh2 = Identifier::regressor_h2(&z);
+                for k in 0..9 {
+                    if k >= 7 && !self.params.f2_motor_rate_terms {
+                        continue;
+                    }
+                    let t0 = if lt { id0.theta_h2[o][k] } else { 0.0 };
+                    id.theta_h2[o][k] +=
+                        dt * p.gamma_h * (zh2[k] * e[1][o] - p.sigma_h * (id.theta_h2[o][k] - t0));
+                }
+                let zh4 = Identifier::regressor_h4(&z, o);
+                for k in 0..4 {
+                    let t0 = if lt { id0.theta_h4[o][k] } else { 0.0 };
+                    id.theta_h4[o][k] +=
+                        dt * p.gamma_h * (zh4[k] * e[3][o] - p.sigma_h * (id.theta_h4[o][k] - t0));
+                }
+            }
+            // θ_g
+            for i in 0..4 {
+                if (i == 0 || i == 2) && !self.params.adapt_kinematic_rows {
+                    continue;
+                }
+                if p.gamma_g == 0.0 {
+                    continue;
+                }
+                let old = id.theta_g[i];
+                let zr = Identifier::regressor_g(&z, i);
+                for o in 0..2 {
+                    for q in 0..2 {
+                        let t0 = if lt { id0.theta_g[i][o][q] } else { 0.0 };
+                        id.theta_g[i][o][q] += dt
+                            * p.gamma_g
+                            * (zr * e[i][o] * xd[i][q] - p.sigma_g * (id.theta_g[i][o][q] - t0));
+                    }
+                }
+                if let (Some((frac, dr)), true) = (self.params.g_projection, i == 1 || i == 3) {
+                    let t0 = id0.theta_g[i];
+                    let big = t0.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+                    for o in 0..2 {
+                        for q in 0..2 {
+                            let r = if t0[o][q] != 0.0 {
+                                frac * t0[o][q].abs()
+                            } else {
+                                frac * big
+                            };
+                            id.theta_g[i][o][q] =
+                                id.theta_g[i][o][q].clamp(t0[o][q] - r, t0[o][q] + r);
+                        }
+                    }
+                    let det = |m: &[[f64; 2]; 2]| m[0][0] * m[1][1] - m[0][1] * m[1][0];
+                    if det(&id.theta_g[i]) / det(&t0) < dr {
+                        id.theta_g[i] = old;
+                    }
+                }
+            }
+            // K (VSC gains)
+            if self.params.vsc_enabled {
+                let mut kmax = 0.0f64;
+                for i in 0..4 {
+                    for o in 0..2 {
+                        let mu = self.params.mu[i];
+                        let aa = id.a[i][o].abs();
+                        let x1 = self.xd_prev[i][0].abs();
+                        let x2 = self.xd_prev[i][1].abs();
+                        let ei = e[i][o];
+                        let phi = [
+                            atan_sat(ei / mu),
+                            aa * atan_sat(ei * aa / mu),
+                            atan_sat(ei / mu),
+                            x1 * atan_sat(ei * x1 / mu),
+                            x2 * atan_sat(ei * x2 / mu),
+                        ];
+                        for mm in 0..5 {
+                            let k = &mut self.k_vsc[i][o][mm];
+                            *k += dt * p.gamma_k * (phi[mm] * ei - p.sigma_k * *k);
+                            *k = k.clamp(0.0, self.params.k_max);
+                            kmax = kmax.max(*k);
+                        }
+                    }
+                }
+                self.diag.k_max_entry = kmax;
+            }
+        }
+        self.xd_prev = xd;
+    }
+}
+
+/// Scalar gains copied out so the adaptation can borrow the identifier mutably.
+#[derive(Clone, Copy)]
+struct AdaptGains {
+    gamma_h: f64,
+    sigma_h: f64,
+    gamma_g: f64,
+    sigma_g: f64,
+    gamma_k: f64,
+    sigma_k: f64,
+}
+
+impl HodnnParams {
+    fn clone_scalars(&self) -> AdaptGains {
+        AdaptGains {
+            gamma_h: self.gamma_h,
+            sigma_h: self.sigma_h,
+            gamma_g: self.gamma_g,
+            sigma_g: self.sigma_g,
+            gamma_k: self.gamma_k,
+            sigma_k: self.sigma_k,
+        }
+    }
+}
+
+macro_rules! enum_codec {
+    ($name:ident { $($variant:ident = $value:literal),* }) => {
+        impl crate::codec::Codec for $name {
+            fn encode(&self, out: &mut Vec<u8>) {
+                let v: u32 = match self { $($name::$variant => $value),* };
+                crate::codec::Codec::encode(&v, out);
+            }
+            fn decode(r: &mut crate::codec::Reader) -> Result<Self, crate::codec::DecodeError> {
+                match <u32 as crate::codec::Codec>::decode(r)? {
+                    $($value => Ok($name::$variant),)*
+                    v => Err(crate::codec::DecodeError(format!("bad {} {v}", stringify!($name)))),
+                }
+            }
+        }
+    };
+}
+enum_codec!(ObserverMode { Continuous = 0, Sampled = 1 });
+enum_codec!(CrossTerm { PaperBound = 0, ModelTranspose = 1, None = 2 });
+enum_codec!(DerivativeMode { ModelFlowPrevU = 0, ModelFlowSolve = 1 });
+crate::impl_codec!(HodnnParams {
+    dt,
+    a,
+    logistic_scale,
+    theta_h1,
+    theta_h3,
+    theta_h2,
+    theta_h4,
+    theta_g,
+    f2_motor_rate_terms,
+    adapt_kinematic_rows,
+    observer_mode,
+    observer_l,
+    observer_eta,
+    observer_poles,
+    c,
+    mu,
+    g_upper,
+    cross_term,
+    derivative_mode,
+    jac_step,
+    vsc_enabled,
+    k_max,
+    gamma_k,
+    sigma_k,
+    gamma_h,
+    sigma_h,
+    gamma_g,
+    sigma_g,
+    leak_to_initial,
+    g_projection,
+    adapt_deadband,
+    ref_jerk_tau,
+    u_filter_tau,
+    u_max,
+    observer_init_from_y
+});
+crate::impl_codec!(Identifier {
+    a,
+    kappa,
+    theta_h1,
+    theta_h2,
+    theta_h3,
+    theta_h4,
+    theta_g
+});
+crate::impl_codec!(Diagnostics {
+    e,
+    virtual_controls,
+    det_g2,
+    det_g4,
+    k_max_entry,
+    f2_hat
+});
+crate::impl_codec!(HodnnController {
+    params,
+    identifier,
+    identifier0,
+    k_vsc,
+    x_hat,
+    xi,
+    xi_resets,
+    reference,
+    jerk_filter,
+    observer_gain,
+    u_applied,
+    xd_prev,
+    y_prev,
+    last_t,
+    started,
+    diag
+});
