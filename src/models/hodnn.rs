@@ -255,7 +255,7 @@ fn sub(x: &Vec8, i: usize) -> Vector2<f64> {
 }
 
 impl Identifier {
-    fn from_params(p: &HodnnParams) -> Self {
+    pub fn from_params(p: &HodnnParams) -> Self {
         Identifier {
             a: p.a,
             kappa: p.logistic_scale,

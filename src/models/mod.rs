@@ -5,6 +5,7 @@ pub mod baseline;
 pub mod closed_loop;
 pub mod controller;
 pub mod hodnn;
+pub mod hodnn_fit;
 pub mod noise;
 pub mod plant;
 pub mod reference;

@@ -435,6 +435,19 @@ impl Plant {
         ])
     }
 
+    /// ẋ of eq. (1) at state `x` for the driving torque `torque`, payload factor `scale`, with
+    /// no white noise (the deterministic disturbances follow `disturbance_enabled`). For
+    /// offline fits of models to the plant.
+    pub fn derivative_at(&self, x: &State, torque: [f64; 2], scale: f64) -> State {
+        let held = Held {
+            scale,
+            d2: Vector2::zeros(),
+            d3: Vector2::zeros(),
+            torque: Vector2::from(torque),
+        };
+        self.derivative(x, &held)
+    }
+
     /// The white noise (d_a2, d_a3) held over the noise sample that contains `t`.
     fn noise_at(&self, t: f64) -> (Vector2<f64>, Vector2<f64>) {
         let p = &self.params;
