@@ -60,7 +60,8 @@ def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, c
                 ctrl.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
                 plant.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
             except Exception as e:  # a failed step ends the run; the outputs so far are finite
-                status = f"stopped at t = {t:.3f}: {e}"
+                why = [m[2] for m in plant.messages + ctrl.messages if m[0] >= 2]
+                status = f"stopped at t = {t:.3f}: {why[-1] if why else e}"
                 break
     finally:
         messages = plant.messages + ctrl.messages

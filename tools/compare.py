@@ -16,7 +16,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "python-tests"))
 from closed_loop import load_parameter_sets, metrics, simulate  # noqa: E402
 from fmusim import REPO  # noqa: E402
 
-DEFAULT_CONFIGS = [("PD baseline", REPO / "parameters" / "pd-baseline.json")]
+DEFAULT_CONFIGS = [
+    ("default (FMU start values)", REPO / "parameters" / "default.json"),
+    ("paper-literal", REPO / "parameters" / "paper-literal.json"),
+    ("link-angle PD baseline", REPO / "parameters" / "pd-baseline.json"),
+]
 
 
 def row(name, reading, m):
@@ -24,7 +28,8 @@ def row(name, reading, m):
         return " / ".join(format(m[f"{key}{j}"], fmt) for j in (1, 2))
 
     if m["status"] != "finished":
-        finished = f"no ({m['status'][:40]})"
+        cause = m["status"].split("fmi2DoStep: ", 1)[-1].split(";")[0].split(" (largest")[0]
+        return (f"| {name} | {reading} | no: {m['status'].split(':')[0]}: {cause} | — | — | — | — |")
     else:
         finished = "no (error > 2π rad)" if m["diverged"] else "yes"
     return (f"| {name} | {reading} | {finished} | {pair('rms', '.4f')} | {pair('max_after_settle', '.3f')} | "
@@ -35,7 +40,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--stop", type=float, default=40.0)
     ap.add_argument("--config", action="append", default=[],
-                    help="NAME=parameters/FILE.json; repeatable (default: the PD baseline)")
+                    help="NAME=parameters/FILE.json; repeatable (default: default, paper-literal, PD baseline)")
     args = ap.parse_args()
     configs = [tuple(c.split("=", 1)) for c in args.config] or DEFAULT_CONFIGS
     print("| controller | arctan term | 40 s without divergence | RMS error (rad) j1 / j2 | "

@@ -23,7 +23,9 @@ SCENARIOS = [
     ("noise seed 7", {"noise_seed": 7}, {}, None, 0.001),
     ("external command 0.8 sin(0.5 t), -0.6 sin(0.3 t)", {}, {"reference_source": 1},
      lambda t: (0.8 * math.sin(0.5 * t), -0.6 * math.sin(0.3 * t)), 0.001),
-    ("communication step 2 ms (controller still samples at 1 ms)", {}, {}, None, 0.002),
+    ("communication step 2 ms, sample_period 2 ms", {}, {"sample_period": 0.002}, None, 0.002),
+    ("communication step 0.5 ms (controller samples at 1 ms)", {}, {}, None, 0.0005),
+    ("communication step 2 ms, sample_period left at 1 ms (misuse: the FMU warns)", {}, {}, None, 0.002),
 ]
 
 

@@ -26,6 +26,8 @@ pub struct ControllerFmu {
     time: f64,
     initialized: bool,
     warning: Option<String>,
+    /// Whether the warning about communication steps longer than a sample was given.
+    long_step_warned: bool,
 }
 
 /// The FMU state: everything but a pending warning (already logged when the state is taken).
@@ -45,6 +47,7 @@ impl Codec for ControllerFmu {
             time: Codec::decode(r)?,
             initialized: Codec::decode(r)?,
             warning: None,
+            long_step_warned: true,
         })
     }
 }
@@ -228,6 +231,7 @@ impl FmuModel for ControllerFmu {
             time: 0.0,
             initialized: false,
             warning: None,
+            long_step_warned: false,
         }
     }
 
@@ -442,6 +446,14 @@ impl FmuModel for ControllerFmu {
             )));
         }
         self.time = t + h;
+        let ts = self.controller.params.sample_period;
+        if h > ts * (1.0 + 1e-6) && !self.long_step_warned {
+            self.long_step_warned = true;
+            self.warning = Some(format!(
+                "the communication step {h} s spans {:.0} samples of sample_period = {ts} s: the plant receives only the u of the first, while the observer assumes every sample's u was applied; set sample_period to the communication step (the loop measured here diverges at 2 ms steps with 1 ms samples, and tracks at 2 ms with 2 ms)",
+                (h / ts).ceil()
+            ));
+        }
         let s = &self.controller.state;
         if s.alarm && !alarm_before {
             self.warning = Some(format!(

@@ -17,6 +17,17 @@ pub struct Metrics {
     pub mean_du: [f64; 2],
     /// Whether the run reached its end with finite states.
     pub finished: bool,
+    /// The time the run reached (the end, or the sample that failed).
+    pub end_time: f64,
+    /// The largest |θi − θdi| over the whole run.
+    pub max_error: f64,
+}
+
+impl Metrics {
+    /// Stopped early, or a link more than one turn (2π rad) from its reference.
+    pub fn diverged(&self) -> bool {
+        !self.finished || self.max_error > 2.0 * std::f64::consts::PI
+    }
 }
 
 /// Runs `duration` seconds at the controller's sample period.
@@ -42,6 +53,7 @@ pub fn simulate(
             y,
             command: [0.0; 2],
         };
+        m.end_time = t;
         if controller.advance(t, ts, &meas, None).is_err() {
             return m;
         }
@@ -49,6 +61,7 @@ pub fn simulate(
         for i in 0..2 {
             let e = y[i] - controller.state.theta_d[i];
             sq[i] += e * e;
+            m.max_error = m.max_error.max(e.abs());
             if t >= settle_time {
                 m.max_error_after_settle[i] = m.max_error_after_settle[i].max(e.abs());
             }
@@ -69,5 +82,6 @@ pub fn simulate(
         m.mean_du[i] = du[i] / (n - 1).max(1) as f64;
     }
     m.finished = true;
+    m.end_time = duration;
     m
 }

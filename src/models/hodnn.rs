@@ -822,6 +822,19 @@ impl HodnnController {
     /// ĝ_i at the observer state, the VSC gains K or the weights that is not finite, with its
     /// value.
     pub fn failure_cause(&self) -> String {
+        let k_max = self
+            .k_vsc
+            .iter()
+            .flatten()
+            .flatten()
+            .fold(0.0f64, |m, k| m.max(k.abs()));
+        format!(
+            "{} (largest adaptive VSC gain K = {k_max:.3e})",
+            self.failure_site(k_max)
+        )
+    }
+
+    fn failure_site(&self, k_max: f64) -> String {
         const STATES: [&str; 8] = [
             "x^11", "x^12", "x^21", "x^22", "x^31", "x^32", "x^41", "x^42",
         ];
@@ -840,12 +853,6 @@ impl HodnnController {
                 );
             }
         }
-        let k_max = self
-            .k_vsc
-            .iter()
-            .flatten()
-            .flatten()
-            .fold(0.0f64, |m, k| m.max(k.abs()));
         if !k_max.is_finite() {
             return "the adaptive VSC gains K of eq. (9) are not finite".into();
         }
@@ -863,7 +870,7 @@ impl HodnnController {
         }
         let v = self.diag.virtual_controls;
         format!(
-            "the virtual controls of eq. (8) overflowed (x2d = {:?}, x3d = {:?}, x4d = {:?}, largest VSC gain K = {k_max:.3e})",
+            "the virtual controls of eq. (8) overflowed (x2d = {:?}, x3d = {:?}, x4d = {:?})",
             v[0], v[1], v[2]
         )
     }

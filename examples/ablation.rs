@@ -1,0 +1,118 @@
+//! The measurement behind each deviation from Section IV (docs/paper-notes.md): the default
+//! configuration with that one deviation reverted to the paper, on the Fig. 3 scenario (40 s,
+//! deadzone, backlash, noise, payload x3 windows), for both readings of the arctan term.
+//! Plain Rust closed loop (src/models/closed_loop.rs), the master order of the FMU masters.
+//!
+//! cargo run --release --example ablation [-- --stop 40]
+
+use flexible_joint_fmu::models::closed_loop::{simulate, Metrics};
+use flexible_joint_fmu::models::controller::{ControllerParams, SampledController};
+use flexible_joint_fmu::models::hodnn::ObserverMode;
+use flexible_joint_fmu::models::plant::{Plant, PlantParams};
+
+type Revert = fn(&mut ControllerParams);
+
+fn run(revert: Revert, atan_gain: f64, stop: f64, start: [f64; 2]) -> Metrics {
+    let mut pp = PlantParams::paper();
+    pp.disturbance_atan_gain = atan_gain;
+    pp.initial_state[0] = start[0];
+    pp.initial_state[1] = start[1];
+    let mut plant = Plant::new(pp);
+    let mut cp = ControllerParams::default_configuration();
+    revert(&mut cp);
+    let mut c = SampledController::new(cp);
+    simulate(&mut plant, &mut c, stop, 2.0)
+}
+
+fn cell(m: &Metrics) -> String {
+    if m.diverged() {
+        return format!(
+            "**diverges** (t = {:.2} s{})",
+            m.end_time,
+            if m.finished { ", error > 2π" } else { "" }
+        );
+    }
+    format!(
+        "{:.4} / {:.4}; {:.3} / {:.3}; {:.1} / {:.1} %; {:.3} / {:.3}",
+        m.rms_error[0],
+        m.rms_error[1],
+        m.max_error_after_settle[0],
+        m.max_error_after_settle[1],
+        100.0 * m.saturated_fraction[0],
+        100.0 * m.saturated_fraction[1],
+        m.mean_du[0],
+        m.mean_du[1]
+    )
+}
+
+fn main() {
+    let stop: f64 = std::env::args()
+        .skip_while(|a| a != "--stop")
+        .nth(1)
+        .map(|s| s.parse().expect("--stop SECONDS"))
+        .unwrap_or(40.0);
+    let rows: Vec<(&str, &str, &str, Revert)> = vec![
+        ("none (the default configuration)", "", "", |_| {}),
+        (
+            "D1",
+            "a1o = a3o = 15, θh1, θh3, ĝ1, ĝ3 adaptive (from ĝ1 = ĝ3 = I: 0 is singular)",
+            "4, 5, 7, 8",
+            |p| {
+                p.hodnn.a[0] = [15.0; 2];
+                p.hodnn.a[2] = [15.0; 2];
+                p.hodnn.adapt_kinematic_rows = true;
+            },
+        ),
+        ("D2", "a2o = a4o = 15", "5", |p| {
+            p.hodnn.a[1] = [15.0; 2];
+            p.hodnn.a[3] = [15.0; 2];
+        }),
+        (
+            "D3",
+            "θg2(0) = [[6, −5], [2, 20]], θg4(0) = diag(60, 70), θh4(0) = 0.5",
+            "5",
+            |p| {
+                p.hodnn.theta_g[1] = [[6.0, -5.0], [2.0, 20.0]];
+                p.hodnn.theta_g[3] = [[60.0, 0.0], [0.0, 70.0]];
+                p.hodnn.theta_h4 = [[0.5; 4]; 2];
+            },
+        ),
+        ("D4", "logistic input scale κ = 1", "5", |p| {
+            p.hodnn.logistic_scale = [1.0; 4]
+        }),
+        (
+            "D5",
+            "observer (7) as printed: continuous, l = (113, 3332, 9220, 6000), η = 0.1",
+            "7",
+            |p| p.hodnn.observer_mode = ObserverMode::Continuous,
+        ),
+        ("D6", "c_i = 50", "8", |p| p.hodnn.c = [50.0; 4]),
+        ("D7", "smooth VSC on, K unbounded", "8, 9", |p| {
+            p.hodnn.vsc_enabled = true
+        }),
+        ("D8", "reference jerk unfiltered (τj = 0)", "8", |p| {
+            p.hodnn.ref_jerk_tau = 0.0
+        }),
+        ("D9", "σg = 0, leakage σθ", "9", |p| {
+            p.hodnn.sigma_g = 0.0;
+            p.hodnn.leak_to_initial = false;
+        }),
+    ];
+    println!("Fig. 3 scenario, {stop} s. Each cell: RMS e1 / e2 (rad); max |e| after 2 s (rad); samples at ±u_max; mean |u_k − u_(k−1)| (N·m)\n");
+    println!("| reverted | paper value | eq. | arctan ×0.01 | arctan as printed |");
+    println!("|---|---|---|---|---|");
+    for (name, paper, eq, revert) in &rows {
+        let a = run(*revert, 0.01, stop, [0.0; 2]);
+        let b = run(*revert, 1.0, stop, [0.0; 2]);
+        println!("| {name} | {paper} | {eq} | {} | {} |", cell(&a), cell(&b));
+    }
+    // D10 changes nothing when the arm starts at θ = 0: measure it from θ(0) = (0.1, −0.2).
+    let start = [0.1, -0.2];
+    let on = run(|_| {}, 0.01, stop, start);
+    let off = run(|p| p.hodnn.observer_init_from_y = false, 0.01, stop, start);
+    println!(
+        "| D10 | x̂(0) = 0 (arm starting at θ = (0.1, −0.2) rad) | 7 | {} (default, from θ = (0.1, −0.2): {}) | |",
+        cell(&off),
+        cell(&on)
+    );
+}

@@ -1,0 +1,69 @@
+"""The paper's controller (the FMU's default configuration) closing the loop on the plant FMU,
+co-simulated with fmpy FMU2Slave at 1 ms for 40 s in the Fig. 3 scenario (deadzone, backlash,
+noise, payload x3 windows); error = theta_i - theta_di of the plant's link angles. The bars are
+those of issue 3."""
+
+import json
+
+import numpy as np
+import pytest
+
+from closed_loop import metrics, simulate
+from fmusim import REPO
+
+BARS = {"rms": 0.02, "max_after_settle": 0.10, "saturated": 0.05, "mean_du": 0.05}
+
+
+def check_bars(m, factor=1.0):
+    assert not m["diverged"], m
+    for key, bar in BARS.items():
+        for j in (1, 2):
+            assert m[f"{key}{j}"] <= factor * bar, (key, j, m)
+
+
+def test_headline_reading_meets_every_bar():
+    run = simulate(stop=40.0, plant_params={"disturbance_atan_gain": 0.01})
+    m = metrics(run)
+    print(m)
+    check_bars(m)
+    assert [msg for msg in run.messages if msg[0] >= 1] == []  # not even a warning
+
+
+def test_disturbance_as_printed_holds_the_arm():
+    run = simulate(stop=40.0, plant_params={"disturbance_atan_gain": 1.0})
+    m = metrics(run)
+    print(m)
+    assert not m["diverged"] and np.all(np.isfinite(run.data))
+    assert m["rms1"] <= 0.05 and m["rms2"] <= 0.05
+
+
+@pytest.mark.parametrize("name,plant,controller", [
+    ("payload factor 4", {"payload_factor": 4.0}, {}),
+    ("reference amplitude 6, period 16 s", {}, {"reference_amplitude": 6.0, "reference_period": 16.0}),
+    ("noise seed 7", {"noise_seed": 7}, {}),
+])
+def test_other_scenarios_stay_within_twice_the_headline_bars(name, plant, controller):
+    run = simulate(stop=40.0, plant_params=dict({"disturbance_atan_gain": 0.01}, **plant),
+                   controller_params=controller)
+    m = metrics(run)
+    print(name, m)
+    check_bars(m, factor=2.0)
+
+
+def test_paper_literal_stops_at_once_naming_the_singular_matrix():
+    literal = json.loads((REPO / "parameters" / "paper-literal.json").read_text())["controller"]
+    run = simulate(stop=1.0, plant_params={"disturbance_atan_gain": 0.01}, controller_params=literal)
+    assert run.status.startswith("stopped at t = 0.000")
+    discards = [msg for msg in run.messages if msg[0] == 2]
+    assert len(discards) == 1 and "g^1 is singular" in discards[0][2] and "t = 0" in discards[0][2]
+    assert np.all(np.isfinite(run.data))  # no NaN left the FMU
+
+
+def test_paper_literal_with_identity_g1_blows_up_within_a_tenth_of_a_second():
+    variant = json.loads((REPO / "parameters" / "paper-literal-g-identity.json").read_text())["controller"]
+    run = simulate(stop=1.0, plant_params={"disturbance_atan_gain": 0.01}, controller_params=variant)
+    t_stop = run["time"][-1]
+    assert 0.01 < t_stop < 0.1, run.status
+    discards = [msg for msg in run.messages if msg[0] == 2]
+    assert discards and "largest adaptive VSC gain K" in discards[0][2]
+    assert np.all(np.isfinite(run.data))
