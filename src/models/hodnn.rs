@@ -1302,3 +1302,213 @@ crate::impl_codec!(HodnnController {
     started,
     diag
 });
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A model that is (almost exactly) linear: a = 0, θh = 0, ĝ constant; the logistic input
+    /// of ĝ2 = θg2·z2 sits at s(0) = 1/2 because κ1 is huge.
+    fn linear_params() -> HodnnParams {
+        let mut p = HodnnParams::recommended();
+        p.a = [[0.0; 2]; 4];
+        p.theta_h2 = [[0.0; 9]; 2];
+        p.theta_h4 = [[0.0; 4]; 2];
+        p.logistic_scale = [1e12; 4];
+        p.theta_g[1] = [[4.0, 0.0], [0.0, 6.0]]; // ĝ2 = diag(2, 3)
+        p.theta_g[3] = [[50.0, 0.0], [0.0, 70.0]];
+        p.gamma_h = 0.0;
+        p.gamma_g = 0.0;
+        p
+    }
+
+    #[test]
+    fn regressors_are_those_of_section_iv() {
+        let z = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8];
+        let h2 = Identifier::regressor_h2(&z);
+        let expected = [
+            0.1,
+            0.2,
+            0.3,
+            0.4,
+            0.3 * 0.4,
+            0.3 * 0.3,
+            0.4 * 0.4,
+            0.7,
+            0.8,
+        ];
+        for k in 0..9 {
+            assert!((h2[k] - expected[k]).abs() < 1e-15, "z_h2 entry {k}");
+        }
+        assert_eq!(Identifier::regressor_h4(&z, 0), [0.1, 0.3, 0.5, 0.7]);
+        assert_eq!(Identifier::regressor_h4(&z, 1), [0.2, 0.4, 0.6, 0.8]);
+        assert_eq!(Identifier::regressor_g(&z, 1), 0.2); // z_g2op = z2
+        for i in [0, 2, 3] {
+            assert_eq!(Identifier::regressor_g(&z, i), 1.0);
+        }
+        // z_j = s(ξ/κ): s(0) = 1/2, s(κ ln 3) = 3/4, symmetric, no overflow far out.
+        let id = Identifier::from_params(&HodnnParams::recommended());
+        let mut x = Vec8::zeros();
+        x[6] = 4.0 * 3f64.ln();
+        x[7] = -1e6;
+        let zs = id.logistic_inputs(&x);
+        assert_eq!(zs[0], 0.5);
+        assert!((zs[6] - 0.75).abs() < 1e-15);
+        assert_eq!(zs[7], 0.0);
+        let jet = (Jet::cst(-1e6) * 0.25).logistic();
+        assert!(jet.c.iter().all(|c| c.is_finite()));
+    }
+
+    #[test]
+    fn output_derivative_map_of_a_linear_chain() {
+        // y = x1, ẏ = x2, ÿ = ĝ2 x3, y⃛ = ĝ2 x4 for the linear model.
+        let id = Identifier::from_params(&linear_params());
+        let x = Vec8::from_column_slice(&[0.1, -0.2, 0.3, 0.4, -0.5, 0.6, 0.7, -0.8]);
+        let h = id.output_derivative_map(&x, &Vector2::new(0.3, -0.1));
+        let expected = [
+            0.1,
+            0.3,
+            2.0 * -0.5,
+            2.0 * 0.7,
+            -0.2,
+            0.4,
+            3.0 * 0.6,
+            3.0 * -0.8,
+        ];
+        for k in 0..8 {
+            assert!(
+                (h[k] - expected[k]).abs() < 1e-9,
+                "entry {k}: {} vs {}",
+                h[k],
+                expected[k]
+            );
+        }
+    }
+
+    #[test]
+    fn the_observer_recovers_the_states_of_a_linear_system_from_its_output() {
+        // The plant is the linear model itself, driven by a known torque; the observer starts
+        // wrong and must converge to the true x (whose derivatives are known).
+        let p = linear_params();
+        let mut c = HodnnController::new(p.clone());
+        let id = Identifier::from_params(&p);
+        let dt = p.dt;
+        let mut x = Vec8::from_column_slice(&[0.2, -0.1, 0.0, 0.3, 0.1, 0.0, 0.0, 0.0]);
+        c.x_hat = Vec8::zeros();
+        c.started = true;
+        for k in 0..400 {
+            let u = Vector2::new(0.05 * (k as f64 * 0.01).sin(), -0.02);
+            c.u_applied = u;
+            // True system over one sample (RK4), then the observer's predict + correct.
+            let f = |x: &Vec8| id.flow(x, &u);
+            let k1 = f(&x);
+            let k2 = f(&(x + k1 * (dt / 2.0)));
+            let k3 = f(&(x + k2 * (dt / 2.0)));
+            let k4 = f(&(x + k3 * dt));
+            x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+            c.observer_predict(dt);
+            c.observer_correct(&Vector2::new(x[0], x[1]));
+        }
+        let err = (c.x_hat - x).abs().max();
+        assert!(err < 1e-6, "observer error after 0.4 s: {err:e}");
+    }
+
+    #[test]
+    fn adaptation_moves_the_weights_with_the_sign_of_the_error_and_leaks_to_the_start() {
+        let mut p = HodnnParams::recommended();
+        p.gamma_h = 10.0;
+        p.sigma_h = 0.0;
+        let mut c = HodnnController::new(p.clone());
+        // A positive e2 (x̂2 above x2d = 0 with the reference at rest and x̂1 = 0).
+        c.x_hat[2] = 0.5;
+        let z = c.identifier.logistic_inputs(&c.x_hat);
+        let zh2 = Identifier::regressor_h2(&z);
+        let before = c.identifier.theta_h2;
+        let u = Vector2::zeros();
+        c.adaptation(&u);
+        let e2 = c.diag.e[1][0];
+        assert!(e2 > 0.0);
+        for k in 0..9 {
+            let d = c.identifier.theta_h2[0][k] - before[0][k];
+            // θ̇h = Γh z_h e (9): the same sign as z_h·e, the size Γh·dt·z·e.
+            assert!(
+                (d - p.gamma_h * p.dt * zh2[k] * e2).abs() < 1e-12,
+                "entry {k}"
+            );
+        }
+        // With σ only (e = 0), θh decays toward its start value.
+        let mut q = HodnnParams::recommended();
+        q.gamma_h = 10.0;
+        q.sigma_h = 1.0;
+        q.leak_to_initial = true;
+        let mut d = HodnnController::new(q);
+        d.identifier.theta_h2[0][0] = 1.0;
+        d.adaptation(&u);
+        // e2 = 0 here (everything at rest), so θ̇h = −Γh σh (θh − θh(0)) = −10: one step of 1 ms.
+        let w = d.identifier.theta_h2[0][0];
+        assert!((w - 0.99).abs() < 1e-12, "{w}");
+    }
+
+    #[test]
+    fn projection_keeps_g2_and_g4_inside_their_box_and_away_from_singular() {
+        let mut p = HodnnParams::recommended();
+        p.gamma_g = 1e3;
+        p.sigma_g = 0.0;
+        p.g_projection = Some((0.5, 0.25));
+        let mut c = HodnnController::new(p.clone());
+        let t0 = p.theta_g;
+        // Enormous errors and virtual controls push the adaptation hard, for many samples.
+        for _ in 0..200 {
+            c.x_hat = Vec8::from_column_slice(&[3.0, -3.0, 5.0, -5.0, 10.0, -10.0, 20.0, -20.0]);
+            c.adaptation(&Vector2::new(15.0, -15.0));
+        }
+        let det = |m: &[[f64; 2]; 2]| m[0][0] * m[1][1] - m[0][1] * m[1][0];
+        for i in [1usize, 3] {
+            let big = t0[i].iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+            for o in 0..2 {
+                for q in 0..2 {
+                    let r = if t0[i][o][q] != 0.0 {
+                        0.5 * t0[i][o][q].abs()
+                    } else {
+                        0.5 * big
+                    };
+                    let w = c.identifier.theta_g[i][o][q];
+                    assert!(
+                        (w - t0[i][o][q]).abs() <= r + 1e-12,
+                        "theta_g{}{}{} = {w}",
+                        i + 1,
+                        o + 1,
+                        q + 1
+                    );
+                }
+            }
+            assert!(det(&c.identifier.theta_g[i]) / det(&t0[i]) >= 0.25 - 1e-12);
+        }
+        // Without projection the same push leaves the box: the test above measures something.
+        let mut free = HodnnController::new(HodnnParams {
+            g_projection: None,
+            ..p
+        });
+        for _ in 0..200 {
+            free.x_hat = Vec8::from_column_slice(&[3.0, -3.0, 5.0, -5.0, 10.0, -10.0, 20.0, -20.0]);
+            free.adaptation(&Vector2::new(15.0, -15.0));
+        }
+        let moved = (free.identifier.theta_g[1][0][0] - t0[1][0][0]).abs();
+        assert!(
+            moved > 0.5 * t0[1][0][0].abs(),
+            "unprojected weight moved only {moved}"
+        );
+    }
+
+    #[test]
+    fn the_paper_literal_law_fails_at_the_first_sample_with_a_singular_g1() {
+        let mut c = HodnnController::new(HodnnParams::paper());
+        let u = c.sample(0.0, [0.0, 0.0], [[0.0; 5]; 2]);
+        assert!(u.iter().any(|v| !v.is_finite()));
+        assert!(
+            c.failure_cause().contains("g^1 is singular"),
+            "{}",
+            c.failure_cause()
+        );
+    }
+}
