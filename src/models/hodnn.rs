@@ -1512,3 +1512,27 @@ mod tests {
         );
     }
 }
+
+#[cfg(test)]
+mod jacobian_tests {
+    use super::*;
+
+    #[test]
+    fn the_finite_difference_jacobian_of_h_is_accurate() {
+        // Central differences of the exact (jet) map with the default step, against a
+        // Richardson extrapolation of steps 1e-3 and 5e-4 (error O(h^4) ~ 1e-12).
+        let p = HodnnParams::recommended();
+        let id = Identifier::from_params(&p);
+        let x = Vec8::from_column_slice(&[0.8, -0.4, 1.1, -0.7, 0.9, -0.2, 2.0, -1.5]);
+        let u = Vector2::new(1.2, -0.6);
+        let jac = id.output_derivative_jacobian(&x, &u, p.jac_step);
+        let j1 = id.output_derivative_jacobian(&x, &u, 1e-3);
+        let j2 = id.output_derivative_jacobian(&x, &u, 5e-4);
+        let reference = (j2 * 4.0 - j1) / 3.0;
+        let scale = reference.abs().max();
+        let err = (jac - reference).abs().max() / scale;
+        println!("relative error of the Jacobian of H^: {err:e}");
+        assert!(err < 1e-8, "{err:e}");
+        assert!(jac.determinant().abs() > 0.0);
+    }
+}
