@@ -67,3 +67,38 @@ def test_paper_literal_with_identity_g1_blows_up_within_a_tenth_of_a_second():
     discards = [msg for msg in run.messages if msg[0] == 2]
     assert discards and "largest adaptive VSC gain K" in discards[0][2]
     assert np.all(np.isfinite(run.data))
+
+
+def test_the_closed_loop_runs_under_libcosim(capfd):
+    """The Open Simulation Platform engine, both FMUs connected. libcosim transfers outputs at
+    step boundaries, so the controller sees y one step late (u_k from y_(k-1)); the loop still
+    tracks (the study measured the headline bars met with that delay)."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    from fmusim import fmu_path
+
+    ex = CosimExecution.from_step_size(step_size=int(1e6))
+    plant = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(fmu_path("FlexibleJointPlant")), instance_name="plant"))
+    ctrl = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(fmu_path("FlexibleJointController")), instance_name="controller"))
+    assert plant >= 0 and ctrl >= 0
+    pv = {v.name.decode(): v.reference for v in ex.slave_variables(slave_index=plant)}
+    cv = {v.name.decode(): v.reference for v in ex.slave_variables(slave_index=ctrl)}
+    ex.real_initial_value(slave_index=plant, variable_reference=pv["disturbance_atan_gain"], value=0.01)
+    for j in (1, 2):
+        assert ex.connect_real_variables(plant, pv[f"theta{j}"], ctrl, cv[f"y{j}"]) == 0  # C status: 0 = ok
+        assert ex.connect_real_variables(ctrl, cv[f"u{j}"], plant, pv[f"u{j}"]) == 0
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(observer=obs)
+    worst = 0.0
+    for _ in range(50):  # 5 s in 0.1 s chunks
+        assert ex.step(step_count=100)
+        th = obs.last_real_values(slave_index=plant, variable_references=[pv["theta1"], pv["theta2"]])
+        td = obs.last_real_values(slave_index=ctrl, variable_references=[cv["theta_d1"], cv["theta_d2"]])
+        worst = max(worst, abs(th[0] - td[0]), abs(th[1] - td[1]))
+    assert worst < 0.05, worst
+    assert abs(th[0]) > 0.5  # the arm went to the reference (1.25 rad after 5 s)
+    err = capfd.readouterr().err.lower()
+    assert "[error]" not in err and "[warning]" not in err, err

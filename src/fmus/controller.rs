@@ -3,10 +3,14 @@
 //!
 //! The controller's outputs at a sample instant depend on the measurement of that instant
 //! (direct feedthrough, declared in `<ModelStructure>`): a master that sets y1, y2 and then reads
-//! u1, u2 gets u_k computed from y_k, without a sample of delay. The sample is computed on that
-//! read into a tentative state, and `fmi2DoStep` commits it (or computes it, if no output was
-//! read). A sample whose u is not finite is never shown: the outputs keep the last good sample
-//! and `fmi2DoStep` answers fmi2Discard naming the cause and the time.
+//! u1, u2 (Gauss-Seidel order) gets u_k computed from y_k, without a sample of delay. The sample
+//! is computed on that read into a tentative state, and `fmi2DoStep` commits it (or computes it,
+//! if no output was read). Until the master has set the measurement of the present instant, the
+//! outputs are those of the last committed sample: a master that reads all outputs before it
+//! sets any input (Jacobi order, e.g. libcosim) gets u_(k−1), a plain sample of delay, and never
+//! a u computed from a stale y that the controller would then not apply. A sample whose u is not
+//! finite is never shown: the outputs keep the last good sample and `fmi2DoStep` answers
+//! fmi2Discard naming the cause and the time.
 
 use crate::codec::{Codec, DecodeError, Reader};
 use crate::fmi::description::ModelDescription;
@@ -23,6 +27,8 @@ pub struct ControllerFmu {
     measurement: Measurement,
     /// The sample due now, computed for `measurement` by an output read.
     tentative: Option<ControllerState>,
+    /// Whether the master has set the measurement since the last step.
+    fresh: bool,
     time: f64,
     initialized: bool,
     warning: Option<String>,
@@ -36,6 +42,7 @@ impl Codec for ControllerFmu {
         self.controller.encode(out);
         self.measurement.encode(out);
         self.tentative.encode(out);
+        self.fresh.encode(out);
         self.time.encode(out);
         self.initialized.encode(out);
     }
@@ -44,6 +51,7 @@ impl Codec for ControllerFmu {
             controller: Codec::decode(r)?,
             measurement: Codec::decode(r)?,
             tentative: Codec::decode(r)?,
+            fresh: Codec::decode(r)?,
             time: Codec::decode(r)?,
             initialized: Codec::decode(r)?,
             warning: None,
@@ -187,9 +195,10 @@ fn boolean_parameter(p: &mut ControllerParams, vr: u32) -> Option<&mut bool> {
 
 impl ControllerFmu {
     /// The state whose outputs are visible now: the tentative sample if one is due at the
-    /// present time and its u is finite, else the held state.
+    /// present time, the measurement of the present time has been set, and its u is finite;
+    /// else the last committed state.
     fn view(&mut self) -> &ControllerState {
-        let due = self.controller.sample_due_at(self.time);
+        let due = self.fresh && self.controller.sample_due_at(self.time);
         if due && self.tentative.is_none() {
             self.tentative = Some(self.controller.tentative(&self.measurement));
         }
@@ -207,6 +216,7 @@ impl ControllerFmu {
     }
 
     fn set_measurement(&mut self, update: impl FnOnce(&mut Measurement)) {
+        self.fresh = true;
         let before = self.measurement;
         update(&mut self.measurement);
         if self.measurement != before {
@@ -228,6 +238,7 @@ impl FmuModel for ControllerFmu {
                 command: [0.0; 2],
             },
             tentative: None,
+            fresh: false,
             time: 0.0,
             initialized: false,
             warning: None,
@@ -439,6 +450,7 @@ impl FmuModel for ControllerFmu {
             None
         };
         self.tentative = None;
+        self.fresh = false;
         if let Err(f) = self.controller.advance(t, h, &self.measurement, pre) {
             return Err(ModelFailure::discard(format!(
                 "the control law failed at t = {}: {}; the outputs keep the last finite sample",
