@@ -102,3 +102,21 @@ def test_the_closed_loop_runs_under_libcosim(capfd):
     assert abs(th[0]) > 0.5  # the arm went to the reference (1.25 rad after 5 s)
     err = capfd.readouterr().err.lower()
     assert "[error]" not in err and "[warning]" not in err, err
+
+
+def test_simulate_fmu_runs_the_controller_alone_without_a_warning():
+    """fmpy's simulate_fmu with an input signal for y (open loop: the controller only computes)."""
+    from fmpy import simulate_fmu
+
+    from fmusim import fmu_path
+
+    signal = np.array([(0.0, 0.0, 0.0), (1.0, 0.5, -0.5), (2.0, 1.0, -1.0)],
+                      dtype=[("time", np.float64), ("y1", np.float64), ("y2", np.float64)])
+    messages = []
+    res = simulate_fmu(str(fmu_path("FlexibleJointController")), stop_time=2.0, output_interval=0.001,
+                       input=signal, output=["u1", "u2", "theta_d1", "xhat11"],
+                       start_values={"error_threshold": 10.0}, logger=lambda *a: messages.append(a))
+    assert [m for m in messages if m[2] >= 1] == []
+    assert np.all(np.isfinite(res["u1"])) and np.all(np.abs(res["u1"]) <= 15.0)
+    assert res["theta_d1"][-1] == pytest.approx(1.25 * (1 - np.exp(-4) * 13), rel=1e-6)
+    assert abs(res["xhat11"][-1] - 1.0) < 0.05  # the observer follows the measured angle

@@ -260,15 +260,21 @@ impl FmuModel for ControllerFmu {
         if let Some(slot) = real_parameter(&mut self.controller.params, vr) {
             return Some(*slot);
         }
+        // θd at the present time is the prefilter's state now (it depends on no input), and
+        // the tracking error is the present y against it.
+        let theta_d = |i: usize| self.controller.state.reference[i].derivatives()[0];
+        match vr {
+            vr::THETA_D1 => return Some(theta_d(0)),
+            vr::THETA_D2 => return Some(theta_d(1)),
+            vr::TRACKING_ERROR1 => return Some(m.y[0] - theta_d(0)),
+            vr::TRACKING_ERROR2 => return Some(m.y[1] - theta_d(1)),
+            _ => {}
+        }
         let s = self.view();
         let h = &s.hodnn;
         Some(match vr {
             vr::U1 => s.output[0],
             vr::U2 => s.output[1],
-            vr::THETA_D1 => s.theta_d[0],
-            vr::THETA_D2 => s.theta_d[1],
-            vr::TRACKING_ERROR1 => s.tracking_error[0],
-            vr::TRACKING_ERROR2 => s.tracking_error[1],
             vr::XHAT11 => h.x_hat[0],
             vr::XHAT12 => h.x_hat[1],
             vr::XHAT21 => h.x_hat[2],
