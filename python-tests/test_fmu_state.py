@@ -1,5 +1,6 @@
-"""FMU state of both FMUs through fmpy: a closed loop restored at t = 1 s continues
-bit-identically, also from bytes written by another process; bad bytes are refused."""
+"""FMU state of both FMUs through fmpy: the Fig. 3 closed loop restored at t = 10 s continues
+bit-identically (plant noise, controller weights, filters and sample clock included), also from
+bytes written by another process; bad bytes are refused."""
 
 import subprocess
 import sys
@@ -52,16 +53,16 @@ class Loop:
         self.ctrl.free()
 
 
-def test_restore_is_bit_identical_in_process():
+def test_restore_at_10_s_is_bit_identical_in_process():
     loop = Loop()
     try:
-        loop.run(1000)
+        loop.run(10000)
         saved = loop.save()
-        reference = loop.run(1000)
+        reference = loop.run(1000)  # across the square wave's edge at t = 10 s
         loop.restore(saved)
         again = loop.run(1000)
         assert np.array_equal(reference, again)
-        assert np.abs(reference).max() > 0.05  # something happened
+        assert np.abs(reference).max() > 0.5  # the arm moves
     finally:
         loop.free()
 
@@ -71,7 +72,7 @@ import sys
 sys.path.insert(0, sys.argv[1])
 from test_fmu_state import Loop
 loop = Loop()
-loop.run(1000)
+loop.run(10000)
 (blobs, t) = loop.save()
 for name, blob in zip(("plant", "controller"), blobs):
     open(sys.argv[2] + "." + name, "wb").write(blob)
@@ -84,11 +85,12 @@ def test_restore_from_bytes_written_by_another_process(tmp_path):
     blobs = [(tmp_path / f"state.{n}").read_bytes() for n in ("plant", "controller")]
     loop = Loop()
     try:
-        loop.run(1000)
+        loop.run(10000)
+        saved_t = loop.t
         reference = loop.run(500)
         fresh = Loop()
         try:
-            fresh.restore((blobs, 1.0))
+            fresh.restore((blobs, saved_t))
             assert np.array_equal(fresh.run(500), reference)
         finally:
             fresh.free()

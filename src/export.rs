@@ -973,6 +973,112 @@ mod tests {
         }
     }
 
+    /// A model whose step fails with fmi2Error, to reach the standard's error state.
+    #[derive(Clone)]
+    struct Failing;
+    crate::impl_codec!(Failing {});
+
+    impl FmuModel for Failing {
+        fn description() -> &'static ModelDescription {
+            &crate::md::flexible_joint_plant::DESCRIPTION
+        }
+        fn new() -> Self {
+            Failing
+        }
+        fn get_real(&mut self, _vr: u32) -> Option<f64> {
+            Some(0.0)
+        }
+        fn set_real(&mut self, _vr: u32, _value: f64) -> bool {
+            true
+        }
+        fn get_integer(&mut self, _vr: u32) -> Option<i32> {
+            Some(0)
+        }
+        fn set_integer(&mut self, _vr: u32, _value: i32) -> bool {
+            true
+        }
+        fn get_boolean(&mut self, _vr: u32) -> Option<bool> {
+            Some(false)
+        }
+        fn set_boolean(&mut self, _vr: u32, _value: bool) -> bool {
+            true
+        }
+        fn exit_initialization(&mut self, _start_time: f64) -> Result<(), ModelFailure> {
+            Ok(())
+        }
+        fn do_step(&mut self, _t: f64, _h: f64) -> Result<(), ModelFailure> {
+            Err(ModelFailure::error("deliberate failure".into()))
+        }
+    }
+
+    fn test_logger() -> Logger {
+        type Fixed = unsafe extern "C" fn(
+            *mut std::ffi::c_void,
+            *const c_char,
+            c_int,
+            *const c_char,
+            *const c_char,
+            *const c_char,
+        );
+        // SAFETY: see `logger`.
+        let callback = unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(logger) };
+        Logger::new(callback, std::ptr::null_mut(), "test", false)
+    }
+
+    #[test]
+    fn the_error_state_allows_what_the_standard_allows_and_nothing_else() {
+        let c = Box::into_raw(Box::new(Component {
+            magic: MAGIC,
+            slave: Box::new(Instance::<Failing>::new(test_logger())),
+        })) as Fmi2Component;
+        unsafe {
+            assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
+            assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
+            let mut state: Fmi2FmuState = std::ptr::null_mut();
+            assert_eq!(fmi2GetFMUstate(c, &mut state), Fmi2Status::Ok);
+            assert_eq!(fmi2DoStep(c, 0.0, 0.001, 1), Fmi2Status::Error);
+            assert_eq!(component(c).unwrap().slave.state(), State::Error);
+            // Forbidden in the error state.
+            assert_eq!(fmi2DoStep(c, 0.0, 0.001, 1), Fmi2Status::Error);
+            assert_eq!(fmi2Terminate(c), Fmi2Status::Error);
+            assert_eq!(
+                fmi2SetReal(c, [0u32].as_ptr(), 1, [1.0].as_ptr()),
+                Fmi2Status::Error
+            );
+            let mut t = 0.0;
+            assert_eq!(
+                fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut t),
+                Fmi2Status::Error
+            );
+            // Allowed: debug reads, logging, FMU state, reset, free.
+            let mut y = [1.0];
+            assert_eq!(
+                fmi2GetReal(c, [0u32].as_ptr(), 1, y.as_mut_ptr()),
+                Fmi2Status::Ok
+            );
+            assert_eq!(
+                fmi2SetDebugLogging(c, 1, 0, std::ptr::null()),
+                Fmi2Status::Ok
+            );
+            let mut other: Fmi2FmuState = std::ptr::null_mut();
+            assert_eq!(fmi2GetFMUstate(c, &mut other), Fmi2Status::Ok);
+            // Restoring the state taken before the failure leaves the error state.
+            assert_eq!(fmi2SetFMUstate(c, state), Fmi2Status::Ok);
+            assert_eq!(component(c).unwrap().slave.state(), State::StepComplete);
+            assert_eq!(fmi2DoStep(c, 0.0, 0.001, 1), Fmi2Status::Error);
+            assert_eq!(fmi2Reset(c), Fmi2Status::Ok);
+            assert_eq!(component(c).unwrap().slave.state(), State::Instantiated);
+            assert_eq!(fmi2FreeFMUstate(c, &mut state), Fmi2Status::Ok);
+            assert_eq!(fmi2FreeFMUstate(c, &mut other), Fmi2Status::Ok);
+            assert_eq!(fmi2DoStep(c, 0.0, 0.001, 1), Fmi2Status::Error);
+            fmi2FreeInstance(c);
+        }
+        let log = LOG.lock().unwrap();
+        assert!(log
+            .iter()
+            .any(|(_, text)| text.contains("deliberate failure")));
+    }
+
     #[test]
     fn a_panic_is_caught_logged_and_answered_with_fatal() {
         type Fixed = unsafe extern "C" fn(
