@@ -354,8 +354,11 @@ impl Identifier {
         d
     }
     /// Identifier terms evaluated on Taylor jets (same formulas as [`Identifier::terms`]).
-    pub fn terms_jet(&self, x: &[Jet; 8]) -> ([[Jet; 2]; 4], [[[Jet; 2]; 2]; 4]) {
-        let mut z = [Jet::cst(0.0); 8];
+    pub fn terms_jet<const N: usize>(
+        &self,
+        x: &[JetN<N>; 8],
+    ) -> ([[JetN<N>; 2]; 4], [[[JetN<N>; 2]; 2]; 4]) {
+        let mut z = [JetN::<N>::cst(0.0); 8];
         for j in 0..8 {
             z[j] = (x[j] * (1.0 / self.kappa[j / 2])).logistic();
         }
@@ -370,16 +373,16 @@ impl Identifier {
             z[6],
             z[7],
         ];
-        let mut f = [[Jet::cst(0.0); 2]; 4];
-        let mut g = [[[Jet::cst(0.0); 2]; 2]; 4];
+        let mut f = [[JetN::<N>::cst(0.0); 2]; 4];
+        let mut g = [[[JetN::<N>::cst(0.0); 2]; 2]; 4];
         for o in 0..2 {
-            f[0][o] = x[o] * (-self.a[0][o]) + Jet::cst(self.theta_h1[o]);
+            f[0][o] = x[o] * (-self.a[0][o]) + JetN::<N>::cst(self.theta_h1[o]);
             let mut s2 = x[2 + o] * (-self.a[1][o]);
             for k in 0..9 {
                 s2 = s2 + zh2[k] * self.theta_h2[o][k];
             }
             f[1][o] = s2;
-            f[2][o] = x[4 + o] * (-self.a[2][o]) + Jet::cst(self.theta_h3[o]);
+            f[2][o] = x[4 + o] * (-self.a[2][o]) + JetN::<N>::cst(self.theta_h3[o]);
             let zh4 = [z[o], z[2 + o], z[4 + o], z[6 + o]];
             let mut s4 = x[6 + o] * (-self.a[3][o]);
             for k in 0..4 {
@@ -393,7 +396,7 @@ impl Identifier {
                     g[i][o][p] = if i == 1 {
                         z[1] * self.theta_g[i][o][p]
                     } else {
-                        Jet::cst(self.theta_g[i][o][p])
+                        JetN::<N>::cst(self.theta_g[i][o][p])
                     };
                 }
             }
@@ -401,15 +404,15 @@ impl Identifier {
         (f, g)
     }
     /// Model vector field on jets.
-    fn flow_jet(&self, x: &[Jet; 8], u: &Vector2<f64>) -> [Jet; 8] {
+    fn flow_jet<const N: usize>(&self, x: &[JetN<N>; 8], u: &Vector2<f64>) -> [JetN<N>; 8] {
         let (f, g) = self.terms_jet(x);
-        let mut d = [Jet::cst(0.0); 8];
+        let mut d = [JetN::<N>::cst(0.0); 8];
         for i in 0..4 {
             for o in 0..2 {
                 let (n0, n1) = if i < 3 {
                     (x[2 * i + 2], x[2 * i + 3])
                 } else {
-                    (Jet::cst(u[0]), Jet::cst(u[1]))
+                    (JetN::<N>::cst(u[0]), JetN::<N>::cst(u[1]))
                 };
                 d[2 * i + o] = f[i][o] + g[i][o][0] * n0 + g[i][o][1] * n1;
             }
@@ -418,12 +421,12 @@ impl Identifier {
     }
     /// Taylor expansion (orders 0..4) of the model trajectory through x with u held:
     /// exact time derivatives along the identifier flow.
-    pub fn trajectory_jets(&self, x: &Vec8, u: &Vector2<f64>) -> [Jet; 8] {
-        let mut xj = [Jet::cst(0.0); 8];
+    pub fn trajectory_jets<const N: usize>(&self, x: &Vec8, u: &Vector2<f64>) -> [JetN<N>; 8] {
+        let mut xj = [JetN::<N>::cst(0.0); 8];
         for i in 0..8 {
-            xj[i] = Jet::cst(x[i]);
+            xj[i] = JetN::<N>::cst(x[i]);
         }
-        for k in 0..JN - 1 {
+        for k in 0..N - 1 {
             let d = self.flow_jet(&xj, u);
             for i in 0..8 {
                 xj[i].c[k + 1] = d[i].c[k] / (k + 1) as f64;
@@ -434,7 +437,9 @@ impl Identifier {
     /// Output-derivative map Ĥ of (6): per joint [ζ, ζ̇, ζ̈, ζ⃛] for fixed u, ordered
     /// [ζ1, ζ̇1, ζ̈1, ζ⃛1, ζ2, ζ̇2, ζ̈2, ζ⃛2] (exact, from the trajectory jets).
     pub fn output_derivative_map(&self, x: &Vec8, u: &Vector2<f64>) -> Vec8 {
-        let xj = self.trajectory_jets(x, u);
+        // Orders 0..3 are all Ĥ needs: jets of 4 coefficients (cheaper than the 5 of the
+        // virtual controls).
+        let xj = self.trajectory_jets::<4>(x, u);
         let mut z = Vec8::zeros();
         for o in 0..2 {
             z[4 * o] = xj[o].c[0];
@@ -463,128 +468,131 @@ impl Identifier {
 /// Number of Taylor coefficients carried by a [`Jet`].
 pub const JN: usize = 5;
 
-/// Truncated Taylor series in time, c_k = f^(k)(t)/k!, k = 0..JN−1. Used to take the exact
+/// The jets of the virtual controls: orders 0..4.
+pub type Jet = JetN<JN>;
+
+/// Truncated Taylor series in time, c_k = f^(k)(t)/k!, k = 0..N−1. Used to take the exact
 /// derivatives ẋ_id of the virtual controls along the model flow (no finite differences).
 #[derive(Clone, Copy, Debug)]
-pub struct Jet {
-    pub c: [f64; JN],
+pub struct JetN<const N: usize> {
+    pub c: [f64; N],
 }
 
-impl Jet {
+impl<const N: usize> JetN<N> {
     pub fn cst(v: f64) -> Self {
-        let mut c = [0.0; JN];
+        let mut c = [0.0; N];
         c[0] = v;
-        Jet { c }
+        JetN { c }
     }
     /// Time derivative (the top coefficient becomes 0: validity drops by one order).
     pub fn deriv(self) -> Self {
-        let mut c = [0.0; JN];
-        for k in 0..JN - 1 {
+        let mut c = [0.0; N];
+        for k in 0..N - 1 {
             c[k] = (k + 1) as f64 * self.c[k + 1];
         }
-        Jet { c }
+        JetN { c }
     }
     pub fn exp(self) -> Self {
-        let mut e = [0.0; JN];
+        let mut e = [0.0; N];
         e[0] = self.c[0].exp();
-        for k in 1..JN {
+        for k in 1..N {
             let mut s = 0.0;
             for j in 1..=k {
                 s += j as f64 * self.c[j] * e[k - j];
             }
             e[k] = s / k as f64;
         }
-        Jet { c: e }
+        JetN { c: e }
     }
     /// The logistic function s(x) = 1/(1 + e^(−x)), in the form that cannot overflow:
     /// e^x/(1 + e^x) for x < 0 (the same function, so the same jet).
     pub fn logistic(self) -> Self {
         if self.c[0] >= 0.0 {
-            Jet::cst(1.0) / (Jet::cst(1.0) + (-self).exp())
+            Self::cst(1.0) / (Self::cst(1.0) + (-self).exp())
         } else {
             let e = self.exp();
-            e / (Jet::cst(1.0) + e)
+            e / (Self::cst(1.0) + e)
         }
     }
     pub fn atan(self) -> Self {
-        let w = Jet::cst(1.0) / (Jet::cst(1.0) + self * self);
-        let mut d = [0.0; JN];
+        let w = Self::cst(1.0) / (Self::cst(1.0) + self * self);
+        let mut d = [0.0; N];
         d[0] = self.c[0].atan();
-        for k in 1..JN {
+        for k in 1..N {
             let mut s = 0.0;
             for j in 1..=k {
                 s += j as f64 * self.c[j] * w.c[k - j];
             }
             d[k] = s / k as f64;
         }
-        Jet { c: d }
+        JetN { c: d }
     }
 }
 
-impl std::ops::Add for Jet {
-    type Output = Jet;
-    fn add(self, o: Jet) -> Jet {
+impl<const N: usize> std::ops::Add for JetN<N> {
+    type Output = JetN<N>;
+    fn add(self, o: JetN<N>) -> JetN<N> {
         let mut c = self.c;
-        for k in 0..JN {
+        for k in 0..N {
             c[k] += o.c[k];
         }
-        Jet { c }
+        JetN { c }
     }
 }
-impl std::ops::Sub for Jet {
-    type Output = Jet;
-    fn sub(self, o: Jet) -> Jet {
+impl<const N: usize> std::ops::Sub for JetN<N> {
+    type Output = JetN<N>;
+    fn sub(self, o: JetN<N>) -> JetN<N> {
         let mut c = self.c;
-        for k in 0..JN {
+        for k in 0..N {
             c[k] -= o.c[k];
         }
-        Jet { c }
+        JetN { c }
     }
 }
-impl std::ops::Neg for Jet {
-    type Output = Jet;
-    fn neg(self) -> Jet {
+impl<const N: usize> std::ops::Neg for JetN<N> {
+    type Output = JetN<N>;
+    fn neg(self) -> JetN<N> {
         let mut c = self.c;
-        for k in 0..JN {
+        for k in 0..N {
             c[k] = -c[k];
         }
-        Jet { c }
+        JetN { c }
     }
 }
-impl std::ops::Mul<f64> for Jet {
-    type Output = Jet;
-    fn mul(self, s: f64) -> Jet {
+impl<const N: usize> std::ops::Mul<f64> for JetN<N> {
+    type Output = JetN<N>;
+    fn mul(self, s: f64) -> JetN<N> {
         let mut c = self.c;
-        for k in 0..JN {
+        for k in 0..N {
             c[k] *= s;
         }
-        Jet { c }
+        JetN { c }
     }
 }
-impl std::ops::Mul for Jet {
-    type Output = Jet;
-    fn mul(self, o: Jet) -> Jet {
-        let mut c = [0.0; JN];
-        for k in 0..JN {
+impl<const N: usize> std::ops::Mul for JetN<N> {
+    type Output = JetN<N>;
+    fn mul(self, o: JetN<N>) -> JetN<N> {
+        let mut c = [0.0; N];
+        for k in 0..N {
             for i in 0..=k {
                 c[k] += self.c[i] * o.c[k - i];
             }
         }
-        Jet { c }
+        JetN { c }
     }
 }
-impl std::ops::Div for Jet {
-    type Output = Jet;
-    fn div(self, b: Jet) -> Jet {
-        let mut q = [0.0; JN];
-        for k in 0..JN {
+impl<const N: usize> std::ops::Div for JetN<N> {
+    type Output = JetN<N>;
+    fn div(self, b: JetN<N>) -> JetN<N> {
+        let mut q = [0.0; N];
+        for k in 0..N {
             let mut s = self.c[k];
             for i in 1..=k {
                 s -= b.c[i] * q[k - i];
             }
             q[k] = s / b.c[0];
         }
-        Jet { c: q }
+        JetN { c: q }
     }
 }
 
@@ -979,7 +987,7 @@ impl HodnnController {
     /// x_(i+1)d = −ĝ_i⁻¹(C_(i−1) e_(i−1) + c_i e_i + f̂_i − ẋ_id + u_vsc), e_i = x̂_i − x_id,
     /// ẋ_id the exact time derivative of the previous virtual control along the model flow.
     fn virtual_controls(&self, u_flow: &Vector2<f64>) -> Chain {
-        let xj = self.identifier.trajectory_jets(&self.x_hat, u_flow);
+        let xj = self.identifier.trajectory_jets::<JN>(&self.x_hat, u_flow);
         let (f, g) = self.identifier.terms_jet(&xj);
         let rj = [self.reference_jet(0), self.reference_jet(1)];
         let mut xd_prev: J2 = rj;
