@@ -1,0 +1,223 @@
+//! Per-step costs: one controller sample and one 1 ms plant step in plain Rust, and
+//! `fmi2DoStep` of each FMU through the exported C ABI, in the Fig. 3 closed loop.
+//! Prints the median, the interquartile range and the extremes of the time per call over
+//! batches of calls.
+//!
+//! cargo bench --bench step_cost
+
+use flexible_joint_fmu::export::*;
+use flexible_joint_fmu::fmi::types::*;
+use flexible_joint_fmu::md::{flexible_joint_controller as ctrl, flexible_joint_plant as plant};
+use flexible_joint_fmu::models::controller::{
+    ControlLaw, ControllerParams, Measurement, SampledController,
+};
+use flexible_joint_fmu::models::plant::{Plant, PlantParams};
+use std::ffi::{c_char, c_int, c_void, CString};
+use std::hint::black_box;
+use std::time::Instant;
+
+const BATCHES: usize = 40;
+const PER_BATCH: usize = 500;
+
+/// Runs `f` in batches after a warm-up and prints the statistics of the time per call.
+fn measure(name: &str, mut f: impl FnMut()) {
+    for _ in 0..PER_BATCH {
+        f();
+    }
+    let mut per_call: Vec<f64> = (0..BATCHES)
+        .map(|_| {
+            let start = Instant::now();
+            for _ in 0..PER_BATCH {
+                f();
+            }
+            start.elapsed().as_secs_f64() / PER_BATCH as f64 * 1e6
+        })
+        .collect();
+    per_call.sort_by(|a, b| a.total_cmp(b));
+    let q = |p: f64| per_call[((per_call.len() - 1) as f64 * p).round() as usize];
+    println!(
+        "{name:<52} median {:>8.3} us   IQR {:>7.3} .. {:>7.3}   min {:>7.3}   max {:>7.3}",
+        q(0.5),
+        q(0.25),
+        q(0.75),
+        per_call[0],
+        per_call[per_call.len() - 1]
+    );
+}
+
+/// The closed loop in plain Rust: the plant moves, so every sample is a real one.
+fn models() {
+    let mut pp = PlantParams::paper();
+    pp.disturbance_atan_gain = 0.01;
+    for (law, label) in [(ControlLaw::Hodnn, "HODNN"), (ControlLaw::Pd, "PD")] {
+        let mut p = Plant::new(pp.clone());
+        let mut cp = ControllerParams::default_configuration();
+        cp.law = law;
+        let mut c = SampledController::new(cp);
+        let mut t = 0.0;
+        measure(
+            &format!("closed-loop step: {label} sample + plant step (Rust)"),
+            || {
+                let x = p.state();
+                let m = Measurement {
+                    y: [x[0], x[1]],
+                    command: [0.0; 2],
+                };
+                c.advance(t, 0.001, &m, None).expect("the loop runs");
+                p.set_input(c.state.output);
+                p.step(0.001).expect("the plant steps");
+                t += 0.001;
+            },
+        );
+    }
+    let mut p = Plant::new(pp);
+    p.set_input([0.4, -0.3]);
+    measure("plant step of 1 ms, RK4 (plain Rust)", || {
+        p.step(black_box(0.001)).expect("the plant steps");
+    });
+}
+
+unsafe extern "C" fn logger(
+    _: *mut c_void,
+    _: *const c_char,
+    _: c_int,
+    _: *const c_char,
+    _: *const c_char,
+    _: *const c_char,
+) {
+}
+
+fn instantiate(guid: &str) -> Fmi2Component {
+    type Fixed = unsafe extern "C" fn(
+        *mut c_void,
+        *const c_char,
+        c_int,
+        *const c_char,
+        *const c_char,
+        *const c_char,
+    );
+    // SAFETY: a non-variadic logger that reads no argument beyond the fixed ones is called
+    // correctly through the variadic pointer type on x86-64 System V (see tests/c_api.rs).
+    let cb = Fmi2CallbackFunctions {
+        logger: Some(unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(logger) }),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut(),
+    };
+    let guid = CString::new(guid).unwrap();
+    unsafe {
+        let c = fmi2Instantiate(
+            c"bench".as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        c
+    }
+}
+
+fn through_the_c_abi() {
+    let p = instantiate(plant::GUID);
+    let c = instantiate(ctrl::GUID);
+    unsafe {
+        let g = [0.01];
+        assert_eq!(
+            fmi2SetReal(
+                p,
+                [plant::vr::DISTURBANCE_ATAN_GAIN].as_ptr(),
+                1,
+                g.as_ptr()
+            ),
+            Fmi2Status::Ok
+        );
+        for f in [p, c] {
+            assert_eq!(fmi2SetupExperiment(f, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+            assert_eq!(fmi2EnterInitializationMode(f), Fmi2Status::Ok);
+            assert_eq!(fmi2ExitInitializationMode(f), Fmi2Status::Ok);
+        }
+    }
+    let mut t = 0.0;
+    let mut y = [0.0; 2];
+    let mut u = [0.0; 2];
+    let mut step = |time_controller: bool, time_plant: bool| -> f64 {
+        unsafe {
+            fmi2GetReal(
+                p,
+                [plant::vr::THETA1, plant::vr::THETA2].as_ptr(),
+                2,
+                y.as_mut_ptr(),
+            );
+            fmi2SetReal(c, [ctrl::vr::Y1, ctrl::vr::Y2].as_ptr(), 2, y.as_ptr());
+            let start = Instant::now();
+            if time_controller {
+                fmi2DoStep(c, t, 0.001, 1);
+            }
+            let mid = Instant::now();
+            fmi2GetReal(c, [ctrl::vr::U1, ctrl::vr::U2].as_ptr(), 2, u.as_mut_ptr());
+            fmi2SetReal(p, [plant::vr::U1, plant::vr::U2].as_ptr(), 2, u.as_ptr());
+            if !time_controller {
+                fmi2DoStep(c, t, 0.001, 1);
+            }
+            let mid2 = Instant::now();
+            if time_plant {
+                fmi2DoStep(p, t, 0.001, 1);
+            }
+            let end = Instant::now();
+            if !time_plant {
+                fmi2DoStep(p, t, 0.001, 1);
+            }
+            t += 0.001;
+            (mid - start).as_secs_f64() + (end - mid2).as_secs_f64()
+        }
+    };
+    // The controller's sample is computed inside fmi2DoStep here (u is read after it).
+    let mut timings = |label: &str, ctl: bool, pl: bool| {
+        let mut samples: Vec<f64> = Vec::with_capacity(BATCHES);
+        for _ in 0..PER_BATCH {
+            step(ctl, pl);
+        }
+        for _ in 0..BATCHES {
+            let mut total = 0.0;
+            for _ in 0..PER_BATCH {
+                total += step(ctl, pl);
+            }
+            samples.push(total / PER_BATCH as f64 * 1e6);
+        }
+        samples.sort_by(|a, b| a.total_cmp(b));
+        let q = |p: f64| samples[((samples.len() - 1) as f64 * p).round() as usize];
+        println!(
+            "{label:<52} median {:>8.3} us   IQR {:>7.3} .. {:>7.3}   min {:>7.3}   max {:>7.3}",
+            q(0.5),
+            q(0.25),
+            q(0.75),
+            samples[0],
+            samples[samples.len() - 1]
+        );
+    };
+    timings(
+        "fmi2DoStep, controller (one 1 ms sample, C ABI)",
+        true,
+        false,
+    );
+    timings("fmi2DoStep, plant (1 ms, C ABI)", false, true);
+    unsafe {
+        fmi2FreeInstance(p);
+        fmi2FreeInstance(c);
+    }
+}
+
+fn main() {
+    // `cargo test --benches` runs bench targets with --bench absent: keep that quick.
+    if !std::env::args().any(|a| a == "--bench") {
+        println!("step_cost: run with `cargo bench --bench step_cost`");
+        return;
+    }
+    println!("time per call, {BATCHES} batches of {PER_BATCH} calls, Fig. 3 closed loop");
+    models();
+    through_the_c_abi();
+}
