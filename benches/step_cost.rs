@@ -12,7 +12,6 @@ use flexible_joint_fmu::models::controller::{
     ControlLaw, ControllerParams, Measurement, SampledController,
 };
 use flexible_joint_fmu::models::plant::{Plant, PlantParams};
-use std::ffi::{c_char, c_int, c_void, CString};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -77,70 +76,19 @@ fn models() {
     });
 }
 
-unsafe extern "C" fn logger(
-    _: *mut c_void,
-    _: *const c_char,
-    _: c_int,
-    _: *const c_char,
-    _: *const c_char,
-    _: *const c_char,
-) {
-}
+#[path = "../tests/common/mod.rs"]
+mod common;
 
-fn instantiate(guid: &str) -> Fmi2Component {
-    type Fixed = unsafe extern "C" fn(
-        *mut c_void,
-        *const c_char,
-        c_int,
-        *const c_char,
-        *const c_char,
-        *const c_char,
-    );
-    // SAFETY: a non-variadic logger that reads no argument beyond the fixed ones is called
-    // correctly through the variadic pointer type on x86-64 System V (see tests/c_api.rs).
-    let cb = Fmi2CallbackFunctions {
-        logger: Some(unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(logger) }),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: std::ptr::null_mut(),
-    };
-    let guid = CString::new(guid).unwrap();
-    unsafe {
-        let c = fmi2Instantiate(
-            c"bench".as_ptr(),
-            FMI2_CO_SIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        c
-    }
+fn instantiate(guid: &str, parameters: &[(u32, f64)]) -> Fmi2Component {
+    let log: &'static common::Log = Box::leak(Box::new(std::sync::Mutex::new(Vec::new())));
+    let c = common::instantiate(guid, log);
+    common::initialize(c, parameters);
+    c
 }
 
 fn through_the_c_abi() {
-    let p = instantiate(plant::GUID);
-    let c = instantiate(ctrl::GUID);
-    unsafe {
-        let g = [0.01];
-        assert_eq!(
-            fmi2SetReal(
-                p,
-                [plant::vr::DISTURBANCE_ATAN_GAIN].as_ptr(),
-                1,
-                g.as_ptr()
-            ),
-            Fmi2Status::Ok
-        );
-        for f in [p, c] {
-            assert_eq!(fmi2SetupExperiment(f, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
-            assert_eq!(fmi2EnterInitializationMode(f), Fmi2Status::Ok);
-            assert_eq!(fmi2ExitInitializationMode(f), Fmi2Status::Ok);
-        }
-    }
+    let p = instantiate(plant::GUID, &[(plant::vr::DISTURBANCE_ATAN_GAIN, 0.01)]);
+    let c = instantiate(ctrl::GUID, &[]);
     let mut t = 0.0;
     let mut y = [0.0; 2];
     let mut u = [0.0; 2];

@@ -935,55 +935,23 @@ mod tests {
         LOG.lock().unwrap().push((status, text));
     }
 
-    /// A model whose step panics, to check the guard of the exports.
+    /// A model whose step breaks: it panics (`PANIC`), or fails with fmi2Error.
     #[derive(Clone)]
-    struct Panicky;
-    crate::impl_codec!(Panicky {});
+    struct Broken<const PANIC: bool>;
 
-    impl FmuModel for Panicky {
-        fn description() -> &'static ModelDescription {
-            &crate::md::flexible_joint_plant::DESCRIPTION
-        }
-        fn new() -> Self {
-            Panicky
-        }
-        fn get_real(&mut self, _vr: u32) -> Option<f64> {
-            Some(0.0)
-        }
-        fn set_real(&mut self, _vr: u32, _value: f64) -> bool {
-            true
-        }
-        fn get_integer(&mut self, _vr: u32) -> Option<i32> {
-            Some(0)
-        }
-        fn set_integer(&mut self, _vr: u32, _value: i32) -> bool {
-            true
-        }
-        fn get_boolean(&mut self, _vr: u32) -> Option<bool> {
-            Some(false)
-        }
-        fn set_boolean(&mut self, _vr: u32, _value: bool) -> bool {
-            true
-        }
-        fn exit_initialization(&mut self, _start_time: f64) -> Result<(), ModelFailure> {
-            Ok(())
-        }
-        fn do_step(&mut self, _t: f64, _h: f64) -> Result<(), ModelFailure> {
-            panic!("deliberate panic in do_step");
+    impl<const PANIC: bool> crate::codec::Codec for Broken<PANIC> {
+        fn encode(&self, _out: &mut Vec<u8>) {}
+        fn decode(_r: &mut crate::codec::Reader) -> Result<Self, crate::codec::DecodeError> {
+            Ok(Broken)
         }
     }
 
-    /// A model whose step fails with fmi2Error, to reach the standard's error state.
-    #[derive(Clone)]
-    struct Failing;
-    crate::impl_codec!(Failing {});
-
-    impl FmuModel for Failing {
+    impl<const PANIC: bool> FmuModel for Broken<PANIC> {
         fn description() -> &'static ModelDescription {
             &crate::md::flexible_joint_plant::DESCRIPTION
         }
         fn new() -> Self {
-            Failing
+            Broken
         }
         fn get_real(&mut self, _vr: u32) -> Option<f64> {
             Some(0.0)
@@ -1007,9 +975,15 @@ mod tests {
             Ok(())
         }
         fn do_step(&mut self, _t: f64, _h: f64) -> Result<(), ModelFailure> {
+            if PANIC {
+                panic!("deliberate panic in do_step");
+            }
             Err(ModelFailure::error("deliberate failure".into()))
         }
     }
+
+    type Panicky = Broken<true>;
+    type Failing = Broken<false>;
 
     fn test_logger() -> Logger {
         type Fixed = unsafe extern "C" fn(
@@ -1081,20 +1055,9 @@ mod tests {
 
     #[test]
     fn a_panic_is_caught_logged_and_answered_with_fatal() {
-        type Fixed = unsafe extern "C" fn(
-            *mut std::ffi::c_void,
-            *const c_char,
-            c_int,
-            *const c_char,
-            *const c_char,
-            *const c_char,
-        );
-        // SAFETY: see `logger`.
-        let callback = unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(logger) };
-        let logger = Logger::new(callback, std::ptr::null_mut(), "panicky", false);
         let c = Box::into_raw(Box::new(Component {
             magic: MAGIC,
-            slave: Box::new(Instance::<Panicky>::new(logger)),
+            slave: Box::new(Instance::<Panicky>::new(test_logger())),
         })) as Fmi2Component;
         unsafe {
             assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);

@@ -5,69 +5,14 @@ use flexible_joint_fmu::export::*;
 use flexible_joint_fmu::fmi::state::{Call, State};
 use flexible_joint_fmu::fmi::types::*;
 use flexible_joint_fmu::md::flexible_joint_plant::{vr, GUID};
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_char, CStr};
 use std::sync::Mutex;
 
-/// Collected log messages: (status, category, text).
-type Log = Mutex<Vec<(i32, String, String)>>;
-
-/// The logger callback. FMI declares it variadic; defining a C-variadic function is not stable
-/// Rust, so this non-variadic function takes the one argument the FMU passes after the format
-/// (always "%s"). On x86-64 System V (and AArch64 Linux for pointer arguments) a non-variadic
-/// callee receives the same registers, so the call is well defined on the platforms this test
-/// runs on.
-unsafe extern "C" fn logger(
-    env: *mut c_void,
-    _name: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    format: *const c_char,
-    text: *const c_char,
-) {
-    assert_eq!(CStr::from_ptr(format).to_str().unwrap(), "%s");
-    let log = &*(env as *const Log);
-    log.lock().unwrap().push((
-        status,
-        CStr::from_ptr(category).to_string_lossy().into_owned(),
-        CStr::from_ptr(text).to_string_lossy().into_owned(),
-    ));
-}
-
-fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
-    type Fixed = unsafe extern "C" fn(
-        *mut c_void,
-        *const c_char,
-        c_int,
-        *const c_char,
-        *const c_char,
-        *const c_char,
-    );
-    Fmi2CallbackFunctions {
-        // SAFETY: see `logger`.
-        logger: Some(unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(logger) }),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: log as *const Log as *mut c_void,
-    }
-}
+mod common;
+use common::Log;
 
 fn instantiate(log: &Log) -> Fmi2Component {
-    let cb = callbacks(log);
-    let guid = CString::new(GUID).unwrap();
-    let c = unsafe {
-        fmi2Instantiate(
-            c"test".as_ptr(),
-            FMI2_CO_SIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            FMI2_FALSE,
-            FMI2_FALSE,
-        )
-    };
-    assert!(!c.is_null());
-    c
+    common::instantiate(GUID, log)
 }
 
 /// Drives a fresh instance into `state`.

@@ -11,43 +11,11 @@
 use flexible_joint_fmu::export::*;
 use flexible_joint_fmu::fmi::types::*;
 use flexible_joint_fmu::md::{flexible_joint_controller as ctrl, flexible_joint_plant as plant};
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_char, c_int, CString};
 use std::sync::Mutex;
 
-type Log = Mutex<Vec<(i32, String)>>;
-
-/// See tests/c_api.rs for why a non-variadic logger is sound on the platforms this runs on.
-unsafe extern "C" fn logger(
-    env: *mut c_void,
-    _: *const c_char,
-    status: c_int,
-    _: *const c_char,
-    _: *const c_char,
-    text: *const c_char,
-) {
-    let log = &*(env as *const Log);
-    let text = CStr::from_ptr(text).to_string_lossy().into_owned();
-    log.lock().unwrap().push((status, text));
-}
-
-fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
-    type Fixed = unsafe extern "C" fn(
-        *mut c_void,
-        *const c_char,
-        c_int,
-        *const c_char,
-        *const c_char,
-        *const c_char,
-    );
-    Fmi2CallbackFunctions {
-        // SAFETY: see `logger`.
-        logger: Some(unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(logger) }),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: log as *const Log as *mut c_void,
-    }
-}
+mod common;
+use common::{callbacks, Log};
 
 /// SplitMix64: a small deterministic generator.
 struct Rng(u64);

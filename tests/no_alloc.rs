@@ -6,7 +6,6 @@ use flexible_joint_fmu::export::*;
 use flexible_joint_fmu::fmi::types::*;
 use flexible_joint_fmu::md::{flexible_joint_controller as ctrl, flexible_joint_plant as plant};
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::ffi::{c_char, c_int, c_void, CString};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
@@ -51,60 +50,17 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-/// See tests/c_api.rs for why a non-variadic logger is sound here.
-unsafe extern "C" fn logger(
-    _: *mut c_void,
-    _: *const c_char,
-    _: c_int,
-    _: *const c_char,
-    _: *const c_char,
-    _: *const c_char,
-) {
-}
+mod common;
 
 /// The two tests share the counter: they run one at a time.
 static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
+/// An initialized instance logging into a log that lives as long as the test.
 fn instantiate(guid: &str, parameters: &[(u32, f64)]) -> Fmi2Component {
-    type Fixed = unsafe extern "C" fn(
-        *mut c_void,
-        *const c_char,
-        c_int,
-        *const c_char,
-        *const c_char,
-        *const c_char,
-    );
-    let cb = Fmi2CallbackFunctions {
-        // SAFETY: see `logger`.
-        logger: Some(unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(logger) }),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: std::ptr::null_mut(),
-    };
-    let guid = CString::new(guid).unwrap();
-    unsafe {
-        let c = fmi2Instantiate(
-            c"x".as_ptr(),
-            FMI2_CO_SIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        for &(vr, value) in parameters {
-            assert_eq!(
-                fmi2SetReal(c, [vr].as_ptr(), 1, [value].as_ptr()),
-                Fmi2Status::Ok
-            );
-        }
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
-        assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
-        assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
-        c
-    }
+    let log: &'static common::Log = Box::leak(Box::new(std::sync::Mutex::new(Vec::new())));
+    let c = common::instantiate(guid, log);
+    common::initialize(c, parameters);
+    c
 }
 
 #[test]

@@ -1,0 +1,88 @@
+//! What the C-API tests and the benchmark share: a logger that collects messages, the callback
+//! struct, instantiation and initialization through the exported functions.
+#![allow(dead_code)] // each test crate uses a part
+
+use flexible_joint_fmu::export::*;
+use flexible_joint_fmu::fmi::types::*;
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::sync::Mutex;
+
+/// Collected log messages: (status, category, text).
+pub type Log = Mutex<Vec<(i32, String, String)>>;
+
+/// The logger callback. FMI declares it variadic; defining a C-variadic function is not stable
+/// Rust, so this non-variadic function takes the one argument the FMU passes after the format
+/// (always "%s"). On x86-64 System V (and AArch64 Linux for pointer arguments) a non-variadic
+/// callee receives the same registers, so the call is well defined on the platforms the tests
+/// run on.
+pub unsafe extern "C" fn logger(
+    env: *mut c_void,
+    _name: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    format: *const c_char,
+    text: *const c_char,
+) {
+    assert_eq!(CStr::from_ptr(format).to_str().unwrap(), "%s");
+    let log = &*(env as *const Log);
+    log.lock().unwrap().push((
+        status,
+        CStr::from_ptr(category).to_string_lossy().into_owned(),
+        CStr::from_ptr(text).to_string_lossy().into_owned(),
+    ));
+}
+
+/// The callbacks with [`logger`] and `log` as the component environment.
+pub fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
+    type Fixed = unsafe extern "C" fn(
+        *mut c_void,
+        *const c_char,
+        c_int,
+        *const c_char,
+        *const c_char,
+        *const c_char,
+    );
+    Fmi2CallbackFunctions {
+        // SAFETY: see `logger`.
+        logger: Some(unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(logger) }),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: log as *const Log as *mut c_void,
+    }
+}
+
+/// A new Co-Simulation instance of the model with `guid`, logging into `log`.
+pub fn instantiate(guid: &str, log: &Log) -> Fmi2Component {
+    let cb = callbacks(log);
+    let guid = CString::new(guid).unwrap();
+    let c = unsafe {
+        fmi2Instantiate(
+            c"test".as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            FMI2_FALSE,
+            FMI2_FALSE,
+        )
+    };
+    assert!(!c.is_null());
+    c
+}
+
+/// Sets `parameters` (Real value references and values), then sets up the experiment at t = 0
+/// and leaves initialization mode.
+pub fn initialize(c: Fmi2Component, parameters: &[(u32, f64)]) {
+    unsafe {
+        for &(vr, value) in parameters {
+            assert_eq!(
+                fmi2SetReal(c, [vr].as_ptr(), 1, [value].as_ptr()),
+                Fmi2Status::Ok
+            );
+        }
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+        assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
+        assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
+    }
+}
