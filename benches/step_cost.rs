@@ -32,6 +32,11 @@ fn measure(name: &str, mut f: impl FnMut()) {
             start.elapsed().as_secs_f64() / PER_BATCH as f64 * 1e6
         })
         .collect();
+    report(name, per_call);
+}
+
+/// Prints the median, the interquartile range and the extremes of per-call times (µs).
+fn report(name: &str, mut per_call: Vec<f64>) {
     per_call.sort_by(|a, b| a.total_cmp(b));
     let q = |p: f64| per_call[((per_call.len() - 1) as f64 * p).round() as usize];
     println!(
@@ -136,16 +141,7 @@ fn through_the_c_abi() {
             }
             samples.push(total / PER_BATCH as f64 * 1e6);
         }
-        samples.sort_by(|a, b| a.total_cmp(b));
-        let q = |p: f64| samples[((samples.len() - 1) as f64 * p).round() as usize];
-        println!(
-            "{label:<52} median {:>8.3} us   IQR {:>7.3} .. {:>7.3}   min {:>7.3}   max {:>7.3}",
-            q(0.5),
-            q(0.25),
-            q(0.75),
-            samples[0],
-            samples[samples.len() - 1]
-        );
+        report(label, samples);
     };
     timings(
         "fmi2DoStep, controller (one 1 ms sample, C ABI)",
