@@ -23,7 +23,7 @@ fn measure(name: &str, mut f: impl FnMut()) {
     for _ in 0..PER_BATCH {
         f();
     }
-    let mut per_call: Vec<f64> = (0..BATCHES)
+    let per_call: Vec<f64> = (0..BATCHES)
         .map(|_| {
             let start = Instant::now();
             for _ in 0..PER_BATCH {
