@@ -170,33 +170,39 @@ fn reset_works_from_every_state_it_is_allowed_in() {
     }
 }
 
+/// The Fig. 3 closed loop (plant + default controller) for 2 s with noise seed `seed`:
+/// the link angles and the torques at every step.
 fn closed_run(seed: i32) -> Vec<f64> {
+    use flexible_joint_fmu::md::flexible_joint_controller as ctrl;
     let log: Log = Mutex::new(Vec::new());
-    let c = instantiate(&log);
+    let p = instantiate(&log);
+    let c = common::instantiate(ctrl::GUID, &log);
     let mut out = Vec::new();
     unsafe {
         assert_eq!(
-            fmi2SetInteger(c, [vr::NOISE_SEED].as_ptr(), 1, [seed].as_ptr()),
+            fmi2SetInteger(p, [vr::NOISE_SEED].as_ptr(), 1, [seed].as_ptr()),
             Fmi2Status::Ok
         );
-        reach(c, State::InitializationMode);
-        assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
+        common::initialize(p, &[(vr::DISTURBANCE_ATAN_GAIN, 0.01)]);
+        common::initialize(c, &[]);
         let mut t = 0.0;
-        for k in 0..2000 {
-            let u = [0.6 * (k as f64 * 0.003).sin(), 0.4];
-            assert_eq!(
-                fmi2SetReal(c, [vr::U1, vr::U2].as_ptr(), 2, u.as_ptr()),
-                Fmi2Status::Ok
-            );
-            assert_eq!(fmi2DoStep(c, t, 0.001, 1), Fmi2Status::Ok);
-            t += 0.001;
+        for _ in 0..2000 {
             let mut y = [0.0; 2];
+            let mut u = [0.0; 2];
             assert_eq!(
-                fmi2GetReal(c, [vr::THETA1, vr::THETA2].as_ptr(), 2, y.as_mut_ptr()),
+                fmi2GetReal(p, [vr::THETA1, vr::THETA2].as_ptr(), 2, y.as_mut_ptr()),
                 Fmi2Status::Ok
             );
+            fmi2SetReal(c, [ctrl::vr::Y1, ctrl::vr::Y2].as_ptr(), 2, y.as_ptr());
+            fmi2GetReal(c, [ctrl::vr::U1, ctrl::vr::U2].as_ptr(), 2, u.as_mut_ptr());
+            fmi2SetReal(p, [vr::U1, vr::U2].as_ptr(), 2, u.as_ptr());
+            assert_eq!(fmi2DoStep(c, t, 0.001, 1), Fmi2Status::Ok);
+            assert_eq!(fmi2DoStep(p, t, 0.001, 1), Fmi2Status::Ok);
+            t += 0.001;
             out.extend(y);
+            out.extend(u);
         }
+        fmi2FreeInstance(p);
         fmi2FreeInstance(c);
     }
     out
