@@ -342,3 +342,17 @@ def test_simulate_fmu_stops_cleanly_on_a_failed_step():
                        start_values={"deadzone_enabled": False, "backlash_enabled": False})
     assert np.all(np.isfinite(res["theta1"]))
     assert any(m[2] == DISCARD for m in messages)
+
+
+def test_the_bench_pass_through_fmu_is_valid_and_passes_through():
+    from fmusim import DIST
+    path = DIST / "bench" / "PassThrough.fmu"
+    assert validate_fmu(str(path)) == []
+    s = Slave(path)
+    try:
+        s.initialize()
+        s.set(in1=0.25, in2=-4.0)
+        assert s.get("out1", "out2") == [0.25, -4.0]
+        s.step(0.001)
+    finally:
+        s.free()

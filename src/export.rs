@@ -19,7 +19,7 @@ use crate::fmi::instance::{Instance, Slave};
 use crate::fmi::logger::{Category, Logger};
 use crate::fmi::state::Call;
 use crate::fmi::types::*;
-use crate::fmus::{controller::ControllerFmu, plant::PlantFmu};
+use crate::fmus::{controller::ControllerFmu, pass_through::PassThroughFmu, plant::PlantFmu};
 use libc::{c_char, size_t};
 use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -30,6 +30,8 @@ pub struct ModelEntry {
     pub guid: &'static str,
     /// The final modelDescription.xml (GUID filled in), for fmu-pack.
     pub model_description_xml: &'static str,
+    /// A model for measurements only (fmu-pack puts it in `dist/bench/`).
+    pub bench_only: bool,
     create: fn(Logger) -> Box<dyn Slave>,
 }
 
@@ -39,13 +41,22 @@ pub static MODELS: &[ModelEntry] = &[
         model_identifier: crate::md::flexible_joint_plant::MODEL_IDENTIFIER,
         guid: crate::md::flexible_joint_plant::GUID,
         model_description_xml: crate::md::flexible_joint_plant::MODEL_DESCRIPTION_XML,
+        bench_only: false,
         create: |logger| Box::new(Instance::<PlantFmu>::new(logger)),
     },
     ModelEntry {
         model_identifier: crate::md::flexible_joint_controller::MODEL_IDENTIFIER,
         guid: crate::md::flexible_joint_controller::GUID,
         model_description_xml: crate::md::flexible_joint_controller::MODEL_DESCRIPTION_XML,
+        bench_only: false,
         create: |logger| Box::new(Instance::<ControllerFmu>::new(logger)),
+    },
+    ModelEntry {
+        model_identifier: crate::md::pass_through::MODEL_IDENTIFIER,
+        guid: crate::md::pass_through::GUID,
+        model_description_xml: crate::md::pass_through::MODEL_DESCRIPTION_XML,
+        bench_only: true,
+        create: |logger| Box::new(Instance::<PassThroughFmu>::new(logger)),
     },
 ];
 

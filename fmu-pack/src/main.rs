@@ -133,7 +133,14 @@ fn pack(out: &Path, library: &Path) -> Result<Vec<PathBuf>, String> {
         .map_err(|e| format!("cannot read the library {}: {e}", library.display()))?;
     let mut written = Vec::new();
     for model in MODELS {
-        let path = out.join(format!("{}.fmu", model.model_identifier));
+        let dir = if model.bench_only {
+            out.join("bench")
+        } else {
+            out.to_path_buf()
+        };
+        std::fs::create_dir_all(&dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        let path = dir.join(format!("{}.fmu", model.model_identifier));
         let file = std::fs::File::create(&path)
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         let mut zip = zip::ZipWriter::new(file);

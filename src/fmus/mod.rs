@@ -1,6 +1,7 @@
 //! The bindings of each model to its FMU variables.
 
 pub mod controller;
+pub mod pass_through;
 pub mod plant;
 
 /// Checks every binding of a model against its generated variable table: each variable is
