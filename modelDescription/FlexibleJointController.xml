@@ -595,87 +595,91 @@
       <Real unit="1" min="1e-12" start="1e-06"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="vsc_enabled" valueReference="139" description="Smooth variable structure terms K^T phi of eq. (8) and their adaptation (9) (Section IV: on; deviation D7: off)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="jacobian_period" valueReference="139" description="Recompute the observer's Jacobian of H^ every this many samples (eq. (7): every sample, 1; larger values trade accuracy of the correction for speed, see docs/performance.md)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="vsc_k_max" valueReference="140" description="Upper bound on every adaptive VSC gain K; 0 = unbounded (Section IV: unbounded)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- index 142 -->
-    <ScalarVariable name="gamma_k" valueReference="141" description="Adaptation gain Gamma_k of eq. (9) (Section IV: 10)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="10"/>
-    </ScalarVariable>
-    <!-- index 143 -->
-    <ScalarVariable name="sigma_k" valueReference="142" description="Leakage sigma_k of eq. (9) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="1"/>
-    </ScalarVariable>
-    <!-- index 144 -->
-    <ScalarVariable name="gamma_h" valueReference="143" description="Adaptation gain Gamma_h of eq. (9) (Section IV: 10)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="10"/>
-    </ScalarVariable>
-    <!-- index 145 -->
-    <ScalarVariable name="sigma_h" valueReference="144" description="Leakage sigma_h of eq. (9) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="1"/>
-    </ScalarVariable>
-    <!-- index 146 -->
-    <ScalarVariable name="gamma_g" valueReference="145" description="Adaptation gain Gamma_g of eq. (9) (Section IV: 0.01)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="0.01"/>
-    </ScalarVariable>
-    <!-- index 147 -->
-    <ScalarVariable name="sigma_g" valueReference="146" description="Leakage sigma_g of eq. (9) (Section IV: 0; deviation D9: 800, the paper's own rule sigma >= min(2 c_i)/Gamma_g)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="800"/>
-    </ScalarVariable>
-    <!-- index 148 -->
-    <ScalarVariable name="leak_to_initial" valueReference="147" description="Leakage toward the initial weights, sigma (theta - theta(0)), instead of sigma theta (Section IV: sigma theta; deviation D9)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 149 -->
-    <ScalarVariable name="g_projection" valueReference="148" description="Projection of the g^2, g^4 weights (not in the paper): each within +-g_projection_fraction of its initial value, det kept above g_projection_det_ratio of its initial value" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vsc_enabled" valueReference="140" description="Smooth variable structure terms K^T phi of eq. (8) and their adaptation (9) (Section IV: on; deviation D7: off)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 150 -->
-    <ScalarVariable name="g_projection_fraction" valueReference="149" description="Projection box of the g^2, g^4 weights, relative to their initial values" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="0.5"/>
+    <!-- index 142 -->
+    <ScalarVariable name="vsc_k_max" valueReference="141" description="Upper bound on every adaptive VSC gain K; 0 = unbounded (Section IV: unbounded)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 151 -->
-    <ScalarVariable name="g_projection_det_ratio" valueReference="150" description="Smallest det g^ / det g^(0) the projection allows" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="0.25"/>
+    <!-- index 143 -->
+    <ScalarVariable name="gamma_k" valueReference="142" description="Adaptation gain Gamma_k of eq. (9) (Section IV: 10)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="10"/>
     </ScalarVariable>
-    <!-- index 152 -->
-    <ScalarVariable name="adapt_deadband" valueReference="151" description="Adaptation paused while max |e1| is below this (not in the paper: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0" start="0"/>
+    <!-- index 144 -->
+    <ScalarVariable name="sigma_k" valueReference="143" description="Leakage sigma_k of eq. (9) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="1"/>
     </ScalarVariable>
-    <!-- index 153 -->
-    <ScalarVariable name="reference_jerk_tau" valueReference="152" description="Time constant of the critically damped filter on the reference jerk used in the feed-forward of x4d and u (deviation D8; Section IV: none, 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="0.02"/>
+    <!-- index 145 -->
+    <ScalarVariable name="gamma_h" valueReference="144" description="Adaptation gain Gamma_h of eq. (9) (Section IV: 10)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="10"/>
     </ScalarVariable>
-    <!-- index 154 -->
-    <ScalarVariable name="observer_init_from_y" valueReference="153" description="Start the observer and the identifier at x^1(0) = xi1(0) = y(0), the first measurement (Section IV: all initial values zero; identical when the arm starts at theta = 0)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 146 -->
+    <ScalarVariable name="sigma_h" valueReference="145" description="Leakage sigma_h of eq. (9) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="1"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="gamma_g" valueReference="146" description="Adaptation gain Gamma_g of eq. (9) (Section IV: 0.01)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="sigma_g" valueReference="147" description="Leakage sigma_g of eq. (9) (Section IV: 0; deviation D9: 800, the paper's own rule sigma >= min(2 c_i)/Gamma_g)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="800"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="leak_to_initial" valueReference="148" description="Leakage toward the initial weights, sigma (theta - theta(0)), instead of sigma theta (Section IV: sigma theta; deviation D9)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="g_projection" valueReference="149" description="Projection of the g^2, g^4 weights (not in the paper): each within +-g_projection_fraction of its initial value, det kept above g_projection_det_ratio of its initial value" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="g_projection_fraction" valueReference="150" description="Projection box of the g^2, g^4 weights, relative to their initial values" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="g_projection_det_ratio" valueReference="151" description="Smallest det g^ / det g^(0) the projection allows" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="0.25"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="adapt_deadband" valueReference="152" description="Adaptation paused while max |e1| is below this (not in the paper: 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="reference_jerk_tau" valueReference="153" description="Time constant of the critically damped filter on the reference jerk used in the feed-forward of x4d and u (deviation D8; Section IV: none, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0.02"/>
+    </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="u_filter_tau" valueReference="154" description="Time constant of a first-order low-pass on the saturated u (not in the paper: 0 = off)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="0"/>
+    <ScalarVariable name="observer_init_from_y" valueReference="154" description="Start the observer and the identifier at x^1(0) = xi1(0) = y(0), the first measurement (Section IV: all initial values zero; identical when the arm starts at theta = 0)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="pd_kp1" valueReference="155" description="PD baseline (control_law = 1): proportional gain of joint 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="0.1"/>
+    <ScalarVariable name="u_filter_tau" valueReference="155" description="Time constant of a first-order low-pass on the saturated u (not in the paper: 0 = off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="pd_kp2" valueReference="156" description="PD baseline: proportional gain of joint 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="0.2"/>
+    <ScalarVariable name="pd_kp1" valueReference="156" description="PD baseline (control_law = 1): proportional gain of joint 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="0.1"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="pd_kd1" valueReference="157" description="PD baseline: derivative gain of joint 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0.3"/>
+    <ScalarVariable name="pd_kp2" valueReference="157" description="PD baseline: proportional gain of joint 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="0.2"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="pd_kd2" valueReference="158" description="PD baseline: derivative gain of joint 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0.06"/>
+    <ScalarVariable name="pd_kd1" valueReference="158" description="PD baseline: derivative gain of joint 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="0.3"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="pd_derivative_time_constant" valueReference="159" description="PD baseline: time constant of the filter on the differenced link angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pd_kd2" valueReference="159" description="PD baseline: derivative gain of joint 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="0.06"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="pd_derivative_time_constant" valueReference="160" description="PD baseline: time constant of the filter on the differenced link angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0.01"/>
     </ScalarVariable>
   </ModelVariables>

@@ -352,6 +352,7 @@ impl FmuModel for ControllerFmu {
                 DerivativeMode::ModelFlowPrevU => 0,
                 DerivativeMode::ModelFlowSolve => 1,
             },
+            vr::JACOBIAN_PERIOD => i32::try_from(p.hodnn.jacobian_period).unwrap_or(i32::MAX),
             _ => return None,
         })
     }
@@ -388,6 +389,8 @@ impl FmuModel for ControllerFmu {
                     _ => CrossTerm::PaperBound,
                 }
             }
+            // The XML's min (1) keeps the value positive.
+            vr::JACOBIAN_PERIOD => p.hodnn.jacobian_period = value.max(1) as u64,
             vr::DERIVATIVE_MODE => {
                 p.hodnn.derivative_mode = if value == 1 {
                     DerivativeMode::ModelFlowSolve

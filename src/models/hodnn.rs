@@ -132,6 +132,9 @@ pub struct HodnnParams {
     /// Start the observer and the identifier at x̂1(0) = ξ1(0) = y(0), the first measurement
     /// (paper: all initial values zero, x̂(0) = 0; identical when the arm starts at θ = 0).
     pub observer_init_from_y: bool,
+    /// Recompute the observer's Jacobian ∂Ĥ/∂x̂ every this many samples (1 = every sample, as
+    /// eq. (7) says; larger values trade accuracy of the correction for speed).
+    pub jacobian_period: u64,
 }
 
 impl HodnnParams {
@@ -183,6 +186,7 @@ impl HodnnParams {
             ref_jerk_tau: 0.0,
             u_max: 15.0,
             observer_init_from_y: false,
+            jacobian_period: 1,
         }
     }
 }
@@ -659,6 +663,9 @@ pub struct HodnnController {
     pub xi: Vec8,
     /// How many times ξ was re-synchronized to x̂.
     pub xi_resets: u64,
+    /// The Jacobian ∂Ĥ/∂x̂ of the last refresh and the samples since (see `jacobian_period`).
+    jacobian: Mat8,
+    jacobian_age: u64,
     /// Per joint, [θd, θ̇d, θ̈d, θd⁽³⁾, θd⁽⁴⁾] at the present sample (from the caller).
     reference: [[f64; 5]; 2],
     /// Per joint, the smoothed reference jerk and its derivative (see `ref_jerk_tau`).
@@ -727,6 +734,8 @@ impl HodnnController {
             x_hat: Vec8::zeros(),
             xi: Vec8::zeros(),
             xi_resets: 0,
+            jacobian: Mat8::zeros(),
+            jacobian_age: 0,
             reference: [[0.0; 5]; 2],
             jerk_filter: [[0.0; 2]; 2],
             observer_gain,
@@ -929,9 +938,16 @@ impl HodnnController {
             return;
         }
         let p = &self.params;
-        let jac =
-            self.identifier
-                .output_derivative_jacobian(&self.x_hat, &self.u_applied, p.jac_step);
+        if self.jacobian_age == 0 || self.jacobian_age >= p.jacobian_period.max(1) {
+            self.jacobian = self.identifier.output_derivative_jacobian(
+                &self.x_hat,
+                &self.u_applied,
+                p.jac_step,
+            );
+            self.jacobian_age = 0;
+        }
+        self.jacobian_age += 1;
+        let jac = self.jacobian;
         let mut dz = Vec8::zeros();
         for o in 0..2 {
             let r = y[o] - self.x_hat[o];
@@ -1273,7 +1289,8 @@ crate::impl_codec!(HodnnParams {
     ref_jerk_tau,
     u_filter_tau,
     u_max,
-    observer_init_from_y
+    observer_init_from_y,
+    jacobian_period
 });
 crate::impl_codec!(Identifier {
     a,
@@ -1300,6 +1317,8 @@ crate::impl_codec!(HodnnController {
     x_hat,
     xi,
     xi_resets,
+    jacobian,
+    jacobian_age,
     reference,
     jerk_filter,
     observer_gain,
