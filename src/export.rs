@@ -32,6 +32,8 @@ pub struct ModelEntry {
     pub model_description_xml: &'static str,
     /// A model for measurements only (fmu-pack puts it in `dist/bench/`).
     pub bench_only: bool,
+    /// The variable table (for the documentation fmu-pack writes into the FMU).
+    pub description: &'static crate::fmi::description::ModelDescription,
     create: fn(Logger) -> Box<dyn Slave>,
 }
 
@@ -41,6 +43,7 @@ pub static MODELS: &[ModelEntry] = &[
         model_identifier: crate::md::flexible_joint_plant::MODEL_IDENTIFIER,
         guid: crate::md::flexible_joint_plant::GUID,
         model_description_xml: crate::md::flexible_joint_plant::MODEL_DESCRIPTION_XML,
+        description: &crate::md::flexible_joint_plant::DESCRIPTION,
         bench_only: false,
         create: |logger| Box::new(Instance::<PlantFmu>::new(logger)),
     },
@@ -48,6 +51,7 @@ pub static MODELS: &[ModelEntry] = &[
         model_identifier: crate::md::flexible_joint_controller::MODEL_IDENTIFIER,
         guid: crate::md::flexible_joint_controller::GUID,
         model_description_xml: crate::md::flexible_joint_controller::MODEL_DESCRIPTION_XML,
+        description: &crate::md::flexible_joint_controller::DESCRIPTION,
         bench_only: false,
         create: |logger| Box::new(Instance::<ControllerFmu>::new(logger)),
     },
@@ -55,6 +59,7 @@ pub static MODELS: &[ModelEntry] = &[
         model_identifier: crate::md::pass_through::MODEL_IDENTIFIER,
         guid: crate::md::pass_through::GUID,
         model_description_xml: crate::md::pass_through::MODEL_DESCRIPTION_XML,
+        description: &crate::md::pass_through::DESCRIPTION,
         bench_only: true,
         create: |logger| Box::new(Instance::<PassThroughFmu>::new(logger)),
     },

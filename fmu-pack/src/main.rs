@@ -128,6 +128,136 @@ fn write_header(out: &Path) -> Result<PathBuf, String> {
     Ok(path)
 }
 
+/// Text for HTML.
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// The first Markdown table after the heading `heading` of `markdown`, as an HTML table
+/// (`code` spans kept, bold dropped).
+fn markdown_table(markdown: &str, heading: &str) -> Option<String> {
+    let start = markdown.find(heading)?;
+    let rows: Vec<&str> = markdown[start..]
+        .lines()
+        .skip_while(|l| !l.starts_with('|'))
+        .take_while(|l| l.starts_with('|'))
+        .collect();
+    if rows.len() < 2 {
+        return None;
+    }
+    let cells = |line: &str| -> Vec<String> {
+        line.trim()
+            .trim_matches('|')
+            .split('|')
+            .map(|c| {
+                let mut html = String::new();
+                for (i, part) in escape(c.trim()).replace("**", "").split('`').enumerate() {
+                    if i % 2 == 1 {
+                        html.push_str(&format!("<code>{part}</code>"));
+                    } else {
+                        html.push_str(part);
+                    }
+                }
+                html
+            })
+            .collect()
+    };
+    let mut html = String::from("<table>\n<tr>");
+    for c in cells(rows[0]) {
+        html.push_str(&format!("<th>{c}</th>"));
+    }
+    html.push_str("</tr>\n");
+    for row in &rows[2..] {
+        html.push_str("<tr>");
+        for c in cells(row) {
+            html.push_str(&format!("<td>{c}</td>"));
+        }
+        html.push_str("</tr>\n");
+    }
+    html.push_str("</table>\n");
+    Some(html)
+}
+
+/// `documentation/index.html` of one FMU: its equations, the deviations from the paper, the
+/// variable table with units and start values, the citation, and its Fig. 3 run.
+fn documentation(model: &flexible_joint_fmu::export::ModelEntry) -> Result<String, String> {
+    let root = workspace_root();
+    let id = model.model_identifier;
+    let read =
+        |p: PathBuf| std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()));
+    let fragment = read(root.join("fmu-pack/doc").join(format!("{id}.html")))?;
+    let notes = read(root.join("docs/paper-notes.md"))?;
+    let (title, headings): (&str, &[&str]) = if id == "FlexibleJointPlant" {
+        (
+            "Readings of the paper",
+            &["## Plant (FlexibleJointPlant): readings of the paper"],
+        )
+    } else {
+        (
+            "Deviations from the paper, and what each one measured",
+            &[
+                "### Deviations of the default configuration",
+                "Measured, each reverted alone:",
+            ],
+        )
+    };
+    let mut tables = String::new();
+    for h in headings {
+        tables.push_str(
+            &markdown_table(&notes, h)
+                .ok_or(format!("docs/paper-notes.md: no table after '{h}'"))?,
+        );
+    }
+    let mut vars = String::from(
+        "<table>\n<tr><th>name</th><th>causality</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>\n",
+    );
+    for v in model.description.variables {
+        let start = match (v.start, v.base) {
+            (None, _) => String::new(),
+            (Some(s), flexible_joint_fmu::fmi::description::BaseType::Boolean) => {
+                (s != 0.0).to_string()
+            }
+            (Some(s), _) => s.to_string(),
+        };
+        vars.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            v.name,
+            v.causality,
+            v.base.name(),
+            escape(v.unit),
+            start,
+            escape(v.description)
+        ));
+    }
+    vars.push_str("</table>\n");
+    Ok(format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{id}</title>
+<style>body{{font-family:sans-serif;max-width:70em;margin:1em auto}} table{{border-collapse:collapse;font-size:90%}}
+td,th{{border:1px solid #aaa;padding:2px 6px;vertical-align:top}} pre{{background:#f4f4f4;padding:0.5em}}</style></head>
+<body>
+<h1>{id}</h1>
+<p>FMI 2.0 Co-Simulation FMU (linux64) of W. Chatlatanagulchai and P. H. Meckl, <i>Backstepping
+High-Order Differential Neural Network Control of Flexible-Joint Manipulator</i> (Purdue
+University). GUID {guid}.</p>
+{fragment}
+<h2>{title}</h2>
+{tables}
+<h2>Variables</h2>
+<p>Parameters are fixed: set them before <code>fmi2ExitInitializationMode</code>.</p>
+{vars}
+<h2>The Fig. 3 scenario in closed loop</h2>
+<p>Plant FMU and controller FMU co-simulated with fmpy at 1 ms for 40 s (deadzone, backlash,
+white noise, payload ×3 windows, the arctan term of d_a1, d_a4 read as ×0.01).</p>
+<img src="fig3_headline.png" alt="the twelve panels of Fig. 3" style="max-width:100%">
+</body></html>
+"#,
+        guid = model.guid
+    ))
+}
+
 fn pack(out: &Path, library: &Path) -> Result<Vec<PathBuf>, String> {
     let binary = std::fs::read(library)
         .map_err(|e| format!("cannot read the library {}: {e}", library.display()))?;
@@ -147,22 +277,32 @@ fn pack(out: &Path, library: &Path) -> Result<Vec<PathBuf>, String> {
         let options = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated)
             .unix_permissions(0o644);
-        let entries: [(String, &[u8], u32); 2] = [
+        let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
             (
                 "modelDescription.xml".into(),
-                model.model_description_xml.as_bytes(),
+                model.model_description_xml.as_bytes().to_vec(),
                 0o644,
             ),
             (
                 format!("binaries/linux64/{}.so", model.model_identifier),
-                &binary,
+                binary.clone(),
                 0o755,
             ),
         ];
+        if !model.bench_only {
+            let figure = workspace_root().join("docs/figures/fig3_headline.png");
+            let png = std::fs::read(&figure).map_err(|e| format!("{}: {e}", figure.display()))?;
+            entries.push((
+                "documentation/index.html".into(),
+                documentation(model)?.into_bytes(),
+                0o644,
+            ));
+            entries.push(("documentation/fig3_headline.png".into(), png, 0o644));
+        }
         for (name, bytes, mode) in entries {
             zip.start_file(name.as_str(), options.unix_permissions(mode))
                 .map_err(|e| format!("{}: {e}", path.display()))?;
-            zip.write_all(bytes)
+            zip.write_all(&bytes)
                 .map_err(|e| format!("{}: {e}", path.display()))?;
         }
         zip.finish()
