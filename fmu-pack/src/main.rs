@@ -312,6 +312,96 @@ fn pack(out: &Path, library: &Path) -> Result<Vec<PathBuf>, String> {
     Ok(written)
 }
 
+/// The SSP 1.0 system: plant and controller connected (theta -> y, u -> u), the headline
+/// parameter set, the default experiment.
+const SYSTEM_STRUCTURE: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription version="1.0" name="FlexibleJointLoop"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">
+  <ssd:System name="FlexibleJointLoop" description="The flexible-joint manipulator of Chatlatanagulchai and Meckl in closed loop with its output-feedback HODNN controller (the Fig. 3 scenario)">
+    <ssd:Elements>
+      <ssd:Component name="plant" type="application/x-fmu-sharedlibrary" source="resources/FlexibleJointPlant.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="u1" kind="input"><ssc:Real unit="N.m"/></ssd:Connector>
+          <ssd:Connector name="u2" kind="input"><ssc:Real unit="N.m"/></ssd:Connector>
+          <ssd:Connector name="theta1" kind="output"><ssc:Real unit="rad"/></ssd:Connector>
+          <ssd:Connector name="theta2" kind="output"><ssc:Real unit="rad"/></ssd:Connector>
+        </ssd:Connectors>
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding source="resources/FlexibleJointPlant.ssv"/>
+        </ssd:ParameterBindings>
+      </ssd:Component>
+      <ssd:Component name="controller" type="application/x-fmu-sharedlibrary" source="resources/FlexibleJointController.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="y1" kind="input"><ssc:Real unit="rad"/></ssd:Connector>
+          <ssd:Connector name="y2" kind="input"><ssc:Real unit="rad"/></ssd:Connector>
+          <ssd:Connector name="u1" kind="output"><ssc:Real unit="N.m"/></ssd:Connector>
+          <ssd:Connector name="u2" kind="output"><ssc:Real unit="N.m"/></ssd:Connector>
+          <ssd:Connector name="theta_d1" kind="output"><ssc:Real unit="rad"/></ssd:Connector>
+          <ssd:Connector name="theta_d2" kind="output"><ssc:Real unit="rad"/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="plant" startConnector="theta1" endElement="controller" endConnector="y1"/>
+      <ssd:Connection startElement="plant" startConnector="theta2" endElement="controller" endConnector="y2"/>
+      <ssd:Connection startElement="controller" startConnector="u1" endElement="plant" endConnector="u1"/>
+      <ssd:Connection startElement="controller" startConnector="u2" endElement="plant" endConnector="u2"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:Units>
+    <ssc:Unit name="rad"><ssc:BaseUnit rad="1"/></ssc:Unit>
+    <ssc:Unit name="N.m"><ssc:BaseUnit kg="1" m="2" s="-2"/></ssc:Unit>
+  </ssd:Units>
+  <ssd:DefaultExperiment startTime="0" stopTime="40"/>
+</ssd:SystemStructureDescription>
+"#;
+
+/// The plant's parameter set in the SSP: the headline reading of the arctan disturbance.
+const PLANT_PARAMETERS: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssv:ParameterSet version="1.0" name="headline" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">
+  <ssv:Parameters>
+    <ssv:Parameter name="disturbance_atan_gain"><ssv:Real value="0.01"/></ssv:Parameter>
+  </ssv:Parameters>
+</ssv:ParameterSet>
+"#;
+
+/// `DIR/FlexibleJointLoop.ssp`: the closed loop as one SSP 1.0 package.
+fn pack_ssp(out: &Path) -> Result<PathBuf, String> {
+    let path = out.join("FlexibleJointLoop.ssp");
+    let file = std::fs::File::create(&path)
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let options = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    let mut entries: Vec<(String, Vec<u8>)> = vec![
+        (
+            "SystemStructure.ssd".into(),
+            SYSTEM_STRUCTURE.as_bytes().to_vec(),
+        ),
+        (
+            "resources/FlexibleJointPlant.ssv".into(),
+            PLANT_PARAMETERS.as_bytes().to_vec(),
+        ),
+    ];
+    for model in ["FlexibleJointPlant", "FlexibleJointController"] {
+        let fmu = out.join(format!("{model}.fmu"));
+        let bytes = std::fs::read(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+        entries.push((format!("resources/{model}.fmu"), bytes));
+    }
+    for (name, bytes) in entries {
+        zip.start_file(name.as_str(), options)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        zip.write_all(&bytes)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    zip.finish()
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
+}
+
 fn run(opts: &Options) -> Result<(), String> {
     if opts.build {
         build_library(opts.release)?;
@@ -330,6 +420,7 @@ fn run(opts: &Options) -> Result<(), String> {
     for fmu in pack(&opts.out, &library)? {
         println!("wrote {}", fmu.display());
     }
+    println!("wrote {}", pack_ssp(&opts.out)?.display());
     println!("wrote {}", header.display());
     Ok(())
 }
