@@ -20,9 +20,14 @@ Options:
   --skip-build   do not run cargo build; pack the library already in target/
   -h, --help     print this help
 
-Writes, for every model of the library:
-  DIR/<modelIdentifier>.fmu   modelDescription.xml at the root, binaries/linux64/<modelIdentifier>.so
-and DIR/include/flexible_joint_fmi2.h, the C header of the exported FMI API (cbindgen).";
+Writes:
+  DIR/<modelIdentifier>.fmu      for FlexibleJointPlant and FlexibleJointController: modelDescription.xml
+                                 at the root, binaries/linux64/<modelIdentifier>.so, documentation/
+  DIR/bench/PassThrough.fmu      a trivial model from the same FMI layer, for measuring masters
+  DIR/FlexibleJointLoop.ssp      the closed loop as an SSP 1.0 package (both FMUs, connections, parameters)
+  DIR/include/flexible_joint_fmi2.h   the C header of the exported FMI API (cbindgen)
+
+Environment: CARGO (the cargo to build with; default `cargo`), CARGO_TARGET_DIR.";
 
 struct Options {
     out: PathBuf,
