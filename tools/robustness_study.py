@@ -7,6 +7,7 @@ outside twice the headline bars of issue 3) are named.
 
     .venv/bin/python tools/robustness_study.py [--runs 500] [--stop 40] [--workers 2]
                                                [--scheduler tcp://host:8786] [--out out/robustness]
+                                               [--replot out/robustness/robustness.csv]
 """
 
 import argparse
@@ -73,9 +74,13 @@ def plot(rows, path):
     for a, key, bar, title in ((ax[0], "rms", BARS["rms"], "RMS tracking error (rad)"),
                                (ax[1], "max_after_settle", BARS["max_after_settle"],
                                 "max |error| after 2 s (rad)")):
+        finite = [r[f"{key}{j}"] for r in rows for j in (1, 2)
+                  if not r["diverged"] and math.isfinite(r[f"{key}{j}"]) and r[f"{key}{j}"] > 0]
+        bins = np.geomspace(min(finite + [bar / 100]), max(finite + [4 * bar]), 40)
         for j in (1, 2):
             values = [r[f"{key}{j}"] for r in rows if not r["diverged"] and math.isfinite(r[f"{key}{j}"])]
-            a.hist(values, bins=30, alpha=0.6, label=f"joint {j}")
+            a.hist(values, bins=bins, alpha=0.6, label=f"joint {j}")
+        a.set_xscale("log")
         a.axvline(bar, color="k", ls="--", label="headline bar")
         a.axvline(2 * bar, color="r", ls=":", label="2× bar")
         a.set_title(title)
@@ -95,8 +100,16 @@ def main():
     ap.add_argument("--workers", type=int, default=2, help="workers of the local cluster")
     ap.add_argument("--scheduler", help="address of an existing Dask scheduler (default: a local cluster)")
     ap.add_argument("--out", type=Path, default=REPO / "out" / "robustness")
+    ap.add_argument("--replot", type=Path, help="only redraw the PNG from this CSV of an earlier study")
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
+    if args.replot:
+        with open(args.replot) as f:
+            rows = [{k: (v == "True" if v in ("True", "False") else float(v) if k != "status" else v)
+                     for k, v in r.items()} for r in csv.DictReader(f)]
+        plot(rows, args.out / "robustness.png")
+        print(f"wrote {args.out / 'robustness.png'}")
+        return
 
     from dask.distributed import Client, LocalCluster, as_completed
     from tqdm import tqdm
