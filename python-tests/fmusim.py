@@ -25,6 +25,40 @@ REPO = Path(__file__).resolve().parent.parent
 DIST = Path(os.environ.get("FMU_DIST", REPO / "dist"))
 
 
+# fmpy's native logger proxy (fmpy/logging: addLoggerProxy) keeps ONE global pointer to the
+# Python logger registered last, and every FMU that logs through the proxy reaches that one
+# logger. So all Slaves share one module-level logger, which lives as long as the process and
+# dispatches each message by the componentEnvironment the FMU passes back (a Slave's id). A
+# logger that dies while fmpy still points at it crashes the process in fmpy's logMessage.
+_MESSAGES: dict[int, list] = {}
+_NEXT_ID = [1]
+
+
+def _dispatch(env, _name, status, category, message):
+    box = _MESSAGES.get(env or 0)
+    if box is not None:
+        box.append((status, category.decode(), message.decode()))
+
+
+_DISPATCH_LOGGER = fmi2CallbackLoggerTYPE(_dispatch)
+
+
+def _callbacks(env_id):
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = _DISPATCH_LOGGER
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    callbacks.componentEnvironment = env_id
+    addLoggerProxy(byref(callbacks))
+    return callbacks
+
+
+def reset_logger_proxy():
+    """Points fmpy's global logger proxy back at the module's logger, which is never freed
+    (after a call such as simulate_fmu(logger=...) registered a short-lived one)."""
+    _callbacks(0)
+
+
 def fmu_path(model: str) -> Path:
     path = DIST / f"{model}.fmu"
     if not path.is_file():
@@ -43,15 +77,10 @@ class Slave:
         self.own_dir = unzip_dir is None
         self.unzip_dir = unzip_dir or extract(str(self.path))
         self.messages: list[tuple[int, str, str]] = []
-
-        def log(_env, _name, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
-
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = fmi2CallbackLoggerTYPE(log)
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(self.callbacks))
+        self.env_id = _NEXT_ID[0]
+        _NEXT_ID[0] += 1
+        _MESSAGES[self.env_id] = self.messages
+        self.callbacks = _callbacks(self.env_id)
         self.fmu = FMU2Slave(
             guid=self.md.guid,
             unzipDirectory=self.unzip_dir,
@@ -95,5 +124,6 @@ class Slave:
 
     def free(self):
         self.fmu.freeInstance()
+        _MESSAGES.pop(self.env_id, None)
         if self.own_dir:
             shutil.rmtree(self.unzip_dir, ignore_errors=True)
