@@ -179,15 +179,15 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="saturation_fraction" valueReference="35" description="Fraction of the samples so far with |u| at u_max (health)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="saturation_fraction" valueReference="35" description="Fraction of the samples so far with abs(u) at u_max (health)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="saturated" valueReference="36" description="True when |u1| or |u2| is at u_max in the present sample (health)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="saturated" valueReference="36" description="True when abs(u1) or abs(u2) is at u_max in the present sample (health)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="tracking_alarm" valueReference="37" description="True once |y - theta_d| has passed error_threshold on a joint (health; logged as a warning with the time)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tracking_alarm" valueReference="37" description="True once abs(y - theta_d) has passed error_threshold on a joint (health; logged as a warning with the time)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 39 -->
@@ -219,7 +219,7 @@
       <Real unit="1/s" min="0" start="2"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="error_threshold" valueReference="45" description="Tracking error |y - theta_d| that raises tracking_alarm and a warning" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="error_threshold" valueReference="45" description="Tracking error abs(y - theta_d) that raises tracking_alarm and a warning" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="0" start="1"/>
     </ScalarVariable>
     <!-- index 47 -->
@@ -535,51 +535,51 @@
       <Real unit="1" min="1e-12" start="0.1"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="g111U" valueReference="124" description="Bound g_111U of |g_111| in the cross term of eq. (8) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g111U" valueReference="124" description="Bound g_111U of abs(g_111) in the cross term of eq. (8) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="g112U" valueReference="125" description="Bound g_112U of |g_112| in the cross term of eq. (8) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g112U" valueReference="125" description="Bound g_112U of abs(g_112) in the cross term of eq. (8) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="g121U" valueReference="126" description="Bound g_121U of |g_121| in the cross term of eq. (8) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g121U" valueReference="126" description="Bound g_121U of abs(g_121) in the cross term of eq. (8) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="g122U" valueReference="127" description="Bound g_122U of |g_122| in the cross term of eq. (8) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g122U" valueReference="127" description="Bound g_122U of abs(g_122) in the cross term of eq. (8) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="g211U" valueReference="128" description="Bound g_211U of |g_211| in the cross term of eq. (8) (Section IV: 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g211U" valueReference="128" description="Bound g_211U of abs(g_211) in the cross term of eq. (8) (Section IV: 4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="4"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="g212U" valueReference="129" description="Bound g_212U of |g_212| in the cross term of eq. (8) (Section IV: 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g212U" valueReference="129" description="Bound g_212U of abs(g_212) in the cross term of eq. (8) (Section IV: 8)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="8"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="g221U" valueReference="130" description="Bound g_221U of |g_221| in the cross term of eq. (8) (Section IV: 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g221U" valueReference="130" description="Bound g_221U of abs(g_221) in the cross term of eq. (8) (Section IV: 8)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="8"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="g222U" valueReference="131" description="Bound g_222U of |g_222| in the cross term of eq. (8) (Section IV: 30)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g222U" valueReference="131" description="Bound g_222U of abs(g_222) in the cross term of eq. (8) (Section IV: 30)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="30"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="g311U" valueReference="132" description="Bound g_311U of |g_311| in the cross term of eq. (8) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g311U" valueReference="132" description="Bound g_311U of abs(g_311) in the cross term of eq. (8) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="g312U" valueReference="133" description="Bound g_312U of |g_312| in the cross term of eq. (8) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g312U" valueReference="133" description="Bound g_312U of abs(g_312) in the cross term of eq. (8) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="g321U" valueReference="134" description="Bound g_321U of |g_321| in the cross term of eq. (8) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g321U" valueReference="134" description="Bound g_321U of abs(g_321) in the cross term of eq. (8) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="g322U" valueReference="135" description="Bound g_322U of |g_322| in the cross term of eq. (8) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g322U" valueReference="135" description="Bound g_322U of abs(g_322) in the cross term of eq. (8) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- index 137 -->
@@ -647,7 +647,7 @@
       <Real unit="1" min="0" start="0.25"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="adapt_deadband" valueReference="152" description="Adaptation paused while max |e1| is below this (not in the paper: 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="adapt_deadband" valueReference="152" description="Adaptation paused while max abs(e1) is below this (not in the paper: 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 154 -->

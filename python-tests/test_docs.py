@@ -18,6 +18,8 @@ def test_readme_variable_table_matches_the_model_description(model):
         if m:
             rows[m.group(1)] = [g.strip() for g in m.groups()[1:]]
     md = read_model_description(str(fmu_path(model)))
+    # A "|" in a description would split its README table row.
+    assert [v.name for v in md.modelVariables if "|" in v.description] == []
     assert set(rows) == {v.name for v in md.modelVariables}
     for v in md.modelVariables:
         causality, typ, unit, start, description = rows[v.name]
