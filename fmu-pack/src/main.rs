@@ -209,7 +209,12 @@ fn documentation(model: &flexible_joint_fmu::export::ModelEntry) -> Result<Strin
         )
     };
     let mut tables = String::new();
-    for h in headings {
+    for (i, h) in headings.iter().enumerate() {
+        if i > 0 {
+            tables.push_str(
+                "<p>Measured, each deviation reverted alone (Fig. 3 scenario, 40 s). Each cell: RMS e1 / e2 (rad); max abs(e) after 2 s (rad); samples at the limit; mean abs(u_k − u_(k−1)) (N·m).</p>\n",
+            );
+        }
         tables.push_str(
             &markdown_table(&notes, h)
                 .ok_or(format!("docs/paper-notes.md: no table after '{h}'"))?,
