@@ -37,32 +37,26 @@ pub struct ModelEntry {
     create: fn(Logger) -> Box<dyn Slave>,
 }
 
+/// One [`ModelEntry`] from its generated model-description module and its model type, so
+/// that the GUID, the XML and the variable table always come from the same description.
+macro_rules! model_entry {
+    ($md:ident, $model:ty, bench_only: $bench:expr) => {
+        ModelEntry {
+            model_identifier: crate::md::$md::MODEL_IDENTIFIER,
+            guid: crate::md::$md::GUID,
+            model_description_xml: crate::md::$md::MODEL_DESCRIPTION_XML,
+            description: &crate::md::$md::DESCRIPTION,
+            bench_only: $bench,
+            create: |logger| Box::new(Instance::<$model>::new(logger)),
+        }
+    };
+}
+
 /// The models of this library (immutable data, no global state).
 pub static MODELS: &[ModelEntry] = &[
-    ModelEntry {
-        model_identifier: crate::md::flexible_joint_plant::MODEL_IDENTIFIER,
-        guid: crate::md::flexible_joint_plant::GUID,
-        model_description_xml: crate::md::flexible_joint_plant::MODEL_DESCRIPTION_XML,
-        description: &crate::md::flexible_joint_plant::DESCRIPTION,
-        bench_only: false,
-        create: |logger| Box::new(Instance::<PlantFmu>::new(logger)),
-    },
-    ModelEntry {
-        model_identifier: crate::md::flexible_joint_controller::MODEL_IDENTIFIER,
-        guid: crate::md::flexible_joint_controller::GUID,
-        model_description_xml: crate::md::flexible_joint_controller::MODEL_DESCRIPTION_XML,
-        description: &crate::md::flexible_joint_controller::DESCRIPTION,
-        bench_only: false,
-        create: |logger| Box::new(Instance::<ControllerFmu>::new(logger)),
-    },
-    ModelEntry {
-        model_identifier: crate::md::pass_through::MODEL_IDENTIFIER,
-        guid: crate::md::pass_through::GUID,
-        model_description_xml: crate::md::pass_through::MODEL_DESCRIPTION_XML,
-        description: &crate::md::pass_through::DESCRIPTION,
-        bench_only: true,
-        create: |logger| Box::new(Instance::<PassThroughFmu>::new(logger)),
-    },
+    model_entry!(flexible_joint_plant, PlantFmu, bench_only: false),
+    model_entry!(flexible_joint_controller, ControllerFmu, bench_only: false),
+    model_entry!(pass_through, PassThroughFmu, bench_only: true),
 ];
 
 /// Marks a live component ("FJ-FMU" + version); cleared when the instance is freed.

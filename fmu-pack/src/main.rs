@@ -268,6 +268,24 @@ white noise, payload ×3 windows, the arctan term of d_a1, d_a4 read as ×0.01).
     ))
 }
 
+/// Writes a zip archive of `entries` (name, bytes, Unix mode), deflated.
+fn write_zip(path: &Path, entries: Vec<(String, Vec<u8>, u32)>) -> Result<(), String> {
+    let file =
+        std::fs::File::create(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let options = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    for (name, bytes, mode) in entries {
+        zip.start_file(name.as_str(), options.unix_permissions(mode))
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        zip.write_all(&bytes)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    zip.finish()
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(())
+}
+
 fn pack(out: &Path, library: &Path) -> Result<Vec<PathBuf>, String> {
     let binary = std::fs::read(library)
         .map_err(|e| format!("cannot read the library {}: {e}", library.display()))?;
@@ -281,12 +299,6 @@ fn pack(out: &Path, library: &Path) -> Result<Vec<PathBuf>, String> {
         std::fs::create_dir_all(&dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         let path = dir.join(format!("{}.fmu", model.model_identifier));
-        let file = std::fs::File::create(&path)
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-        let mut zip = zip::ZipWriter::new(file);
-        let options = zip::write::SimpleFileOptions::default()
-            .compression_method(zip::CompressionMethod::Deflated)
-            .unix_permissions(0o644);
         let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
             (
                 "modelDescription.xml".into(),
@@ -309,14 +321,7 @@ fn pack(out: &Path, library: &Path) -> Result<Vec<PathBuf>, String> {
             ));
             entries.push(("documentation/fig3_headline.png".into(), png, 0o644));
         }
-        for (name, bytes, mode) in entries {
-            zip.start_file(name.as_str(), options.unix_permissions(mode))
-                .map_err(|e| format!("{}: {e}", path.display()))?;
-            zip.write_all(&bytes)
-                .map_err(|e| format!("{}: {e}", path.display()))?;
-        }
-        zip.finish()
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+        write_zip(&path, entries)?;
         written.push(path);
     }
     Ok(written)
@@ -380,35 +385,24 @@ const PLANT_PARAMETERS: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 /// `DIR/FlexibleJointLoop.ssp`: the closed loop as one SSP 1.0 package.
 fn pack_ssp(out: &Path) -> Result<PathBuf, String> {
     let path = out.join("FlexibleJointLoop.ssp");
-    let file = std::fs::File::create(&path)
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let options = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .unix_permissions(0o644);
-    let mut entries: Vec<(String, Vec<u8>)> = vec![
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
         (
             "SystemStructure.ssd".into(),
             SYSTEM_STRUCTURE.as_bytes().to_vec(),
+            0o644,
         ),
         (
             "resources/FlexibleJointPlant.ssv".into(),
             PLANT_PARAMETERS.as_bytes().to_vec(),
+            0o644,
         ),
     ];
     for model in ["FlexibleJointPlant", "FlexibleJointController"] {
         let fmu = out.join(format!("{model}.fmu"));
         let bytes = std::fs::read(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
-        entries.push((format!("resources/{model}.fmu"), bytes));
+        entries.push((format!("resources/{model}.fmu"), bytes, 0o644));
     }
-    for (name, bytes) in entries {
-        zip.start_file(name.as_str(), options)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
-        zip.write_all(&bytes)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
-    }
-    zip.finish()
-        .map_err(|e| format!("{}: {e}", path.display()))?;
+    write_zip(&path, entries)?;
     Ok(path)
 }
 

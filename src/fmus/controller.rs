@@ -300,13 +300,7 @@ impl FmuModel for ControllerFmu {
             vr::THETA_H_NORM => h.weight_norms().0,
             vr::THETA_G_NORM => h.weight_norms().1,
             vr::VSC_GAIN_MAX => h.vsc_gain_max(),
-            vr::SATURATION_FRACTION => {
-                if s.samples == 0 {
-                    0.0
-                } else {
-                    s.saturated_samples as f64 / s.samples as f64
-                }
-            }
+            vr::SATURATION_FRACTION => s.saturation_fraction(),
             _ => return None,
         })
     }

@@ -170,6 +170,17 @@ pub struct SampleFailure {
     pub cause: String,
 }
 
+impl ControllerState {
+    /// The fraction of the samples so far with |u| at the limit.
+    pub fn saturation_fraction(&self) -> f64 {
+        if self.samples == 0 {
+            0.0
+        } else {
+            self.saturated_samples as f64 / self.samples as f64
+        }
+    }
+}
+
 /// The measured inputs of one sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Measurement {
@@ -342,11 +353,7 @@ impl SampledController {
 
     /// The fraction of samples so far with |u| at the limit.
     pub fn saturation_fraction(&self) -> f64 {
-        if self.state.samples == 0 {
-            0.0
-        } else {
-            self.state.saturated_samples as f64 / self.state.samples as f64
-        }
+        self.state.saturation_fraction()
     }
 }
 
