@@ -288,7 +288,9 @@ impl Identifier {
     }
     /// z_h2o = [z1, z2, z3, z4, z3 z4, z3², z4², z7, z8] (Section IV).
     #[inline]
-    pub fn regressor_h2(z: &[f64; 8]) -> [f64; 9] {
+    /// Generic over the number type so the jet path ([`Identifier::terms_jet`]) builds the
+    /// same regressor with the same operations.
+    pub fn regressor_h2<T: Copy + std::ops::Mul<Output = T>>(z: &[T; 8]) -> [T; 9] {
         [
             z[0],
             z[1],
@@ -366,17 +368,7 @@ impl Identifier {
         for j in 0..8 {
             z[j] = (x[j] * (1.0 / self.kappa[j / 2])).logistic();
         }
-        let zh2 = [
-            z[0],
-            z[1],
-            z[2],
-            z[3],
-            z[2] * z[3],
-            z[2] * z[2],
-            z[3] * z[3],
-            z[6],
-            z[7],
-        ];
+        let zh2 = Self::regressor_h2(&z);
         let mut f = [[JetN::<N>::cst(0.0); 2]; 4];
         let mut g = [[[JetN::<N>::cst(0.0); 2]; 2]; 4];
         for o in 0..2 {
@@ -1351,7 +1343,7 @@ mod tests {
 
     #[test]
     fn regressors_are_those_of_section_iv() {
-        let z = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8];
+        let z: [f64; 8] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8];
         let h2 = Identifier::regressor_h2(&z);
         let expected = [
             0.1,
