@@ -415,20 +415,46 @@ impl Identifier {
         }
         d
     }
-    /// Taylor expansion (orders 0..4) of the model trajectory through x with u held:
+    /// Taylor expansion (orders 0..N−1, N ≤ 5) of the model trajectory through x with u held:
     /// exact time derivatives along the identifier flow.
+    ///
+    /// Coefficient k + 1 of the trajectory is coefficient k of the flow, which only needs the
+    /// trajectory's coefficients 0..k: each step evaluates the flow on jets truncated to k + 1
+    /// coefficients. Coefficient k of every jet operation depends on coefficients 0..k alone,
+    /// computed in the same order, so the result is the same to the last bit as evaluating
+    /// every step at the full length, at about a third of the cost.
     pub fn trajectory_jets<const N: usize>(&self, x: &Vec8, u: &Vector2<f64>) -> [JetN<N>; 8] {
+        assert!(
+            (1..=5).contains(&N),
+            "trajectory jets of 1 to 5 coefficients"
+        );
         let mut xj = [JetN::<N>::cst(0.0); 8];
         for i in 0..8 {
             xj[i] = JetN::<N>::cst(x[i]);
         }
-        for k in 0..N - 1 {
-            let d = self.flow_jet(&xj, u);
-            for i in 0..8 {
-                xj[i].c[k + 1] = d[i].c[k] / (k + 1) as f64;
-            }
+        if N > 1 {
+            self.taylor_step::<N, 1>(&mut xj, u);
+        }
+        if N > 2 {
+            self.taylor_step::<N, 2>(&mut xj, u);
+        }
+        if N > 3 {
+            self.taylor_step::<N, 3>(&mut xj, u);
+        }
+        if N > 4 {
+            self.taylor_step::<N, 4>(&mut xj, u);
         }
         xj
+    }
+    /// One step of [`Identifier::trajectory_jets`]: coefficient M of the trajectory from the
+    /// flow evaluated on its first M coefficients.
+    #[inline]
+    fn taylor_step<const N: usize, const M: usize>(&self, xj: &mut [JetN<N>; 8], u: &Vector2<f64>) {
+        let truncated = xj.map(|j| j.truncate::<M>());
+        let d = self.flow_jet(&truncated, u);
+        for i in 0..8 {
+            xj[i].c[M] = d[i].c[M - 1] / M as f64;
+        }
     }
     /// Output-derivative map Ĥ of (6): per joint [ζ, ζ̇, ζ̈, ζ⃛] for fixed u, ordered
     /// [ζ1, ζ̇1, ζ̈1, ζ⃛1, ζ2, ζ̇2, ζ̈2, ζ⃛2] (exact, from the trajectory jets).
@@ -478,6 +504,28 @@ impl<const N: usize> JetN<N> {
     pub fn cst(v: f64) -> Self {
         let mut c = [0.0; N];
         c[0] = v;
+        JetN { c }
+    }
+    /// The first M coefficients (M ≤ N; a longer jet is padded with zeros).
+    #[inline]
+    pub fn truncate<const M: usize>(self) -> JetN<M> {
+        let mut c = [0.0; M];
+        let n = M.min(N);
+        c[..n].copy_from_slice(&self.c[..n]);
+        JetN { c }
+    }
+    /// The time derivative, truncated to the M (< N) coefficients it holds exactly.
+    #[inline]
+    pub fn derivative<const M: usize>(self) -> JetN<M> {
+        debug_assert!(
+            M < N,
+            "a derivative of {N} coefficients holds {} exactly",
+            N - 1
+        );
+        let mut c = [0.0; M];
+        for k in 0..M.min(N - 1) {
+            c[k] = (k + 1) as f64 * self.c[k + 1];
+        }
         JetN { c }
     }
     /// Time derivative (the top coefficient becomes 0: validity drops by one order).
