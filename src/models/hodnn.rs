@@ -528,14 +528,6 @@ impl<const N: usize> JetN<N> {
         }
         JetN { c }
     }
-    /// Time derivative (the top coefficient becomes 0: validity drops by one order).
-    pub fn deriv(self) -> Self {
-        let mut c = [0.0; N];
-        for k in 0..N - 1 {
-            c[k] = (k + 1) as f64 * self.c[k + 1];
-        }
-        JetN { c }
-    }
     pub fn exp(self) -> Self {
         let mut e = [0.0; N];
         e[0] = self.c[0].exp();
@@ -641,38 +633,48 @@ impl<const N: usize> std::ops::Div for JetN<N> {
 }
 
 /// 2-vector of jets.
-type J2 = [Jet; 2];
+type J2<const N: usize> = [JetN<N>; 2];
 /// 2×2 matrix of jets, row-major.
-type JM = [[Jet; 2]; 2];
+type JM<const N: usize> = [[JetN<N>; 2]; 2];
 
-fn jm_vec(m: &JM, v: &J2) -> J2 {
+fn jm_vec<const N: usize>(m: &JM<N>, v: &J2<N>) -> J2<N> {
     [
         m[0][0] * v[0] + m[0][1] * v[1],
         m[1][0] * v[0] + m[1][1] * v[1],
     ]
 }
-fn jm_t_vec(m: &JM, v: &J2) -> J2 {
+fn jm_t_vec<const N: usize>(m: &JM<N>, v: &J2<N>) -> J2<N> {
     [
         m[0][0] * v[0] + m[1][0] * v[1],
         m[0][1] * v[0] + m[1][1] * v[1],
     ]
 }
 /// −m⁻¹ v (NaN if m is singular at order 0).
-fn jm_neg_solve(m: &JM, v: &J2) -> J2 {
+fn jm_neg_solve<const N: usize>(m: &JM<N>, v: &J2<N>) -> J2<N> {
     let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
     if det.c[0] == 0.0 || !det.c[0].is_finite() {
-        return [Jet::cst(f64::NAN); 2];
+        return [JetN::cst(f64::NAN); 2];
     }
     let a = (m[1][1] * v[0] - m[0][1] * v[1]) / det;
     let b = (m[0][0] * v[1] - m[1][0] * v[0]) / det;
     [-a, -b]
 }
+fn j2_truncate<const N: usize, const M: usize>(v: &J2<N>) -> J2<M> {
+    [v[0].truncate(), v[1].truncate()]
+}
+/// The values (order 0) of a 2-vector of jets.
+fn j2_value<const N: usize>(v: &J2<N>) -> [f64; 2] {
+    [v[0].c[0], v[1].c[0]]
+}
+fn jm_truncate<const N: usize, const M: usize>(m: &JM<N>) -> JM<M> {
+    [j2_truncate(&m[0]), j2_truncate(&m[1])]
+}
 
-/// Backstepping of (8) evaluated on jets: virtual controls x2d, x3d, x4d, u (`xd[0..4]`) and
-/// the errors e1..e4 (`e[0..4]`).
+/// Backstepping of (8) at one sample: virtual controls x2d, x3d, x4d, u (`xd[0..4]`) and
+/// the errors e1..e4 (`e[0..4]`), per joint.
 struct Chain {
-    xd: [J2; 4],
-    e: [J2; 4],
+    xd: [[f64; 2]; 4],
+    e: [[f64; 2]; 4],
 }
 
 /// Diagnostics of the last sample (for studies; not needed by a caller).
@@ -1016,8 +1018,8 @@ impl HodnnController {
     }
 
     /// Smooth VSC term u_(i+1)dvsc,o = K_ioᵀ φ̄_io of (8), on jets.
-    fn vsc_jet(&self, i: usize, e: &J2) -> J2 {
-        let mut v = [Jet::cst(0.0); 2];
+    fn vsc_jet<const N: usize>(&self, i: usize, e: &J2<N>) -> J2<N> {
+        let mut v = [JetN::cst(0.0); 2];
         if !self.params.vsc_enabled {
             return v;
         }
@@ -1042,46 +1044,70 @@ impl HodnnController {
     /// Backstepping (8) on the jets of the model trajectory through x̂ (u held = `u_flow`):
     /// x_(i+1)d = −ĝ_i⁻¹(C_(i−1) e_(i−1) + c_i e_i + f̂_i − ẋ_id + u_vsc), e_i = x̂_i − x_id,
     /// ẋ_id the exact time derivative of the previous virtual control along the model flow.
+    ///
+    /// u (order 0) needs ẋ4d, so x4d to order 1, x3d to order 2, x2d to order 3 and θd to
+    /// order 4: step i works on jets of 4 − i coefficients (the reference on 5), and the
+    /// trajectory and model terms on 4. Every coefficient kept is computed exactly as on full
+    /// jets (coefficient k depends on coefficients 0..k only).
     fn virtual_controls(&self, u_flow: &Vector2<f64>) -> Chain {
-        let xj = self.identifier.trajectory_jets::<JN>(&self.x_hat, u_flow);
+        let xj = self.identifier.trajectory_jets::<4>(&self.x_hat, u_flow);
         let (f, g) = self.identifier.terms_jet(&xj);
-        let rj = [self.reference_jet(0), self.reference_jet(1)];
-        let mut xd_prev: J2 = rj;
-        let mut e_prev: J2 = [Jet::cst(0.0); 2];
-        let mut xd = [[Jet::cst(0.0); 2]; 4];
-        let mut e = [[Jet::cst(0.0); 2]; 4];
-        for i in 0..4 {
-            let ei: J2 = [xj[2 * i] - xd_prev[0], xj[2 * i + 1] - xd_prev[1]];
-            let dxd: J2 = [xd_prev[0].deriv(), xd_prev[1].deriv()];
-            let cross: J2 = if i == 0 {
-                [Jet::cst(0.0); 2]
-            } else {
-                match self.params.cross_term {
-                    CrossTerm::PaperBound => {
-                        let gu = &self.params.g_upper[i - 1];
-                        let m: JM = [
-                            [Jet::cst(gu[0][0]), Jet::cst(gu[0][1])],
-                            [Jet::cst(gu[1][0]), Jet::cst(gu[1][1])],
-                        ];
-                        jm_vec(&m, &e_prev)
-                    }
-                    CrossTerm::ModelTranspose => jm_t_vec(&g[i - 1], &e_prev),
-                    CrossTerm::None => [Jet::cst(0.0); 2],
-                }
-            };
-            let vs = self.vsc_jet(i, &ei);
-            let c = self.params.c[i];
-            let rhs: J2 = [
-                cross[0] + ei[0] * c + f[i][0] - dxd[0] + vs[0],
-                cross[1] + ei[1] * c + f[i][1] - dxd[1] + vs[1],
-            ];
-            let v = jm_neg_solve(&g[i], &rhs);
-            xd[i] = v;
-            e[i] = ei;
-            xd_prev = v;
-            e_prev = ei;
+        let reference = [self.reference_jet(0), self.reference_jet(1)];
+        let none = [JetN::<5>::cst(0.0); 2];
+        let (x2d, e1) = self.backstep_step::<4, 5>(0, &xj, &f, &g, &reference, &none);
+        let (x3d, e2) = self.backstep_step::<3, 4>(1, &xj, &f, &g, &x2d, &e1);
+        let (x4d, e3) = self.backstep_step::<2, 3>(2, &xj, &f, &g, &x3d, &e2);
+        let (u, e4) = self.backstep_step::<1, 2>(3, &xj, &f, &g, &x4d, &e3);
+        Chain {
+            xd: [j2_value(&x2d), j2_value(&x3d), j2_value(&x4d), j2_value(&u)],
+            e: [j2_value(&e1), j2_value(&e2), j2_value(&e3), j2_value(&e4)],
         }
-        Chain { xd, e }
+    }
+
+    /// Step i of (8) on jets of M coefficients, from the previous virtual control x_id and
+    /// error e_(i−1) on P = M + 1: returns x_(i+1)d and e_i.
+    #[allow(clippy::too_many_arguments)]
+    fn backstep_step<const M: usize, const P: usize>(
+        &self,
+        i: usize,
+        xj: &[JetN<4>; 8],
+        f: &[[JetN<4>; 2]; 4],
+        g: &[[[JetN<4>; 2]; 2]; 4],
+        xd_prev: &J2<P>,
+        e_prev: &J2<P>,
+    ) -> (J2<M>, J2<M>) {
+        debug_assert_eq!(P, M + 1);
+        let xd_m: J2<M> = j2_truncate(xd_prev);
+        let ei: J2<M> = [
+            xj[2 * i].truncate::<M>() - xd_m[0],
+            xj[2 * i + 1].truncate::<M>() - xd_m[1],
+        ];
+        let dxd: J2<M> = [xd_prev[0].derivative(), xd_prev[1].derivative()];
+        let cross: J2<M> = if i == 0 {
+            [JetN::cst(0.0); 2]
+        } else {
+            let e_prev: J2<M> = j2_truncate(e_prev);
+            match self.params.cross_term {
+                CrossTerm::PaperBound => {
+                    let gu = &self.params.g_upper[i - 1];
+                    let m: JM<M> = [
+                        [JetN::cst(gu[0][0]), JetN::cst(gu[0][1])],
+                        [JetN::cst(gu[1][0]), JetN::cst(gu[1][1])],
+                    ];
+                    jm_vec(&m, &e_prev)
+                }
+                CrossTerm::ModelTranspose => jm_t_vec(&jm_truncate(&g[i - 1]), &e_prev),
+                CrossTerm::None => [JetN::cst(0.0); 2],
+            }
+        };
+        let vs = self.vsc_jet(i, &ei);
+        let c = self.params.c[i];
+        let fi: J2<M> = j2_truncate(&f[i]);
+        let rhs: J2<M> = [
+            cross[0] + ei[0] * c + fi[0] - dxd[0] + vs[0],
+            cross[1] + ei[1] * c + fi[1] - dxd[1] + vs[1],
+        ];
+        (jm_neg_solve(&jm_truncate(&g[i]), &rhs), ei)
     }
 
     /// Actual control u of (8), with the chosen treatment of the u-dependence of x4d.
@@ -1093,7 +1119,7 @@ impl HodnnController {
         };
         let phi = |s: &Self, u: &Vector2<f64>| {
             let ch = s.virtual_controls(u);
-            Vector2::new(ch.xd[3][0].c[0], ch.xd[3][1].c[0])
+            Vector2::new(ch.xd[3][0], ch.xd[3][1])
         };
         match self.params.derivative_mode {
             DerivativeMode::ModelFlowPrevU => phi(self, &u0),
@@ -1127,8 +1153,8 @@ impl HodnnController {
         let mut e = [Vector2::zeros(); 4];
         let mut xd = [Vector2::zeros(); 4];
         for i in 0..4 {
-            e[i] = Vector2::new(ch.e[i][0].c[0], ch.e[i][1].c[0]);
-            xd[i] = Vector2::new(ch.xd[i][0].c[0], ch.xd[i][1].c[0]);
+            e[i] = Vector2::new(ch.e[i][0], ch.e[i][1]);
+            xd[i] = Vector2::new(ch.xd[i][0], ch.xd[i][1]);
         }
         xd[3] = *u;
         let m = self.identifier.terms(&self.x_hat);
