@@ -591,8 +591,8 @@
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="jacobian_step" valueReference="138" description="Step of the central differences of the Jacobian of H^ in the observer" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-12" start="1e-06"/>
+    <ScalarVariable name="jacobian_step" valueReference="138" description="Jacobian of H^ in the observer (7): 0 = analytic (exact); a positive value = central differences of H^ with this step (a cross-check, 16 evaluations of H^ per sample)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 140 -->
     <ScalarVariable name="jacobian_period" valueReference="139" description="Recompute the observer's Jacobian of H^ every this many samples (eq. (7): every sample, 1; larger values trade accuracy of the correction for speed, see docs/performance.md)" causality="parameter" variability="fixed" initial="exact">

@@ -102,7 +102,8 @@ pub struct HodnnParams {
     pub g_upper: [[[f64; 2]; 2]; 3],
     pub cross_term: CrossTerm,
     pub derivative_mode: DerivativeMode,
-    /// Step of the central differences of the Ĥ Jacobian (state units).
+    /// Step of central differences for the Ĥ Jacobian (state units); 0 = the analytic
+    /// Jacobian (default).
     pub jac_step: f64,
     /// Smooth VSC of (8) on/off, and an upper bound on every adaptive K entry (paper: on, ∞).
     pub vsc_enabled: bool,
@@ -170,7 +171,7 @@ impl HodnnParams {
             ],
             cross_term: CrossTerm::PaperBound,
             derivative_mode: DerivativeMode::ModelFlowPrevU,
-            jac_step: 1e-6,
+            jac_step: 0.0,
             vsc_enabled: true,
             k_max: f64::INFINITY,
             gamma_k: 10.0,
@@ -253,6 +254,17 @@ pub struct ModelTerms {
     pub g: [Matrix2<f64>; 4],
 }
 
+/// The logistic function s(v) = 1/(1 + e^(−v)) in the two forms that cannot overflow.
+#[inline]
+pub fn logistic(v: f64) -> f64 {
+    if v >= 0.0 {
+        1.0 / (1.0 + (-v).exp())
+    } else {
+        let e = v.exp();
+        e / (1.0 + e)
+    }
+}
+
 #[inline]
 fn sub(x: &Vec8, i: usize) -> Vector2<f64> {
     Vector2::new(x[2 * i], x[2 * i + 1])
@@ -275,14 +287,7 @@ impl Identifier {
     pub fn logistic_inputs(&self, x: &Vec8) -> [f64; 8] {
         let mut z = [0.0; 8];
         for j in 0..8 {
-            let v = x[j] / self.kappa[j / 2];
-            // The two forms of s(v) that cannot overflow.
-            z[j] = if v >= 0.0 {
-                1.0 / (1.0 + (-v).exp())
-            } else {
-                let e = v.exp();
-                e / (1.0 + e)
-            };
+            z[j] = logistic(x[j] / self.kappa[j / 2]);
         }
         z
     }
@@ -318,7 +323,10 @@ impl Identifier {
         }
     }
     pub fn terms(&self, x: &Vec8) -> ModelTerms {
-        let z = self.logistic_inputs(x);
+        self.terms_at(x, self.logistic_inputs(x))
+    }
+    /// [`Identifier::terms`] with the logistic inputs z = s(x/κ) already computed.
+    fn terms_at(&self, x: &Vec8, z: [f64; 8]) -> ModelTerms {
         let zh2 = Self::regressor_h2(&z);
         let mut f = [Vector2::zeros(); 4];
         let mut g = [Matrix2::zeros(); 4];
@@ -359,14 +367,16 @@ impl Identifier {
         }
         d
     }
-    /// Identifier terms evaluated on Taylor jets (same formulas as [`Identifier::terms`]).
+    /// Identifier terms evaluated on Taylor jets (same formulas as [`Identifier::terms`]);
+    /// `z0` = [`Identifier::logistic_inputs`] at the jets' values (x[j].c[0]).
     pub fn terms_jet<const N: usize>(
         &self,
         x: &[JetN<N>; 8],
+        z0: &[f64; 8],
     ) -> ([[JetN<N>; 2]; 4], [[[JetN<N>; 2]; 2]; 4]) {
         let mut z = [JetN::<N>::cst(0.0); 8];
         for j in 0..8 {
-            z[j] = (x[j] * (1.0 / self.kappa[j / 2])).logistic();
+            z[j] = (x[j] * (1.0 / self.kappa[j / 2])).logistic_from(z0[j]);
         }
         let zh2 = Self::regressor_h2(&z);
         let mut f = [[JetN::<N>::cst(0.0); 2]; 4];
@@ -400,8 +410,13 @@ impl Identifier {
         (f, g)
     }
     /// Model vector field on jets.
-    fn flow_jet<const N: usize>(&self, x: &[JetN<N>; 8], u: &Vector2<f64>) -> [JetN<N>; 8] {
-        let (f, g) = self.terms_jet(x);
+    fn flow_jet<const N: usize>(
+        &self,
+        x: &[JetN<N>; 8],
+        z0: &[f64; 8],
+        u: &Vector2<f64>,
+    ) -> [JetN<N>; 8] {
+        let (f, g) = self.terms_jet(x, z0);
         let mut d = [JetN::<N>::cst(0.0); 8];
         for i in 0..4 {
             for o in 0..2 {
@@ -423,7 +438,13 @@ impl Identifier {
     /// coefficients. Coefficient k of every jet operation depends on coefficients 0..k alone,
     /// computed in the same order, so the result is the same to the last bit as evaluating
     /// every step at the full length, at about a third of the cost.
-    pub fn trajectory_jets<const N: usize>(&self, x: &Vec8, u: &Vector2<f64>) -> [JetN<N>; 8] {
+    /// `z0` = [`Identifier::logistic_inputs`] at x (computed once for every step).
+    pub fn trajectory_jets<const N: usize>(
+        &self,
+        x: &Vec8,
+        z0: &[f64; 8],
+        u: &Vector2<f64>,
+    ) -> [JetN<N>; 8] {
         assert!(
             (1..=5).contains(&N),
             "trajectory jets of 1 to 5 coefficients"
@@ -433,25 +454,30 @@ impl Identifier {
             xj[i] = JetN::<N>::cst(x[i]);
         }
         if N > 1 {
-            self.taylor_step::<N, 1>(&mut xj, u);
+            self.taylor_step::<N, 1>(&mut xj, z0, u);
         }
         if N > 2 {
-            self.taylor_step::<N, 2>(&mut xj, u);
+            self.taylor_step::<N, 2>(&mut xj, z0, u);
         }
         if N > 3 {
-            self.taylor_step::<N, 3>(&mut xj, u);
+            self.taylor_step::<N, 3>(&mut xj, z0, u);
         }
         if N > 4 {
-            self.taylor_step::<N, 4>(&mut xj, u);
+            self.taylor_step::<N, 4>(&mut xj, z0, u);
         }
         xj
     }
     /// One step of [`Identifier::trajectory_jets`]: coefficient M of the trajectory from the
     /// flow evaluated on its first M coefficients.
     #[inline]
-    fn taylor_step<const N: usize, const M: usize>(&self, xj: &mut [JetN<N>; 8], u: &Vector2<f64>) {
+    fn taylor_step<const N: usize, const M: usize>(
+        &self,
+        xj: &mut [JetN<N>; 8],
+        z0: &[f64; 8],
+        u: &Vector2<f64>,
+    ) {
         let truncated = xj.map(|j| j.truncate::<M>());
-        let d = self.flow_jet(&truncated, u);
+        let d = self.flow_jet(&truncated, z0, u);
         for i in 0..8 {
             xj[i].c[M] = d[i].c[M - 1] / M as f64;
         }
@@ -461,7 +487,7 @@ impl Identifier {
     pub fn output_derivative_map(&self, x: &Vec8, u: &Vector2<f64>) -> Vec8 {
         // Orders 0..3 are all Ĥ needs: jets of 4 coefficients (cheaper than the 5 of the
         // virtual controls).
-        let xj = self.trajectory_jets::<4>(x, u);
+        let xj = self.trajectory_jets::<4>(x, &self.logistic_inputs(x), u);
         let mut z = Vec8::zeros();
         for o in 0..2 {
             z[4 * o] = xj[o].c[0];
@@ -471,8 +497,110 @@ impl Identifier {
         }
         z
     }
-    /// Jacobian ∂Ĥ/∂x̂ (central differences of the exact map, step hj).
-    pub fn output_derivative_jacobian(&self, x: &Vec8, u: &Vector2<f64>, hj: f64) -> Mat8 {
+    /// Jacobian ∂Ĥ/∂x̂ of the observer (7): analytic ([`Identifier::output_derivative_jacobian`])
+    /// when `step` is 0, central differences of the exact map with that step otherwise.
+    pub fn observer_jacobian(&self, x: &Vec8, u: &Vector2<f64>, step: f64) -> Mat8 {
+        if step > 0.0 {
+            self.output_derivative_jacobian_fd(x, u, step)
+        } else {
+            self.output_derivative_jacobian(x, u)
+        }
+    }
+    /// Jacobian ∂Ĥ/∂x̂ of the output-derivative map (6), analytic, for any weights.
+    ///
+    /// With F the model flow (5) (u held), per joint o: ζ = x1o, ζ̇ = F1o,
+    /// ζ̈ = −a1o ζ̇ + Σp θg1op F2p and ζ⃛ = −a1o ζ̈ + Σp θg1op Ḟ2p, Ḟ2p = ∇F2p·F (ĝ1 and ĝ3
+    /// are constant, f̂1 and f̂3 linear, so the kinematic rows are exact). The rows then need
+    /// the flow's Jacobian A = ∂F/∂x and ∂Ḟ2p/∂x = (∇²F2p) F + Aᵀ ∇F2p, whose Hessian has the
+    /// few entries of the Section IV regressor z_h2 and of ĝ2 = θg2·z2, with z_j = s(x_j/κ):
+    /// z' = s(1 − s)/κ, z'' = s(1 − s)(1 − 2s)/κ².
+    pub fn output_derivative_jacobian(&self, x: &Vec8, u: &Vector2<f64>) -> Mat8 {
+        let z = self.logistic_inputs(x);
+        let mut dz = [0.0; 8];
+        let mut ddz = [0.0; 8];
+        for j in 0..8 {
+            let inv = 1.0 / self.kappa[j / 2];
+            let slope = z[j] * (1.0 - z[j]);
+            dz[j] = slope * inv;
+            ddz[j] = slope * (1.0 - 2.0 * z[j]) * inv * inv;
+        }
+        let m = self.terms_at(x, z);
+        let mut flow = Vec8::zeros();
+        for i in 0..4 {
+            let next = if i < 3 { sub(x, i + 1) } else { *u };
+            let v = m.f[i] + m.g[i] * next;
+            flow[2 * i] = v[0];
+            flow[2 * i + 1] = v[1];
+        }
+        // A = ∂F/∂x.
+        let mut a = Mat8::zeros();
+        for o in 0..2 {
+            a[(o, o)] = -self.a[0][o];
+            a[(4 + o, 4 + o)] = -self.a[2][o];
+            for p in 0..2 {
+                a[(o, 2 + p)] = self.theta_g[0][o][p];
+                a[(4 + o, 6 + p)] = self.theta_g[2][o][p];
+            }
+            // F4o = −a4o x4o + θh4oᵀ [z_o, z_(2+o), z_(4+o), z_(6+o)] + θg4 u
+            a[(6 + o, 6 + o)] = -self.a[3][o];
+            for k in 0..4 {
+                let j = 2 * k + o;
+                a[(6 + o, j)] += self.theta_h4[o][k] * dz[j];
+            }
+            // F2o = −a2o x2o + θh2oᵀ [z1, z2, z3, z4, z3z4, z3², z4², z7, z8] + z2 θg2o x3
+            let w = &self.theta_h2[o];
+            let tg = self.theta_g[1][o];
+            let g_x3 = tg[0] * x[4] + tg[1] * x[5];
+            a[(2 + o, 0)] = w[0] * dz[0];
+            a[(2 + o, 1)] = (w[1] + g_x3) * dz[1];
+            a[(2 + o, 2)] = (w[2] + w[4] * z[3] + 2.0 * w[5] * z[2]) * dz[2];
+            a[(2 + o, 3)] = (w[3] + w[4] * z[2] + 2.0 * w[6] * z[3]) * dz[3];
+            a[(2 + o, 2 + o)] -= self.a[1][o];
+            a[(2 + o, 4)] = z[1] * tg[0];
+            a[(2 + o, 5)] = z[1] * tg[1];
+            a[(2 + o, 6)] = w[7] * dz[6];
+            a[(2 + o, 7)] = w[8] * dz[7];
+        }
+        // ∂Ḟ2p/∂x = (∇²F2p) F + Aᵀ ∇F2p.
+        let mut d_f2_dot = [Vec8::zeros(); 2];
+        for p in 0..2 {
+            let w = &self.theta_h2[p];
+            let tg = self.theta_g[1][p];
+            let g_x3 = tg[0] * x[4] + tg[1] * x[5];
+            let mut hess = Mat8::zeros();
+            hess[(0, 0)] = w[0] * ddz[0];
+            hess[(1, 1)] = (w[1] + g_x3) * ddz[1];
+            hess[(1, 4)] = dz[1] * tg[0];
+            hess[(1, 5)] = dz[1] * tg[1];
+            hess[(4, 1)] = hess[(1, 4)];
+            hess[(5, 1)] = hess[(1, 5)];
+            hess[(2, 2)] =
+                (w[2] + w[4] * z[3] + 2.0 * w[5] * z[2]) * ddz[2] + 2.0 * w[5] * dz[2] * dz[2];
+            hess[(3, 3)] =
+                (w[3] + w[4] * z[2] + 2.0 * w[6] * z[3]) * ddz[3] + 2.0 * w[6] * dz[3] * dz[3];
+            hess[(2, 3)] = w[4] * dz[2] * dz[3];
+            hess[(3, 2)] = hess[(2, 3)];
+            hess[(6, 6)] = w[7] * ddz[6];
+            hess[(7, 7)] = w[8] * ddz[7];
+            d_f2_dot[p] = hess * flow + a.tr_mul(&a.row(2 + p).transpose());
+        }
+        let mut j = Mat8::zeros();
+        for o in 0..2 {
+            let a1 = self.a[0][o];
+            let g1 = self.theta_g[0][o];
+            let r1 = a.row(o).transpose();
+            let r2 = r1 * -a1 + a.row(2).transpose() * g1[0] + a.row(3).transpose() * g1[1];
+            let r3 = r2 * -a1 + d_f2_dot[0] * g1[0] + d_f2_dot[1] * g1[1];
+            j[(4 * o, o)] = 1.0;
+            j.set_row(4 * o + 1, &r1.transpose());
+            j.set_row(4 * o + 2, &r2.transpose());
+            j.set_row(4 * o + 3, &r3.transpose());
+        }
+        j
+    }
+    /// Jacobian ∂Ĥ/∂x̂ by central differences of the exact map, step hj (the cross-check of
+    /// the analytic [`Identifier::output_derivative_jacobian`]).
+    pub fn output_derivative_jacobian_fd(&self, x: &Vec8, u: &Vector2<f64>, hj: f64) -> Mat8 {
         let mut j = Mat8::zeros();
         for c in 0..8 {
             let mut xp = *x;
@@ -528,27 +656,32 @@ impl<const N: usize> JetN<N> {
         }
         JetN { c }
     }
-    pub fn exp(self) -> Self {
-        let mut e = [0.0; N];
-        e[0] = self.c[0].exp();
-        for k in 1..N {
-            let mut s = 0.0;
-            for j in 1..=k {
-                s += j as f64 * self.c[j] * e[k - j];
-            }
-            e[k] = s / k as f64;
-        }
-        JetN { c: e }
-    }
-    /// The logistic function s(x) = 1/(1 + e^(−x)), in the form that cannot overflow:
-    /// e^x/(1 + e^x) for x < 0 (the same function, so the same jet).
+    /// The logistic function s(v) = 1/(1 + e^(−v)) of this jet v.
     pub fn logistic(self) -> Self {
-        if self.c[0] >= 0.0 {
-            Self::cst(1.0) / (Self::cst(1.0) + (-self).exp())
-        } else {
-            let e = self.exp();
-            e / (Self::cst(1.0) + e)
+        self.logistic_from(logistic(self.c[0]))
+    }
+    /// The logistic s(v) of this jet v, given its value s(v.c[0]) (no exponential): from
+    /// s' = w v', w = s(1 − s), coefficient k ≥ 1 is (1/k) Σ_(j=1..k) j v_j w_(k−j), and
+    /// w_k = s_k − Σ_(i=0..k) s_i s_(k−i).
+    #[inline]
+    pub fn logistic_from(self, value: f64) -> Self {
+        let mut s = [0.0; N];
+        let mut w = [0.0; N];
+        s[0] = value;
+        w[0] = value * (1.0 - value);
+        for k in 1..N {
+            let mut acc = 0.0;
+            for j in 1..=k {
+                acc += j as f64 * self.c[j] * w[k - j];
+            }
+            s[k] = acc / k as f64;
+            let mut square = 0.0;
+            for i in 0..=k {
+                square += s[i] * s[k - i];
+            }
+            w[k] = s[k] - square;
         }
+        JetN { c: s }
     }
     pub fn atan(self) -> Self {
         let w = Self::cst(1.0) / (Self::cst(1.0) + self * self);
@@ -822,7 +955,9 @@ impl HodnnController {
                 }
             }
         }
-        let u_raw = self.control_law();
+        // The logistic inputs at the corrected x̂, shared by the control law and adaptation.
+        let z0 = self.identifier.logistic_inputs(&self.x_hat);
+        let u_raw = self.control_law(&z0);
         let lim = self.params.u_max;
         let u_sat = Vector2::new(u_raw[0].clamp(-lim, lim), u_raw[1].clamp(-lim, lim));
         let u_sat = if u_sat[0].is_finite() && u_sat[1].is_finite() {
@@ -830,7 +965,7 @@ impl HodnnController {
         } else {
             Vector2::new(f64::NAN, f64::NAN)
         };
-        self.adaptation(&u_sat);
+        self.adaptation(&u_sat, &z0);
         let u_out = if self.params.u_filter_tau > 0.0 && self.started {
             let a = self.params.dt / (self.params.u_filter_tau + self.params.dt);
             self.u_applied + (u_sat - self.u_applied) * a
@@ -854,7 +989,7 @@ impl HodnnController {
         let rhs = |x: &Vec8| -> Vec8 {
             let mut d = id.flow(x, &u);
             if p.observer_mode == ObserverMode::Continuous {
-                let jac = id.output_derivative_jacobian(x, &u, p.jac_step);
+                let jac = id.observer_jacobian(x, &u, p.jac_step);
                 let mut v = Vec8::zeros();
                 for o in 0..2 {
                     let r = y[o] - x[o];
@@ -981,11 +1116,9 @@ impl HodnnController {
         }
         let p = &self.params;
         if self.jacobian_age == 0 || self.jacobian_age >= p.jacobian_period.max(1) {
-            self.jacobian = self.identifier.output_derivative_jacobian(
-                &self.x_hat,
-                &self.u_applied,
-                p.jac_step,
-            );
+            self.jacobian =
+                self.identifier
+                    .observer_jacobian(&self.x_hat, &self.u_applied, p.jac_step);
             self.jacobian_age = 0;
         }
         self.jacobian_age += 1;
@@ -1049,9 +1182,12 @@ impl HodnnController {
     /// order 4: step i works on jets of 4 − i coefficients (the reference on 5), and the
     /// trajectory and model terms on 4. Every coefficient kept is computed exactly as on full
     /// jets (coefficient k depends on coefficients 0..k only).
-    fn virtual_controls(&self, u_flow: &Vector2<f64>) -> Chain {
-        let xj = self.identifier.trajectory_jets::<4>(&self.x_hat, u_flow);
-        let (f, g) = self.identifier.terms_jet(&xj);
+    /// `z0` = the logistic inputs at x̂.
+    fn virtual_controls(&self, z0: &[f64; 8], u_flow: &Vector2<f64>) -> Chain {
+        let xj = self
+            .identifier
+            .trajectory_jets::<4>(&self.x_hat, z0, u_flow);
+        let (f, g) = self.identifier.terms_jet(&xj, z0);
         let reference = [self.reference_jet(0), self.reference_jet(1)];
         let none = [JetN::<5>::cst(0.0); 2];
         let (x2d, e1) = self.backstep_step::<4, 5>(0, &xj, &f, &g, &reference, &none);
@@ -1111,14 +1247,14 @@ impl HodnnController {
     }
 
     /// Actual control u of (8), with the chosen treatment of the u-dependence of x4d.
-    fn control_law(&mut self) -> Vector2<f64> {
+    fn control_law(&mut self, z0: &[f64; 8]) -> Vector2<f64> {
         let u0 = if self.u_applied[0].is_finite() {
             self.u_applied
         } else {
             Vector2::zeros()
         };
         let phi = |s: &Self, u: &Vector2<f64>| {
-            let ch = s.virtual_controls(u);
+            let ch = s.virtual_controls(z0, u);
             Vector2::new(ch.xd[3][0], ch.xd[3][1])
         };
         match self.params.derivative_mode {
@@ -1143,13 +1279,13 @@ impl HodnnController {
 
     /// Adaptation laws (9), Euler over one sample, with the optional leakage target,
     /// projection, K bound and dead band.
-    fn adaptation(&mut self, u: &Vector2<f64>) {
+    fn adaptation(&mut self, u: &Vector2<f64>, z0: &[f64; 8]) {
         let uf = if u[0].is_finite() {
             *u
         } else {
             Vector2::zeros()
         };
-        let ch = self.virtual_controls(&uf);
+        let ch = self.virtual_controls(z0, &uf);
         let mut e = [Vector2::zeros(); 4];
         let mut xd = [Vector2::zeros(); 4];
         for i in 0..4 {
@@ -1157,7 +1293,7 @@ impl HodnnController {
             xd[i] = Vector2::new(ch.xd[i][0], ch.xd[i][1]);
         }
         xd[3] = *u;
-        let m = self.identifier.terms(&self.x_hat);
+        let m = self.identifier.terms_at(&self.x_hat, *z0);
         self.diag.e = [
             [e[0][0], e[0][1]],
             [e[1][0], e[1][1]],
@@ -1518,7 +1654,8 @@ mod tests {
         let zh2 = Identifier::regressor_h2(&z);
         let before = c.identifier.theta_h2;
         let u = Vector2::zeros();
-        c.adaptation(&u);
+        let z0 = c.identifier.logistic_inputs(&c.x_hat);
+        c.adaptation(&u, &z0);
         let e2 = c.diag.e[1][0];
         assert!(e2 > 0.0);
         for k in 0..9 {
@@ -1536,7 +1673,8 @@ mod tests {
         q.leak_to_initial = true;
         let mut d = HodnnController::new(q);
         d.identifier.theta_h2[0][0] = 1.0;
-        d.adaptation(&u);
+        let z0 = d.identifier.logistic_inputs(&d.x_hat);
+        d.adaptation(&u, &z0);
         // e2 = 0 here (everything at rest), so θ̇h = −Γh σh (θh − θh(0)) = −10: one step of 1 ms.
         let w = d.identifier.theta_h2[0][0];
         assert!((w - 0.99).abs() < 1e-12, "{w}");
@@ -1553,7 +1691,8 @@ mod tests {
         // Enormous errors and virtual controls push the adaptation hard, for many samples.
         for _ in 0..200 {
             c.x_hat = Vec8::from_column_slice(&[3.0, -3.0, 5.0, -5.0, 10.0, -10.0, 20.0, -20.0]);
-            c.adaptation(&Vector2::new(15.0, -15.0));
+            let z0 = c.identifier.logistic_inputs(&c.x_hat);
+            c.adaptation(&Vector2::new(15.0, -15.0), &z0);
         }
         let det = |m: &[[f64; 2]; 2]| m[0][0] * m[1][1] - m[0][1] * m[1][0];
         for i in [1usize, 3] {
@@ -1584,7 +1723,8 @@ mod tests {
         });
         for _ in 0..200 {
             free.x_hat = Vec8::from_column_slice(&[3.0, -3.0, 5.0, -5.0, 10.0, -10.0, 20.0, -20.0]);
-            free.adaptation(&Vector2::new(15.0, -15.0));
+            let z0 = free.identifier.logistic_inputs(&free.x_hat);
+            free.adaptation(&Vector2::new(15.0, -15.0), &z0);
         }
         let moved = (free.identifier.theta_g[1][0][0] - t0[1][0][0]).abs();
         assert!(
@@ -1610,22 +1750,72 @@ mod tests {
 mod jacobian_tests {
     use super::*;
 
+    /// Every weight of the identifier non-zero (the paper's a_io and ĝ1 included), so each
+    /// term of the analytic Jacobian is exercised.
+    fn busy_identifier() -> Identifier {
+        let mut p = HodnnParams::paper();
+        p.logistic_scale = [2.0, 1.5, 4.0, 3.0];
+        p.theta_g[0] = [[1.1, 0.2], [-0.3, 0.9]];
+        p.theta_g[2] = [[0.8, -0.1], [0.25, 1.2]];
+        p.a[1] = [0.7, 1.3];
+        let mut id = Identifier::from_params(&p);
+        id.theta_h1 = [0.3, -0.2];
+        id.theta_h3 = [-0.4, 0.6];
+        for o in 0..2 {
+            for k in 0..9 {
+                id.theta_h2[o][k] = 0.5 * ((3 * k + 7 * o) as f64).sin() + 0.1;
+            }
+            for k in 0..4 {
+                id.theta_h4[o][k] = 0.7 * ((5 * k + 2 * o) as f64).cos();
+            }
+        }
+        id
+    }
+
     #[test]
     fn the_finite_difference_jacobian_of_h_is_accurate() {
-        // Central differences of the exact (jet) map with the default step, against a
-        // Richardson extrapolation of steps 1e-3 and 5e-4 (error O(h^4) ~ 1e-12).
+        // Central differences of the exact (jet) map with step 1e-6, against a Richardson
+        // extrapolation of steps 1e-3 and 5e-4 (error O(h^4) ~ 1e-12).
         let p = HodnnParams::recommended();
         let id = Identifier::from_params(&p);
         let x = Vec8::from_column_slice(&[0.8, -0.4, 1.1, -0.7, 0.9, -0.2, 2.0, -1.5]);
         let u = Vector2::new(1.2, -0.6);
-        let jac = id.output_derivative_jacobian(&x, &u, p.jac_step);
-        let j1 = id.output_derivative_jacobian(&x, &u, 1e-3);
-        let j2 = id.output_derivative_jacobian(&x, &u, 5e-4);
+        let jac = id.output_derivative_jacobian_fd(&x, &u, 1e-6);
+        let j1 = id.output_derivative_jacobian_fd(&x, &u, 1e-3);
+        let j2 = id.output_derivative_jacobian_fd(&x, &u, 5e-4);
         let reference = (j2 * 4.0 - j1) / 3.0;
         let scale = reference.abs().max();
         let err = (jac - reference).abs().max() / scale;
         println!("relative error of the Jacobian of H^: {err:e}");
         assert!(err < 1e-8, "{err:e}");
         assert!(jac.determinant().abs() > 0.0);
+    }
+
+    #[test]
+    fn the_analytic_jacobian_of_h_agrees_with_differences_of_the_jet_map() {
+        // Richardson-extrapolated central differences of the exact jet map (error ~1e-12)
+        // against the analytic Jacobian, at states on both sides of the logistic centres.
+        let cases = [
+            (Identifier::from_params(&HodnnParams::recommended()), 1.0),
+            (busy_identifier(), 1.0),
+            (busy_identifier(), -1.7),
+        ];
+        for (id, sign) in cases {
+            let x = Vec8::from_column_slice(&[0.8, -0.4, 1.1, -0.7, 0.9, -0.2, 2.0, -1.5]) * sign;
+            let u = Vector2::new(1.2, -0.6);
+            let analytic = id.output_derivative_jacobian(&x, &u);
+            let j1 = id.output_derivative_jacobian_fd(&x, &u, 1e-3);
+            let j2 = id.output_derivative_jacobian_fd(&x, &u, 5e-4);
+            let reference = (j2 * 4.0 - j1) / 3.0;
+            let err = (analytic - reference).abs().max() / reference.abs().max();
+            println!("analytic vs differences, relative: {err:e}");
+            assert!(err < 1e-9, "{err:e}\n{analytic}\n{reference}");
+            // The step switch selects the method.
+            assert_eq!(id.observer_jacobian(&x, &u, 0.0), analytic);
+            assert_eq!(
+                id.observer_jacobian(&x, &u, 1e-3),
+                id.output_derivative_jacobian_fd(&x, &u, 1e-3)
+            );
+        }
     }
 }
