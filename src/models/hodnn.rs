@@ -805,9 +805,13 @@ fn jm_truncate<const N: usize, const M: usize>(m: &JM<N>) -> JM<M> {
 
 /// Backstepping of (8) at one sample: virtual controls x2d, x3d, x4d, u (`xd[0..4]`) and
 /// the errors e1..e4 (`e[0..4]`), per joint.
+#[derive(Clone, Copy, Debug)]
 struct Chain {
     xd: [[f64; 2]; 4],
     e: [[f64; 2]; 4],
+    /// ∂x4d/∂u_flow: how x4d moves with the u held in the model flow (see
+    /// [`HodnnController::chain_at`]).
+    x4d_du: Matrix2<f64>,
 }
 
 /// Diagnostics of the last sample (for studies; not needed by a caller).
@@ -957,7 +961,7 @@ impl HodnnController {
         }
         // The logistic inputs at the corrected x̂, shared by the control law and adaptation.
         let z0 = self.identifier.logistic_inputs(&self.x_hat);
-        let u_raw = self.control_law(&z0);
+        let (u_raw, chain, u_flow) = self.control_law(&z0);
         let lim = self.params.u_max;
         let u_sat = Vector2::new(u_raw[0].clamp(-lim, lim), u_raw[1].clamp(-lim, lim));
         let u_sat = if u_sat[0].is_finite() && u_sat[1].is_finite() {
@@ -965,7 +969,13 @@ impl HodnnController {
         } else {
             Vector2::new(f64::NAN, f64::NAN)
         };
-        self.adaptation(&u_sat, &z0);
+        let u_adapt = if u_sat[0].is_finite() {
+            u_sat
+        } else {
+            Vector2::zeros()
+        };
+        let chain = self.chain_at(&chain, &u_flow, &u_adapt);
+        self.adaptation(&u_sat, &z0, &chain);
         let u_out = if self.params.u_filter_tau > 0.0 && self.started {
             let a = self.params.dt / (self.params.u_filter_tau + self.params.dt);
             self.u_applied + (u_sat - self.u_applied) * a
@@ -1194,10 +1204,39 @@ impl HodnnController {
         let (x3d, e2) = self.backstep_step::<3, 4>(1, &xj, &f, &g, &x2d, &e1);
         let (x4d, e3) = self.backstep_step::<2, 3>(2, &xj, &f, &g, &x3d, &e2);
         let (u, e4) = self.backstep_step::<1, 2>(3, &xj, &f, &g, &x4d, &e3);
+        // u_flow enters the chain only through ẋ4 = f̂4 + ĝ4 u, whose first consequence is
+        // the ∂f̂2/∂x4 ẋ4 in ẋ3d (the motor-rate regressors z7, z8 of f̂2): x4d = −ĝ3⁻¹(… − ẋ3d)
+        // with ẋ3d ∋ −ĝ2⁻¹ ∂f̂2/∂x4 ĝ4 u, so ∂x4d/∂u = −ĝ3⁻¹ ĝ2⁻¹ ∂f̂2/∂x4 ĝ4.
+        let id = &self.identifier;
+        let value =
+            |m: &JM<4>| Matrix2::new(m[0][0].c[0], m[0][1].c[0], m[1][0].c[0], m[1][1].c[0]);
+        let slope = |j: usize| z0[j] * (1.0 - z0[j]) / id.kappa[3];
+        let df2_dx4 = Matrix2::new(
+            id.theta_h2[0][7] * slope(6),
+            id.theta_h2[0][8] * slope(7),
+            id.theta_h2[1][7] * slope(6),
+            id.theta_h2[1][8] * slope(7),
+        );
+        let x4d_du = match (value(&g[2]).try_inverse(), value(&g[1]).try_inverse()) {
+            (Some(g3_inv), Some(g2_inv)) => -(g3_inv * g2_inv * df2_dx4 * value(&g[3])),
+            _ => Matrix2::from_element(f64::NAN),
+        };
         Chain {
             xd: [j2_value(&x2d), j2_value(&x3d), j2_value(&x4d), j2_value(&u)],
             e: [j2_value(&e1), j2_value(&e2), j2_value(&e3), j2_value(&e4)],
+            x4d_du,
         }
+    }
+
+    /// The chain of (8) with `u` held in the model flow, from the chain evaluated with `u0`:
+    /// only x4d and e4 (and u) depend on the u of the flow, x4d affinely (exact, see
+    /// [`HodnnController::virtual_controls`]). Saves the adaptation a second evaluation.
+    fn chain_at(&self, chain: &Chain, u0: &Vector2<f64>, u: &Vector2<f64>) -> Chain {
+        let x4d = Vector2::new(chain.xd[2][0], chain.xd[2][1]) + chain.x4d_du * (u - u0);
+        let mut moved = *chain;
+        moved.xd[2] = [x4d[0], x4d[1]];
+        moved.e[3] = [self.x_hat[6] - x4d[0], self.x_hat[7] - x4d[1]];
+        moved
     }
 
     /// Step i of (8) on jets of M coefficients, from the previous virtual control x_id and
@@ -1247,26 +1286,25 @@ impl HodnnController {
     }
 
     /// Actual control u of (8), with the chosen treatment of the u-dependence of x4d.
-    fn control_law(&mut self, z0: &[f64; 8]) -> Vector2<f64> {
+    /// Returns u, the chain of (8) it came from and the u held in that chain's model flow.
+    fn control_law(&self, z0: &[f64; 8]) -> (Vector2<f64>, Chain, Vector2<f64>) {
         let u0 = if self.u_applied[0].is_finite() {
             self.u_applied
         } else {
             Vector2::zeros()
         };
-        let phi = |s: &Self, u: &Vector2<f64>| {
-            let ch = s.virtual_controls(z0, u);
-            Vector2::new(ch.xd[3][0], ch.xd[3][1])
-        };
-        match self.params.derivative_mode {
-            DerivativeMode::ModelFlowPrevU => phi(self, &u0),
+        let control = |ch: &Chain| Vector2::new(ch.xd[3][0], ch.xd[3][1]);
+        let chain = self.virtual_controls(z0, &u0);
+        let phi0 = control(&chain);
+        let u = match self.params.derivative_mode {
+            DerivativeMode::ModelFlowPrevU => phi0,
             DerivativeMode::ModelFlowSolve => {
-                let phi0 = phi(self, &u0);
                 let du = 1e-3;
                 let mut d = Matrix2::zeros();
                 for c in 0..2 {
                     let mut up = u0;
                     up[c] += du;
-                    let col = (phi(self, &up) - phi0) / du;
+                    let col = (control(&self.virtual_controls(z0, &up)) - phi0) / du;
                     d.set_column(c, &col);
                 }
                 match (Matrix2::identity() - d).try_inverse() {
@@ -1274,18 +1312,14 @@ impl HodnnController {
                     None => phi0,
                 }
             }
-        }
+        };
+        (u, chain, u0)
     }
 
     /// Adaptation laws (9), Euler over one sample, with the optional leakage target,
     /// projection, K bound and dead band.
-    fn adaptation(&mut self, u: &Vector2<f64>, z0: &[f64; 8]) {
-        let uf = if u[0].is_finite() {
-            *u
-        } else {
-            Vector2::zeros()
-        };
-        let ch = self.virtual_controls(z0, &uf);
+    /// `ch` = the chain of (8) with u (0 if not finite) held in the model flow.
+    fn adaptation(&mut self, u: &Vector2<f64>, z0: &[f64; 8], ch: &Chain) {
         let mut e = [Vector2::zeros(); 4];
         let mut xd = [Vector2::zeros(); 4];
         for i in 0..4 {
@@ -1536,6 +1570,71 @@ crate::impl_codec!(HodnnController {
 mod tests {
     use super::*;
 
+    /// The adaptation (9) of one sample with u held in the model flow.
+    fn adapt(c: &mut HodnnController, u: &Vector2<f64>) {
+        let z0 = c.identifier.logistic_inputs(&c.x_hat);
+        let chain = c.virtual_controls(&z0, u);
+        c.adaptation(u, &z0, &chain);
+    }
+
+    #[test]
+    fn the_chain_moves_affinely_with_the_u_of_the_model_flow() {
+        // chain_at (x4d + ∂x4d/∂u Δu) against a full evaluation of (8) with the other u, with
+        // every regressor weight non-zero, the VSC terms and both cross terms.
+        for cross_term in [CrossTerm::ModelTranspose, CrossTerm::PaperBound] {
+            let mut p = HodnnParams::recommended();
+            p.cross_term = cross_term;
+            p.vsc_enabled = true;
+            let mut c = HodnnController::new(p);
+            for o in 0..2 {
+                for k in 0..9 {
+                    c.identifier.theta_h2[o][k] = 0.5 * ((3 * k + 7 * o) as f64).sin() + 0.1;
+                }
+                for k in 0..4 {
+                    c.identifier.theta_h4[o][k] = 0.7 * ((5 * k + 2 * o) as f64).cos();
+                }
+                for i in 0..4 {
+                    c.k_vsc[i][o] = [0.3, 0.1, 0.2, 0.05, 0.07];
+                }
+            }
+            c.identifier.theta_g[0] = [[1.1, 0.2], [-0.3, 0.9]];
+            c.identifier.theta_g[2] = [[0.8, -0.1], [0.25, 1.2]];
+            c.xd_prev = [Vector2::new(0.4, -0.2); 4];
+            c.x_hat = Vec8::from_column_slice(&[0.8, -0.4, 1.1, -0.7, 0.9, -0.2, 2.0, -1.5]);
+            c.reference = [[0.5, 0.3, -0.2, 1.0, -2.0], [-0.4, 0.1, 0.6, -1.5, 3.0]];
+            let z0 = c.identifier.logistic_inputs(&c.x_hat);
+            let u0 = Vector2::new(1.2, -0.6);
+            let u1 = Vector2::new(-7.0, 11.0);
+            let full = c.virtual_controls(&z0, &u1);
+            let moved = c.chain_at(&c.virtual_controls(&z0, &u0), &u0, &u1);
+            assert!(
+                full.x4d_du.amax() > 1e-3,
+                "u must reach x4d: {}",
+                full.x4d_du
+            );
+            for i in 0..4 {
+                for o in 0..2 {
+                    let e = (moved.e[i][o] - full.e[i][o]).abs();
+                    assert!(
+                        e < 1e-12 * (1.0 + full.e[i][o].abs()),
+                        "e{} {o}: {e:e}",
+                        i + 1
+                    );
+                }
+            }
+            for i in 0..3 {
+                for o in 0..2 {
+                    let e = (moved.xd[i][o] - full.xd[i][o]).abs();
+                    assert!(
+                        e < 1e-12 * (1.0 + full.xd[i][o].abs()),
+                        "x{}d {o}: {e:e}",
+                        i + 2
+                    );
+                }
+            }
+        }
+    }
+
     /// A model that is (almost exactly) linear: a = 0, θh = 0, ĝ constant; the logistic input
     /// of ĝ2 = θg2·z2 sits at s(0) = 1/2 because κ1 is huge.
     fn linear_params() -> HodnnParams {
@@ -1654,8 +1753,7 @@ mod tests {
         let zh2 = Identifier::regressor_h2(&z);
         let before = c.identifier.theta_h2;
         let u = Vector2::zeros();
-        let z0 = c.identifier.logistic_inputs(&c.x_hat);
-        c.adaptation(&u, &z0);
+        adapt(&mut c, &u);
         let e2 = c.diag.e[1][0];
         assert!(e2 > 0.0);
         for k in 0..9 {
@@ -1673,8 +1771,7 @@ mod tests {
         q.leak_to_initial = true;
         let mut d = HodnnController::new(q);
         d.identifier.theta_h2[0][0] = 1.0;
-        let z0 = d.identifier.logistic_inputs(&d.x_hat);
-        d.adaptation(&u, &z0);
+        adapt(&mut d, &u);
         // e2 = 0 here (everything at rest), so θ̇h = −Γh σh (θh − θh(0)) = −10: one step of 1 ms.
         let w = d.identifier.theta_h2[0][0];
         assert!((w - 0.99).abs() < 1e-12, "{w}");
@@ -1691,8 +1788,7 @@ mod tests {
         // Enormous errors and virtual controls push the adaptation hard, for many samples.
         for _ in 0..200 {
             c.x_hat = Vec8::from_column_slice(&[3.0, -3.0, 5.0, -5.0, 10.0, -10.0, 20.0, -20.0]);
-            let z0 = c.identifier.logistic_inputs(&c.x_hat);
-            c.adaptation(&Vector2::new(15.0, -15.0), &z0);
+            adapt(&mut c, &Vector2::new(15.0, -15.0));
         }
         let det = |m: &[[f64; 2]; 2]| m[0][0] * m[1][1] - m[0][1] * m[1][0];
         for i in [1usize, 3] {
@@ -1723,8 +1819,7 @@ mod tests {
         });
         for _ in 0..200 {
             free.x_hat = Vec8::from_column_slice(&[3.0, -3.0, 5.0, -5.0, 10.0, -10.0, 20.0, -20.0]);
-            let z0 = free.identifier.logistic_inputs(&free.x_hat);
-            free.adaptation(&Vector2::new(15.0, -15.0), &z0);
+            adapt(&mut free, &Vector2::new(15.0, -15.0));
         }
         let moved = (free.identifier.theta_g[1][0][0] - t0[1][0][0]).abs();
         assert!(
