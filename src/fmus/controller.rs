@@ -25,8 +25,9 @@ use crate::models::hodnn::{CrossTerm, DerivativeMode, ObserverMode};
 pub struct ControllerFmu {
     controller: SampledController,
     measurement: Measurement,
-    /// The sample due now, computed for `measurement` by an output read.
-    tentative: Option<ControllerState>,
+    /// The sample due now, computed for `measurement` by an output read (a buffer kept
+    /// across steps, so that no state is moved on the hot path).
+    tentative: Tentative,
     /// Whether the master has set the measurement since the last step.
     fresh: bool,
     time: f64,
@@ -34,6 +35,41 @@ pub struct ControllerFmu {
     warning: Option<String>,
     /// Whether the warning about communication steps longer than a sample was given.
     long_step_warned: bool,
+}
+
+/// A buffer for the tentative sample and whether it holds one.
+#[derive(Clone)]
+struct Tentative {
+    state: ControllerState,
+    ready: bool,
+}
+
+impl Tentative {
+    fn empty() -> Self {
+        Tentative {
+            state: SampledController::new(ControllerParams::default_configuration()).state,
+            ready: false,
+        }
+    }
+    fn get(&self) -> Option<&ControllerState> {
+        self.ready.then_some(&self.state)
+    }
+}
+
+/// Encoded as an `Option<ControllerState>`.
+impl Codec for Tentative {
+    fn encode(&self, out: &mut Vec<u8>) {
+        self.ready.encode(out);
+        if self.ready {
+            self.state.encode(out);
+        }
+    }
+    fn decode(r: &mut Reader) -> Result<Self, DecodeError> {
+        match Option::<ControllerState>::decode(r)? {
+            Some(state) => Ok(Tentative { state, ready: true }),
+            None => Ok(Tentative::empty()),
+        }
+    }
 }
 
 /// The FMU state: everything but a pending warning (already logged when the state is taken).
@@ -199,17 +235,19 @@ impl ControllerFmu {
     /// else the last committed state.
     fn view(&mut self) -> &ControllerState {
         let due = self.fresh && self.controller.sample_due_at(self.time);
-        if due && self.tentative.is_none() {
-            self.tentative = Some(self.controller.tentative(&self.measurement));
+        if due && !self.tentative.ready {
+            self.controller
+                .tentative_into(&mut self.tentative.state, &self.measurement);
+            self.tentative.ready = true;
         }
-        match &self.tentative {
+        match self.tentative.get() {
             Some(s) if due && s.output.iter().all(|u| u.is_finite()) => s,
             _ => &self.controller.state,
         }
     }
 
     fn parameters_changed(&mut self) {
-        self.tentative = None;
+        self.tentative.ready = false;
         if !self.initialized {
             self.controller.initialize(self.time);
         }
@@ -220,7 +258,7 @@ impl ControllerFmu {
         let before = self.measurement;
         update(&mut self.measurement);
         if self.measurement != before {
-            self.tentative = None;
+            self.tentative.ready = false;
         }
     }
 }
@@ -237,7 +275,7 @@ impl FmuModel for ControllerFmu {
                 y: [0.0; 2],
                 command: [0.0; 2],
             },
-            tentative: None,
+            tentative: Tentative::empty(),
             fresh: false,
             time: 0.0,
             initialized: false,
@@ -428,7 +466,7 @@ impl FmuModel for ControllerFmu {
         }
         self.time = start_time;
         self.controller.initialize(start_time);
-        self.tentative = None;
+        self.tentative.ready = false;
         self.initialized = true;
         Ok(())
     }
@@ -447,12 +485,9 @@ impl FmuModel for ControllerFmu {
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelFailure> {
         self.time = t;
         let alarm_before = self.controller.state.alarm;
-        let pre = if self.controller.sample_due_at(t) {
-            self.tentative.take()
-        } else {
-            None
-        };
-        self.tentative = None;
+        let pre = (self.controller.sample_due_at(t) && self.tentative.ready)
+            .then_some(&mut self.tentative.state);
+        self.tentative.ready = false;
         self.fresh = false;
         if let Err(f) = self.controller.advance(t, h, &self.measurement, pre) {
             return Err(ModelFailure::discard(format!(

@@ -303,6 +303,12 @@ impl SampledController {
         s
     }
 
+    /// [`SampledController::tentative`] into a buffer the caller keeps (no state is moved).
+    pub fn tentative_into(&self, out: &mut ControllerState, m: &Measurement) {
+        out.clone_from(&self.state);
+        self.sample(out, m);
+    }
+
     /// The most sample instants one call of [`SampledController::advance`] runs.
     pub const MAX_SAMPLES_PER_STEP: f64 = 1e7;
 
@@ -312,27 +318,35 @@ impl SampledController {
     }
 
     /// Runs every sample instant in [t, t + h) with the measurement held, then holds u.
-    /// `precomputed` is a state returned by `tentative` for the same measurement at t. If a
-    /// sample yields a non-finite u, nothing changes and the cause is returned.
+    /// `precomputed` is a state made by `tentative`/`tentative_into` for the same measurement
+    /// at t; it is advanced in place and swapped in (it then holds the previous state). If a
+    /// sample yields a non-finite u, `self` does not change and the cause is returned.
     pub fn advance(
         &mut self,
         t: f64,
         h: f64,
         m: &Measurement,
-        precomputed: Option<ControllerState>,
+        precomputed: Option<&mut ControllerState>,
     ) -> Result<(), SampleFailure> {
-        let mut state = precomputed.unwrap_or_else(|| self.state.clone());
-        if let Some(f) = self.failure(&state) {
+        let mut scratch;
+        let state = match precomputed {
+            Some(s) => s,
+            None => {
+                scratch = self.state.clone();
+                &mut scratch
+            }
+        };
+        if let Some(f) = self.failure(state) {
             return Err(f);
         }
         let end = t + h - 1e-6 * self.params.sample_period;
         while self.sample_time(state.next_sample) < end {
-            self.sample(&mut state, m);
-            if let Some(f) = self.failure(&state) {
+            self.sample(state, m);
+            if let Some(f) = self.failure(state) {
                 return Err(f);
             }
         }
-        self.state = state;
+        std::mem::swap(&mut self.state, state);
         Ok(())
     }
 
@@ -455,9 +469,16 @@ mod tests {
         let mut a = SampledController::new(ControllerParams::default_configuration());
         let mut b = a.clone();
         let m = still([0.3, 0.1]);
-        let pre = a.tentative(&m);
-        a.advance(0.0, 0.001, &m, Some(pre)).unwrap();
+        let mut pre = a.tentative(&m);
+        a.advance(0.0, 0.001, &m, Some(&mut pre)).unwrap();
         b.advance(0.0, 0.001, &m, None).unwrap();
+        assert_eq!(a.state, b.state);
+        // The same through a kept buffer, over a second sample.
+        let m2 = still([0.2, 0.05]);
+        let mut buffer = a.state.clone();
+        a.tentative_into(&mut buffer, &m2);
+        a.advance(0.001, 0.001, &m2, Some(&mut buffer)).unwrap();
+        b.advance(0.001, 0.001, &m2, None).unwrap();
         assert_eq!(a.state, b.state);
     }
 
