@@ -897,6 +897,47 @@ fn observer_chain_gain(poles: &[f64; 4], dt: f64) -> Vector4<f64> {
     phid * oinv * Vector4::new(0.0, 0.0, 0.0, 1.0)
 }
 
+/// Whether the rows of ζ are exactly unit rows and those of ζ̇ exactly free of x3, x4.
+fn is_block_triangular(j: &Mat8) -> bool {
+    (0..2).all(|o| {
+        (0..8).all(|c| j[(4 * o, c)] == if c == o { 1.0 } else { 0.0 })
+            && (4..8).all(|c| j[(4 * o + 1, c)] == 0.0)
+    })
+}
+
+/// Solves [∂Ĥ/∂x̂] Δx = Δζ. The analytic Jacobian is block triangular: the rows of ζ are unit
+/// rows (Δx1 = Δζ), the rows of ζ̇ involve x1, x2 only, leaving a 2×2 system for Δx2 and a
+/// 4×4 one for Δx3, Δx4 (det J = det of the two blocks). Any other matrix (central
+/// differences) goes through a full LU. None if singular.
+fn solve_output_derivative_system(j: &Mat8, dz: &Vec8) -> Option<Vec8> {
+    if !is_block_triangular(j) {
+        return j.lu().solve(dz);
+    }
+    let mut dx = Vec8::zeros();
+    dx[0] = dz[0];
+    dx[1] = dz[4];
+    let rate_rows = [1, 5];
+    let m2 = Matrix2::from_fn(|r, c| j[(rate_rows[r], 2 + c)]);
+    let rhs2 = Vector2::from_fn(|r, _| {
+        let row = rate_rows[r];
+        dz[row] - j[(row, 0)] * dx[0] - j[(row, 1)] * dx[1]
+    });
+    let dx2 = m2.try_inverse()? * rhs2;
+    dx[2] = dx2[0];
+    dx[3] = dx2[1];
+    let upper_rows = [2, 3, 6, 7];
+    let m4 = Matrix4::from_fn(|r, c| j[(upper_rows[r], 4 + c)]);
+    let rhs4 = Vector4::from_fn(|r, _| {
+        let row = upper_rows[r];
+        dz[row] - (0..4).map(|c| j[(row, c)] * dx[c]).sum::<f64>()
+    });
+    let dx34 = m4.lu().solve(&rhs4)?;
+    for k in 0..4 {
+        dx[4 + k] = dx34[k];
+    }
+    Some(dx)
+}
+
 #[inline]
 fn atan_sat(v: f64) -> f64 {
     std::f64::consts::FRAC_2_PI * v.atan()
@@ -1140,7 +1181,7 @@ impl HodnnController {
                 dz[4 * o + k] = self.observer_gain[k] * r;
             }
         }
-        match jac.lu().solve(&dz) {
+        match solve_output_derivative_system(&jac, &dz) {
             Some(dx) => self.x_hat += dx,
             None => self.x_hat.fill(f64::NAN),
         }
@@ -1884,6 +1925,33 @@ mod jacobian_tests {
         println!("relative error of the Jacobian of H^: {err:e}");
         assert!(err < 1e-8, "{err:e}");
         assert!(jac.determinant().abs() > 0.0);
+    }
+
+    #[test]
+    fn the_block_solve_of_the_observer_correction_matches_a_full_lu() {
+        let x = Vec8::from_column_slice(&[0.8, -0.4, 1.1, -0.7, 0.9, -0.2, 2.0, -1.5]);
+        let u = Vector2::new(1.2, -0.6);
+        let dz = Vec8::from_column_slice(&[1.0, -2.0, 3.0, 0.5, -0.25, 4.0, -1.0, 2.0]);
+        for id in [
+            busy_identifier(),
+            Identifier::from_params(&HodnnParams::recommended()),
+        ] {
+            let analytic = id.output_derivative_jacobian(&x, &u);
+            let differences = id.output_derivative_jacobian_fd(&x, &u, 1e-5);
+            assert!(is_block_triangular(&analytic));
+            assert!(!is_block_triangular(&differences));
+            for jac in [analytic, differences] {
+                let ours = solve_output_derivative_system(&jac, &dz).expect("regular");
+                let lu = jac.lu().solve(&dz).expect("regular");
+                let err = (ours - lu).amax() / lu.amax();
+                assert!(err < 1e-12, "{err:e}");
+            }
+        }
+        // A singular block is refused, as the full matrix is singular.
+        let mut singular = Identifier::from_params(&HodnnParams::paper());
+        singular.theta_g[0] = [[1.0, 2.0], [0.5, 1.0]];
+        let jac = singular.output_derivative_jacobian(&x, &u);
+        assert!(solve_output_derivative_system(&jac, &dz).is_none());
     }
 
     #[test]
