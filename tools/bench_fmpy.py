@@ -3,10 +3,11 @@ inputs, get 2 outputs, set 2 inputs, two doSteps per communication step) around 
 FMUs and around two PassThrough FMUs built from the same FMI layer (dist/bench/). Prints the
 time per communication step and the ratio (issue 5 target: within 1.25x of the floor).
 
-    .venv/bin/python tools/bench_fmpy.py [--stop 40] [--repeat 3]
+    .venv/bin/python tools/bench_fmpy.py [--stop 10] [--repeat 15]
 """
 
 import argparse
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -58,15 +59,21 @@ def run(kind, stop, h):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--stop", type=float, default=40.0)
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--stop", type=float, default=10.0)
+    ap.add_argument("--repeat", type=int, default=15)
     args = ap.parse_args()
-    best = {}
-    for kind in ("floor", "project"):
-        best[kind] = min(run(kind, args.stop, 0.001) for _ in range(args.repeat))
-        print(f"{kind:8s}: {best[kind] * 1e6:8.1f} us per communication step (best of {args.repeat}, "
-              f"{args.stop} s at 1 ms)")
-    print(f"ratio project / floor: {best['project'] / best['floor']:.3f}")
+    # Floor and project runs alternate, so that a slow spell of the machine hits both.
+    times = {"floor": [], "project": []}
+    for _ in range(args.repeat):
+        for kind in times:
+            times[kind].append(run(kind, args.stop, 0.001))
+    stats = {}
+    for kind, ts in times.items():
+        stats[kind] = (min(ts), statistics.median(ts))
+        print(f"{kind:8s}: best {stats[kind][0] * 1e6:6.2f} us, median {stats[kind][1] * 1e6:6.2f} us "
+              f"per communication step ({args.repeat} alternating runs of {args.stop} s at 1 ms)")
+    print(f"ratio project / floor: {stats['project'][0] / stats['floor'][0]:.3f} (best), "
+          f"{stats['project'][1] / stats['floor'][1]:.3f} (median)")
 
 
 if __name__ == "__main__":
