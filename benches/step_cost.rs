@@ -67,7 +67,7 @@ fn models() {
                     y: [x[0], x[1]],
                     command: [0.0; 2],
                 };
-                c.advance(t, 0.001, &m, None).expect("the loop runs");
+                c.advance(t, 0.001, &m, false).expect("the loop runs");
                 p.set_input(c.state.output);
                 p.step(0.001).expect("the plant steps");
                 t += 0.001;

@@ -25,9 +25,6 @@ use crate::models::hodnn::{CrossTerm, DerivativeMode, ObserverMode};
 pub struct ControllerFmu {
     controller: SampledController,
     measurement: Measurement,
-    /// The sample due now, computed for `measurement` by an output read (a buffer kept
-    /// across steps, so that no state is moved on the hot path).
-    tentative: Tentative,
     /// Whether the master has set the measurement since the last step.
     fresh: bool,
     time: f64,
@@ -37,56 +34,24 @@ pub struct ControllerFmu {
     long_step_warned: bool,
 }
 
-/// A buffer for the tentative sample and whether it holds one.
-#[derive(Clone)]
-struct Tentative {
-    state: ControllerState,
-    ready: bool,
-}
-
-impl Tentative {
-    fn empty() -> Self {
-        Tentative {
-            state: SampledController::new(ControllerParams::default_configuration()).state,
-            ready: false,
-        }
-    }
-    fn get(&self) -> Option<&ControllerState> {
-        self.ready.then_some(&self.state)
-    }
-}
-
-/// Encoded as an `Option<ControllerState>`.
-impl Codec for Tentative {
-    fn encode(&self, out: &mut Vec<u8>) {
-        self.ready.encode(out);
-        if self.ready {
-            self.state.encode(out);
-        }
-    }
-    fn decode(r: &mut Reader) -> Result<Self, DecodeError> {
-        match Option::<ControllerState>::decode(r)? {
-            Some(state) => Ok(Tentative { state, ready: true }),
-            None => Ok(Tentative::empty()),
-        }
-    }
-}
-
 /// The FMU state: everything but a pending warning (already logged when the state is taken).
 impl Codec for ControllerFmu {
     fn encode(&self, out: &mut Vec<u8>) {
         self.controller.encode(out);
         self.measurement.encode(out);
-        self.tentative.encode(out);
+        // The tentative sample (kept by the controller, not part of its own encoding).
+        self.controller.prepared().cloned().encode(out);
         self.fresh.encode(out);
         self.time.encode(out);
         self.initialized.encode(out);
     }
     fn decode(r: &mut Reader) -> Result<Self, DecodeError> {
+        let mut controller: SampledController = Codec::decode(r)?;
+        let measurement = Codec::decode(r)?;
+        controller.restore_prepared(Codec::decode(r)?);
         Ok(ControllerFmu {
-            controller: Codec::decode(r)?,
-            measurement: Codec::decode(r)?,
-            tentative: Codec::decode(r)?,
+            controller,
+            measurement,
             fresh: Codec::decode(r)?,
             time: Codec::decode(r)?,
             initialized: Codec::decode(r)?,
@@ -235,19 +200,17 @@ impl ControllerFmu {
     /// else the last committed state.
     fn view(&mut self) -> &ControllerState {
         let due = self.fresh && self.controller.sample_due_at(self.time);
-        if due && !self.tentative.ready {
-            self.controller
-                .tentative_into(&mut self.tentative.state, &self.measurement);
-            self.tentative.ready = true;
+        if due && self.controller.prepared().is_none() {
+            self.controller.prepare(&self.measurement);
         }
-        match self.tentative.get() {
+        match self.controller.prepared() {
             Some(s) if due && s.output.iter().all(|u| u.is_finite()) => s,
             _ => &self.controller.state,
         }
     }
 
     fn parameters_changed(&mut self) {
-        self.tentative.ready = false;
+        self.controller.discard_prepared();
         if !self.initialized {
             self.controller.initialize(self.time);
         }
@@ -258,7 +221,7 @@ impl ControllerFmu {
         let before = self.measurement;
         update(&mut self.measurement);
         if self.measurement != before {
-            self.tentative.ready = false;
+            self.controller.discard_prepared();
         }
     }
 }
@@ -275,7 +238,6 @@ impl FmuModel for ControllerFmu {
                 y: [0.0; 2],
                 command: [0.0; 2],
             },
-            tentative: Tentative::empty(),
             fresh: false,
             time: 0.0,
             initialized: false,
@@ -466,7 +428,7 @@ impl FmuModel for ControllerFmu {
         }
         self.time = start_time;
         self.controller.initialize(start_time);
-        self.tentative.ready = false;
+        self.controller.discard_prepared();
         self.initialized = true;
         Ok(())
     }
@@ -485,11 +447,9 @@ impl FmuModel for ControllerFmu {
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelFailure> {
         self.time = t;
         let alarm_before = self.controller.state.alarm;
-        let pre = (self.controller.sample_due_at(t) && self.tentative.ready)
-            .then_some(&mut self.tentative.state);
-        self.tentative.ready = false;
+        let prepared = self.controller.sample_due_at(t);
         self.fresh = false;
-        if let Err(f) = self.controller.advance(t, h, &self.measurement, pre) {
+        if let Err(f) = self.controller.advance(t, h, &self.measurement, prepared) {
             return Err(ModelFailure::discard(format!(
                 "the control law failed at t = {}: {}; the outputs keep the last finite sample",
                 f.time, f.cause

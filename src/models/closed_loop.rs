@@ -54,7 +54,7 @@ pub fn simulate(
             command: [0.0; 2],
         };
         m.end_time = t;
-        if controller.advance(t, ts, &meas, None).is_err() {
+        if controller.advance(t, ts, &meas, false).is_err() {
             return m;
         }
         let u = controller.state.output;

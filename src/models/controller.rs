@@ -194,15 +194,25 @@ pub struct Measurement {
 pub struct SampledController {
     pub params: ControllerParams,
     start_time: f64,
-    pub state: ControllerState,
+    /// The committed state. Boxed, as is `pending`: a step swaps the two pointers instead of
+    /// moving kilobytes of state.
+    pub state: Box<ControllerState>,
+    /// Where the samples of a step (or the tentative sample, see
+    /// [`SampledController::prepare`]) are computed before they are committed.
+    pending: Box<ControllerState>,
+    /// Whether `pending` holds the sample due now, made by `prepare`.
+    pending_ready: bool,
 }
 
 impl SampledController {
     pub fn new(params: ControllerParams) -> Self {
+        let state = Box::new(Self::initial_state(&params));
         let mut c = SampledController {
-            state: Self::initial_state(&params),
+            pending: state.clone(),
+            state,
             params,
             start_time: 0.0,
+            pending_ready: false,
         };
         c.initialize(0.0);
         c
@@ -227,7 +237,8 @@ impl SampledController {
 
     pub fn initialize(&mut self, start_time: f64) {
         self.start_time = start_time;
-        self.state = Self::initial_state(&self.params);
+        *self.state = Self::initial_state(&self.params);
+        self.pending_ready = false;
     }
 
     /// The time of sample instant k.
@@ -241,9 +252,8 @@ impl SampledController {
     }
 
     /// Runs the sample instant due at t_k on `state` with measurement `m`.
-    fn sample(&self, state: &mut ControllerState, m: &Measurement) {
-        let p = &self.params;
-        let t = self.sample_time(state.next_sample);
+    fn sample(p: &ControllerParams, start_time: f64, state: &mut ControllerState, m: &Measurement) {
+        let t = start_time + state.next_sample as f64 * p.sample_period;
         let ts = p.sample_period;
         // The reference at t_k: the prefilter's state (θd and derivatives), driven by the input
         // held from t_k on.
@@ -255,7 +265,7 @@ impl SampledController {
                     amplitude: p.reference_amplitude,
                     period: p.reference_period,
                 }
-                .value(t - self.start_time),
+                .value(t - start_time),
                 ReferenceSource::External => p.reference_pole.powi(3) * m.command[i],
             };
             filter.set_input(input);
@@ -295,18 +305,40 @@ impl SampledController {
         state.next_sample += 1;
     }
 
-    /// The state after the sample due now, without changing `self` (for an output read before
-    /// the step: u_k from the present y_k).
+    /// The state after the sample due now, without changing `self`.
     pub fn tentative(&self, m: &Measurement) -> ControllerState {
-        let mut s = self.state.clone();
-        self.sample(&mut s, m);
+        let mut s = (*self.state).clone();
+        Self::sample(&self.params, self.start_time, &mut s, m);
         s
     }
 
-    /// [`SampledController::tentative`] into a buffer the caller keeps (no state is moved).
-    pub fn tentative_into(&self, out: &mut ControllerState, m: &Measurement) {
-        out.clone_from(&self.state);
-        self.sample(out, m);
+    /// Computes the sample due now for `m` without committing it (an output read before the
+    /// step: u_k from the present y_k); the next [`SampledController::advance`] with
+    /// `prepared` commits it. Returns the tentative state.
+    pub fn prepare(&mut self, m: &Measurement) -> &ControllerState {
+        self.pending.clone_from(&self.state);
+        Self::sample(&self.params, self.start_time, &mut self.pending, m);
+        self.pending_ready = true;
+        &self.pending
+    }
+
+    /// The tentative state made by the last [`SampledController::prepare`], if it is still
+    /// to be committed.
+    pub fn prepared(&self) -> Option<&ControllerState> {
+        self.pending_ready.then_some(&*self.pending)
+    }
+
+    /// Drops the tentative state (the measurement or the parameters changed).
+    pub fn discard_prepared(&mut self) {
+        self.pending_ready = false;
+    }
+
+    /// Installs a tentative state (restoring an FMU state).
+    pub fn restore_prepared(&mut self, state: Option<ControllerState>) {
+        self.pending_ready = state.is_some();
+        if let Some(s) = state {
+            *self.pending = s;
+        }
     }
 
     /// The most sample instants one call of [`SampledController::advance`] runs.
@@ -318,35 +350,31 @@ impl SampledController {
     }
 
     /// Runs every sample instant in [t, t + h) with the measurement held, then holds u.
-    /// `precomputed` is a state made by `tentative`/`tentative_into` for the same measurement
-    /// at t; it is advanced in place and swapped in (it then holds the previous state). If a
-    /// sample yields a non-finite u, `self` does not change and the cause is returned.
+    /// With `prepared`, the first sample is the one [`SampledController::prepare`] made for the
+    /// same measurement at t (if it is still there). If a sample yields a non-finite u, the
+    /// committed state does not change and the cause is returned.
     pub fn advance(
         &mut self,
         t: f64,
         h: f64,
         m: &Measurement,
-        precomputed: Option<&mut ControllerState>,
+        prepared: bool,
     ) -> Result<(), SampleFailure> {
-        let mut scratch;
-        let state = match precomputed {
-            Some(s) => s,
-            None => {
-                scratch = self.state.clone();
-                &mut scratch
-            }
-        };
-        if let Some(f) = self.failure(state) {
+        if !(prepared && self.pending_ready) {
+            self.pending.clone_from(&self.state);
+        }
+        self.pending_ready = false;
+        if let Some(f) = self.failure(&self.pending) {
             return Err(f);
         }
         let end = t + h - 1e-6 * self.params.sample_period;
-        while self.sample_time(state.next_sample) < end {
-            self.sample(state, m);
-            if let Some(f) = self.failure(state) {
+        while self.sample_time(self.pending.next_sample) < end {
+            Self::sample(&self.params, self.start_time, &mut self.pending, m);
+            if let Some(f) = self.failure(&self.pending) {
                 return Err(f);
             }
         }
-        std::mem::swap(&mut self.state, state);
+        std::mem::swap(&mut self.state, &mut self.pending);
         Ok(())
     }
 
@@ -432,11 +460,27 @@ crate::impl_codec!(ControllerState {
     alarm_time
 });
 crate::impl_codec!(Measurement { y, command });
-crate::impl_codec!(SampledController {
-    params,
-    start_time,
-    state
-});
+/// The committed state only: a tentative one is the caller's to keep
+/// ([`SampledController::prepared`], [`SampledController::restore_prepared`]).
+impl crate::codec::Codec for SampledController {
+    fn encode(&self, out: &mut Vec<u8>) {
+        self.params.encode(out);
+        self.start_time.encode(out);
+        self.state.encode(out);
+    }
+    fn decode(r: &mut crate::codec::Reader) -> Result<Self, crate::codec::DecodeError> {
+        let params = ControllerParams::decode(r)?;
+        let start_time = f64::decode(r)?;
+        let state = Box::new(ControllerState::decode(r)?);
+        Ok(SampledController {
+            params,
+            start_time,
+            pending: state.clone(),
+            state,
+            pending_ready: false,
+        })
+    }
+}
 
 #[cfg(test)]
 mod tests {
@@ -455,10 +499,10 @@ mod tests {
         let mut b = a.clone();
         let m = still([0.1, -0.2]);
         for k in 0..100 {
-            a.advance(k as f64 * 0.001, 0.001, &m, None).unwrap();
+            a.advance(k as f64 * 0.001, 0.001, &m, false).unwrap();
         }
         for k in 0..20 {
-            b.advance(k as f64 * 0.005, 0.005, &m, None).unwrap();
+            b.advance(k as f64 * 0.005, 0.005, &m, false).unwrap();
         }
         assert_eq!(a.state.samples, 100);
         assert_eq!(a.state, b.state);
@@ -469,16 +513,26 @@ mod tests {
         let mut a = SampledController::new(ControllerParams::default_configuration());
         let mut b = a.clone();
         let m = still([0.3, 0.1]);
-        let mut pre = a.tentative(&m);
-        a.advance(0.0, 0.001, &m, Some(&mut pre)).unwrap();
-        b.advance(0.0, 0.001, &m, None).unwrap();
+        let tentative = a.tentative(&m);
+        assert_eq!(a.prepare(&m), &tentative);
+        a.advance(0.0, 0.001, &m, true).unwrap();
+        b.advance(0.0, 0.001, &m, false).unwrap();
         assert_eq!(a.state, b.state);
-        // The same through a kept buffer, over a second sample.
+        assert_eq!(*a.state, tentative);
+        assert!(
+            a.prepared().is_none(),
+            "a commit consumes the tentative sample"
+        );
+        // A second sample; then a tentative sample that is discarded is not committed.
         let m2 = still([0.2, 0.05]);
-        let mut buffer = a.state.clone();
-        a.tentative_into(&mut buffer, &m2);
-        a.advance(0.001, 0.001, &m2, Some(&mut buffer)).unwrap();
-        b.advance(0.001, 0.001, &m2, None).unwrap();
+        a.prepare(&m2);
+        a.advance(0.001, 0.001, &m2, true).unwrap();
+        b.advance(0.001, 0.001, &m2, false).unwrap();
+        assert_eq!(a.state, b.state);
+        a.prepare(&still([5.0, 5.0]));
+        a.discard_prepared();
+        a.advance(0.002, 0.001, &m2, true).unwrap();
+        b.advance(0.002, 0.001, &m2, false).unwrap();
         assert_eq!(a.state, b.state);
     }
 
@@ -487,7 +541,7 @@ mod tests {
         let mut p = ControllerParams::default_configuration();
         p.u_max = 0.5;
         let mut c = SampledController::new(p);
-        c.advance(0.0, 0.001, &still([-5.0, 5.0]), None).unwrap();
+        c.advance(0.0, 0.001, &still([-5.0, 5.0]), false).unwrap();
         assert_eq!(c.state.output, [0.5, -0.5]);
         assert!(c.state.saturated);
         assert_eq!(c.saturation_fraction(), 1.0);
@@ -498,9 +552,9 @@ mod tests {
         let mut p = ControllerParams::default_configuration();
         p.error_threshold = 0.5;
         let mut c = SampledController::new(p);
-        c.advance(0.0, 0.003, &still([0.0, 0.0]), None).unwrap();
+        c.advance(0.0, 0.003, &still([0.0, 0.0]), false).unwrap();
         assert!(!c.state.alarm);
-        c.advance(0.003, 0.002, &still([0.0, 2.0]), None).unwrap();
+        c.advance(0.003, 0.002, &still([0.0, 2.0]), false).unwrap();
         assert!(c.state.alarm);
         assert_eq!(c.state.alarm_time, Some(0.003));
     }
@@ -514,7 +568,7 @@ mod tests {
             y: [0.0; 2],
             command: [0.7, -0.2],
         };
-        c.advance(0.0, 10.0, &m, None).unwrap();
+        c.advance(0.0, 10.0, &m, false).unwrap();
         assert!((c.state.theta_d[0] - 0.7).abs() < 1e-4);
         assert!((c.state.theta_d[1] + 0.2).abs() < 1e-4);
     }
