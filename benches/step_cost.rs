@@ -155,6 +155,52 @@ fn through_the_c_abi() {
     }
 }
 
+/// How the cost grows: with the plant's RK4 substeps per 1 ms step, and with the number of
+/// controller samples in one communication step (the HODNN law, 1 ms samples).
+fn growth() {
+    let mut pp = PlantParams::paper();
+    pp.disturbance_atan_gain = 0.01;
+    for substeps in [1u32, 2, 4, 8] {
+        let mut q = pp.clone();
+        q.max_substep = 0.001 / substeps as f64;
+        let mut p = Plant::new(q);
+        p.set_input([0.4, -0.3]);
+        measure(
+            &format!("plant step of 1 ms, {substeps} RK4 substep(s)"),
+            || {
+                p.step(black_box(0.001)).expect("the plant steps");
+            },
+        );
+    }
+    for samples in [1u32, 2, 5, 10] {
+        let h = 0.001 * samples as f64;
+        let start = SampledController::new(ControllerParams::default_configuration());
+        let mut c = start.clone();
+        let mut t = 0.0f64;
+        let mut k = 0u64;
+        measure(
+            &format!("controller advance of {samples} ms ({samples} sample(s))"),
+            || {
+                // A slow sine as the measurement, no plant: every sample does real work; the
+                // controller starts again every 2 s (open loop, it would drift away).
+                if t >= 2.0 {
+                    c = start.clone();
+                    k = 0;
+                    t = 0.0;
+                }
+                let y = 0.5 * (0.3 * t).sin();
+                let m = Measurement {
+                    y: [y, -y],
+                    command: [0.0; 2],
+                };
+                c.advance(t, h, &m, false).expect("the controller samples");
+                k += 1;
+                t = k as f64 * h;
+            },
+        );
+    }
+}
+
 fn main() {
     // `cargo test --benches` runs bench targets with --bench absent: keep that quick.
     if !std::env::args().any(|a| a == "--bench") {
@@ -164,4 +210,5 @@ fn main() {
     println!("time per call, {BATCHES} batches of {PER_BATCH} calls, Fig. 3 closed loop");
     models();
     through_the_c_abi();
+    growth();
 }
