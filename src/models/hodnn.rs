@@ -417,6 +417,15 @@ impl Identifier {
         u: &Vector2<f64>,
     ) -> [JetN<N>; 8] {
         let (f, g) = self.terms_jet(x, z0);
+        Self::flow_of_terms(x, &f, &g, u)
+    }
+    /// The vector field (5) from its terms f̂, ĝ at x: ẋ_i = f̂_i + ĝ_i x_(i+1), x5 = u.
+    fn flow_of_terms<const N: usize>(
+        x: &[JetN<N>; 8],
+        f: &[[JetN<N>; 2]; 4],
+        g: &[[[JetN<N>; 2]; 2]; 4],
+        u: &Vector2<f64>,
+    ) -> [JetN<N>; 8] {
         let mut d = [JetN::<N>::cst(0.0); 8];
         for i in 0..4 {
             for o in 0..2 {
@@ -466,6 +475,31 @@ impl Identifier {
             self.taylor_step::<N, 4>(&mut xj, z0, u);
         }
         xj
+    }
+    /// [`Identifier::trajectory_jets`] to order 3 (4 coefficients), with the model terms f̂, ĝ
+    /// on the trajectory's first 3 coefficients, which its last step evaluates anyway: the
+    /// backstepping (8) needs f̂1 to order 3 (linear: formed by the caller from the
+    /// trajectory), and f̂2, ĝ2 to order 2 only (see [`HodnnController::virtual_controls`]).
+    #[allow(clippy::type_complexity)]
+    fn trajectory_and_terms(
+        &self,
+        x: &Vec8,
+        z0: &[f64; 8],
+        u: &Vector2<f64>,
+    ) -> ([JetN<4>; 8], [[JetN<3>; 2]; 4], [[[JetN<3>; 2]; 2]; 4]) {
+        let mut xj = [JetN::<4>::cst(0.0); 8];
+        for i in 0..8 {
+            xj[i] = JetN::<4>::cst(x[i]);
+        }
+        self.taylor_step::<4, 1>(&mut xj, z0, u);
+        self.taylor_step::<4, 2>(&mut xj, z0, u);
+        let truncated = xj.map(|j| j.truncate::<3>());
+        let (f, g) = self.terms_jet(&truncated, z0);
+        let d = Self::flow_of_terms(&truncated, &f, &g, u);
+        for i in 0..8 {
+            xj[i].c[3] = d[i].c[2] / 3.0;
+        }
+        (xj, f, g)
     }
     /// One step of [`Identifier::trajectory_jets`]: coefficient M of the trajectory from the
     /// flow evaluated on its first M coefficients.
@@ -1235,22 +1269,36 @@ impl HodnnController {
     /// jets (coefficient k depends on coefficients 0..k only).
     /// `z0` = the logistic inputs at x̂.
     fn virtual_controls(&self, z0: &[f64; 8], u_flow: &Vector2<f64>) -> Chain {
-        let xj = self
+        let (xj, f, g) = self
             .identifier
-            .trajectory_jets::<4>(&self.x_hat, z0, u_flow);
-        let (f, g) = self.identifier.terms_jet(&xj, z0);
+            .trajectory_and_terms(&self.x_hat, z0, u_flow);
+        // Step 1 needs f̂1, ĝ1 on 4 coefficients: f̂1 = −a1 x1 + θh1 (as in terms_jet), ĝ1 = θg1.
+        let id = &self.identifier;
+        let f1: J2<4> = [
+            xj[0] * (-id.a[0][0]) + JetN::cst(id.theta_h1[0]),
+            xj[1] * (-id.a[0][1]) + JetN::cst(id.theta_h1[1]),
+        ];
+        let g1: JM<4> = [
+            [
+                JetN::cst(id.theta_g[0][0][0]),
+                JetN::cst(id.theta_g[0][0][1]),
+            ],
+            [
+                JetN::cst(id.theta_g[0][1][0]),
+                JetN::cst(id.theta_g[0][1][1]),
+            ],
+        ];
         let reference = [self.reference_jet(0), self.reference_jet(1)];
         let none = [JetN::<5>::cst(0.0); 2];
-        let (x2d, e1) = self.backstep_step::<4, 5>(0, &xj, &f, &g, &reference, &none);
-        let (x3d, e2) = self.backstep_step::<3, 4>(1, &xj, &f, &g, &x2d, &e1);
-        let (x4d, e3) = self.backstep_step::<2, 3>(2, &xj, &f, &g, &x3d, &e2);
-        let (u, e4) = self.backstep_step::<1, 2>(3, &xj, &f, &g, &x4d, &e3);
+        let (x2d, e1) = self.backstep_step::<4, 4, 5>(0, &xj, &f1, &g1, &g1, &reference, &none);
+        let (x3d, e2) = self.backstep_step::<3, 3, 4>(1, &xj, &f[1], &g[1], &g[0], &x2d, &e1);
+        let (x4d, e3) = self.backstep_step::<2, 3, 3>(2, &xj, &f[2], &g[2], &g[1], &x3d, &e2);
+        let (u, e4) = self.backstep_step::<1, 3, 2>(3, &xj, &f[3], &g[3], &g[2], &x4d, &e3);
         // u_flow enters the chain only through ẋ4 = f̂4 + ĝ4 u, whose first consequence is
         // the ∂f̂2/∂x4 ẋ4 in ẋ3d (the motor-rate regressors z7, z8 of f̂2): x4d = −ĝ3⁻¹(… − ẋ3d)
         // with ẋ3d ∋ −ĝ2⁻¹ ∂f̂2/∂x4 ĝ4 u, so ∂x4d/∂u = −ĝ3⁻¹ ĝ2⁻¹ ∂f̂2/∂x4 ĝ4.
-        let id = &self.identifier;
         let value =
-            |m: &JM<4>| Matrix2::new(m[0][0].c[0], m[0][1].c[0], m[1][0].c[0], m[1][1].c[0]);
+            |m: &JM<3>| Matrix2::new(m[0][0].c[0], m[0][1].c[0], m[1][0].c[0], m[1][1].c[0]);
         let slope = |j: usize| z0[j] * (1.0 - z0[j]) / id.kappa[3];
         let df2_dx4 = Matrix2::new(
             id.theta_h2[0][7] * slope(6),
@@ -1280,18 +1328,20 @@ impl HodnnController {
         moved
     }
 
-    /// Step i of (8) on jets of M coefficients, from the previous virtual control x_id and
-    /// error e_(i−1) on P = M + 1: returns x_(i+1)d and e_i.
+    /// Step i of (8) on jets of M coefficients, from f̂_i, ĝ_i, ĝ_(i−1) (on K ≥ M), the
+    /// previous virtual control x_id and error e_(i−1) on P = M + 1: returns x_(i+1)d and e_i.
     #[allow(clippy::too_many_arguments)]
-    fn backstep_step<const M: usize, const P: usize>(
+    fn backstep_step<const M: usize, const K: usize, const P: usize>(
         &self,
         i: usize,
         xj: &[JetN<4>; 8],
-        f: &[[JetN<4>; 2]; 4],
-        g: &[[[JetN<4>; 2]; 2]; 4],
+        fi: &J2<K>,
+        gi: &JM<K>,
+        g_prev: &JM<K>,
         xd_prev: &J2<P>,
         e_prev: &J2<P>,
     ) -> (J2<M>, J2<M>) {
+        debug_assert!(K >= M);
         debug_assert_eq!(P, M + 1);
         let xd_m: J2<M> = j2_truncate(xd_prev);
         let ei: J2<M> = [
@@ -1312,18 +1362,18 @@ impl HodnnController {
                     ];
                     jm_vec(&m, &e_prev)
                 }
-                CrossTerm::ModelTranspose => jm_t_vec(&jm_truncate(&g[i - 1]), &e_prev),
+                CrossTerm::ModelTranspose => jm_t_vec(&jm_truncate(g_prev), &e_prev),
                 CrossTerm::None => [JetN::cst(0.0); 2],
             }
         };
         let vs = self.vsc_jet(i, &ei);
         let c = self.params.c[i];
-        let fi: J2<M> = j2_truncate(&f[i]);
+        let fi: J2<M> = j2_truncate(fi);
         let rhs: J2<M> = [
             cross[0] + ei[0] * c + fi[0] - dxd[0] + vs[0],
             cross[1] + ei[1] * c + fi[1] - dxd[1] + vs[1],
         ];
-        (jm_neg_solve(&jm_truncate(&g[i]), &rhs), ei)
+        (jm_neg_solve(&jm_truncate(gi), &rhs), ei)
     }
 
     /// Actual control u of (8), with the chosen treatment of the u-dependence of x4d.
