@@ -357,7 +357,11 @@ impl Identifier {
     }
     /// Identifier vector field (5) with the observer state in place of ξ: ẋ̂ = f̂ + ĝ x̂_(i+1).
     pub fn flow(&self, x: &Vec8, u: &Vector2<f64>) -> Vec8 {
-        let m = self.terms(x);
+        self.flow_at(x, self.logistic_inputs(x), u)
+    }
+    /// [`Identifier::flow`] with the logistic inputs z = s(x/κ) already computed.
+    fn flow_at(&self, x: &Vec8, z: [f64; 8], u: &Vector2<f64>) -> Vec8 {
+        let m = self.terms_at(x, z);
         let mut d = Vec8::zeros();
         for i in 0..4 {
             let next = if i < 3 { sub(x, i + 1) } else { *u };
@@ -558,14 +562,7 @@ impl Identifier {
             dz[j] = slope * inv;
             ddz[j] = slope * (1.0 - 2.0 * z[j]) * inv * inv;
         }
-        let m = self.terms_at(x, z);
-        let mut flow = Vec8::zeros();
-        for i in 0..4 {
-            let next = if i < 3 { sub(x, i + 1) } else { *u };
-            let v = m.f[i] + m.g[i] * next;
-            flow[2 * i] = v[0];
-            flow[2 * i + 1] = v[1];
-        }
+        let flow = self.flow_at(x, z, u);
         // A = ∂F/∂x.
         let mut a = Mat8::zeros();
         for o in 0..2 {
@@ -893,6 +890,42 @@ pub struct HodnnController {
     last_t: f64,
     pub started: bool,
     pub diag: Diagnostics,
+    logistic_cache: LogisticCache,
+}
+
+/// The logistic inputs z = s(x̂/κ) at the corrected x̂ of the last sample, which the next
+/// observer prediction starts from. Derived data: not part of the FMU state (a restored state
+/// starts empty and recomputes the same bits), and not compared.
+#[derive(Clone, Copy, Debug)]
+struct LogisticCache {
+    x: Vec8,
+    z: [f64; 8],
+}
+
+impl LogisticCache {
+    fn empty() -> Self {
+        LogisticCache {
+            x: Vec8::from_element(f64::NAN),
+            z: [0.0; 8],
+        }
+    }
+    /// z if it was computed at exactly x.
+    fn get(&self, x: &Vec8) -> Option<[f64; 8]> {
+        (self.x == *x).then_some(self.z)
+    }
+}
+
+impl PartialEq for LogisticCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl crate::codec::Codec for LogisticCache {
+    fn encode(&self, _: &mut Vec<u8>) {}
+    fn decode(_: &mut crate::codec::Reader) -> Result<Self, crate::codec::DecodeError> {
+        Ok(LogisticCache::empty())
+    }
 }
 
 /// Discrete current-estimator gain for the 4-integrator chain: eig((I − K C) Φ) = exp(−p dt).
@@ -999,6 +1032,7 @@ impl HodnnController {
             last_t: 0.0,
             started: false,
             diag: Diagnostics::default(),
+            logistic_cache: LogisticCache::empty(),
             params,
         }
     }
@@ -1036,6 +1070,10 @@ impl HodnnController {
         }
         // The logistic inputs at the corrected x̂, shared by the control law and adaptation.
         let z0 = self.identifier.logistic_inputs(&self.x_hat);
+        self.logistic_cache = LogisticCache {
+            x: self.x_hat,
+            z: z0,
+        };
         let (u_raw, chain, u_flow) = self.control_law(&z0);
         let lim = self.params.u_max;
         let u_sat = Vector2::new(u_raw[0].clamp(-lim, lim), u_raw[1].clamp(-lim, lim));
@@ -1071,8 +1109,13 @@ impl HodnnController {
         let id = &self.identifier;
         let p = &self.params;
         let y = self.y_prev;
-        let rhs = |x: &Vec8| -> Vec8 {
-            let mut d = id.flow(x, &u);
+        // The first stage starts at the x̂ of the last sample, whose logistic inputs it kept.
+        let cached = self.logistic_cache.get(&self.x_hat);
+        let rhs = |x: &Vec8, z: Option<[f64; 8]>| -> Vec8 {
+            let mut d = match z {
+                Some(z) => id.flow_at(x, z, &u),
+                None => id.flow(x, &u),
+            };
             if p.observer_mode == ObserverMode::Continuous {
                 let jac = id.observer_jacobian(x, &u, p.jac_step);
                 let mut v = Vec8::zeros();
@@ -1090,10 +1133,10 @@ impl HodnnController {
             d
         };
         let x0 = self.x_hat;
-        let k1 = rhs(&x0);
-        let k2 = rhs(&(x0 + k1 * (h / 2.0)));
-        let k3 = rhs(&(x0 + k2 * (h / 2.0)));
-        let k4 = rhs(&(x0 + k3 * h));
+        let k1 = rhs(&x0, cached);
+        let k2 = rhs(&(x0 + k1 * (h / 2.0)), None);
+        let k3 = rhs(&(x0 + k2 * (h / 2.0)), None);
+        let k4 = rhs(&(x0 + k3 * h), None);
         self.x_hat = x0 + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
     }
 
@@ -1654,7 +1697,8 @@ crate::impl_codec!(HodnnController {
     y_prev,
     last_t,
     started,
-    diag
+    diag,
+    logistic_cache
 });
 
 #[cfg(test)]
