@@ -269,9 +269,22 @@ white noise, payload ×3 windows, the arctan term of d_a1, d_a4 read as ×0.01).
 }
 
 /// Writes a zip archive of `entries` (name, bytes, Unix mode), deflated.
+/// Writes the archive next to `path` and renames it into place: a simulation that is reading
+/// the previous `.fmu` while the tool runs never sees a half-written one.
 fn write_zip(path: &Path, entries: Vec<(String, Vec<u8>, u32)>) -> Result<(), String> {
-    let file =
-        std::fs::File::create(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    let partial = path.with_extension("partial");
+    write_zip_to(&partial, path, entries)?;
+    std::fs::rename(&partial, path)
+        .map_err(|e| format!("cannot move {} into place: {e}", path.display()))
+}
+
+fn write_zip_to(
+    partial: &Path,
+    path: &Path,
+    entries: Vec<(String, Vec<u8>, u32)>,
+) -> Result<(), String> {
+    let file = std::fs::File::create(partial)
+        .map_err(|e| format!("cannot write {}: {e}", partial.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated);
