@@ -32,3 +32,15 @@ def test_native_master_reports_bad_arguments(tmp_path):
     assert r.returncode == 1 and "no variable no_such" in r.stderr
     r = subprocess.run([str(COSIM), "--set", "nonsense"], capture_output=True, text=True)
     assert r.returncode == 2 and "expected FMU.NAME=VALUE" in r.stderr
+
+
+def test_a_failed_run_keeps_its_csv_up_to_the_failure(tmp_path):
+    # D7 reverted (the smooth VSC of (8) with unbounded adaptive gains) fails at t = 0.17 s.
+    csv = tmp_path / "failed.csv"
+    r = subprocess.run([str(COSIM), "--dist", str(DIST), "--stop", "1", "--csv", str(csv),
+                        "--set", "controller.vsc_enabled=true"], capture_output=True, text=True)
+    assert r.returncode == 1
+    assert "fmi2Discard" in r.stderr and "up to the failure" in r.stderr, r.stderr
+    rows = np.genfromtxt(csv, delimiter=",", names=True)
+    assert 0.1 < rows["time"][-1] < 1.0
+    assert np.all(np.isfinite(rows["u1"]))

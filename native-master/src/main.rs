@@ -394,8 +394,9 @@ fn parse() -> Result<Option<Options>, String> {
     Ok(Some(o))
 }
 
-/// One run; returns (rows, wall seconds).
-fn run(o: &Options) -> Result<(Vec<[f64; 7]>, f64), String> {
+/// One closed-loop run; returns its wall time. `rows` receives every communication point
+/// (with `--csv`) as the run goes, so a run that fails keeps the points up to the failure.
+fn run(o: &Options, rows: &mut Vec<[f64; 7]>) -> Result<f64, String> {
     let plant = Fmu::load(&o.dist.join("FlexibleJointPlant.fmu"), "plant")?;
     let ctrl = Fmu::load(&o.dist.join("FlexibleJointController.fmu"), "controller")?;
     for fmu in [&plant, &ctrl] {
@@ -432,7 +433,8 @@ fn run(o: &Options) -> Result<(Vec<[f64; 7]>, f64), String> {
         ctrl.vr("theta_d2")?,
     ];
     let n = (o.stop / o.step).round() as usize;
-    let mut rows = Vec::with_capacity(if o.csv.is_some() { n + 1 } else { 0 });
+    rows.clear();
+    rows.reserve(if o.csv.is_some() { n + 1 } else { 0 });
     let tenth = (n / 10).max(1);
     let mut segments: Vec<(f64, f64, u64)> = Vec::new();
     let start = Instant::now();
@@ -507,7 +509,7 @@ fn run(o: &Options) -> Result<(Vec<[f64; 7]>, f64), String> {
             );
         }
     }
-    Ok((rows, wall))
+    Ok(wall)
 }
 
 fn main() -> std::process::ExitCode {
@@ -524,15 +526,13 @@ fn main() -> std::process::ExitCode {
     };
     let mut best = f64::INFINITY;
     let mut rows = Vec::new();
+    let mut failure = None;
     for _ in 0..o.repeat.max(1) {
-        match run(&o) {
-            Ok((r, wall)) => {
-                best = best.min(wall);
-                rows = r;
-            }
+        match run(&o, &mut rows) {
+            Ok(wall) => best = best.min(wall),
             Err(e) => {
-                eprintln!("fmu-cosim: error: {e}");
-                return std::process::ExitCode::FAILURE;
+                failure = Some(e);
+                break;
             }
         }
     }
@@ -550,6 +550,18 @@ fn main() -> std::process::ExitCode {
             eprintln!("fmu-cosim: error: {}: {e}", path.display());
             return std::process::ExitCode::FAILURE;
         }
+    }
+    if let Some(e) = failure {
+        let kept = match &o.csv {
+            Some(path) if !rows.is_empty() => format!(
+                " ({} communication points up to the failure are in {})",
+                rows.len(),
+                path.display()
+            ),
+            _ => String::new(),
+        };
+        eprintln!("fmu-cosim: error: {e}{kept}");
+        return std::process::ExitCode::FAILURE;
     }
     println!(
         "simulated {} s in {:.4} s of wall time (fastest of {}): real-time factor {:.0}",
