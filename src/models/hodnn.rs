@@ -856,6 +856,9 @@ pub struct Diagnostics {
     pub det_g4: f64,
     pub k_max_entry: f64,
     pub f2_hat: [f64; 2],
+    /// The predicted x̂ at which the correction of (7) had no solution ([∂Ĥ/∂x̂] singular),
+    /// if it had none at this sample (x̂ is then NaN).
+    pub singular_jacobian_at: Option<[f64; 8]>,
 }
 
 /// The controller: call [`HodnnController::sample`] once per sample.
@@ -1150,16 +1153,26 @@ impl HodnnController {
             .flatten()
             .flatten()
             .fold(0.0f64, |m, k| m.max(k.abs()));
-        format!(
-            "{} (largest adaptive VSC gain K = {k_max:.3e})",
-            self.failure_site(k_max)
-        )
+        let site = self.failure_site(k_max);
+        if self.params.vsc_enabled {
+            format!("{site} (largest adaptive VSC gain K = {k_max:.3e})")
+        } else {
+            site
+        }
     }
 
     fn failure_site(&self, k_max: f64) -> String {
         const STATES: [&str; 8] = [
             "x^11", "x^12", "x^21", "x^22", "x^31", "x^32", "x^41", "x^42",
         ];
+        if let Some(at) = self.diag.singular_jacobian_at {
+            let values: Vec<String> = at.iter().map(|v| format!("{v:.3e}")).collect();
+            return format!(
+                "the observer correction of eq. (7) has no solution: dH^/dx^ is singular at the predicted observer state [{}] ({})",
+                values.join(", "),
+                STATES.join(", ")
+            );
+        }
         if let Some(k) = self.x_hat.iter().position(|v| !v.is_finite()) {
             return format!("the observer state {} is {}", STATES[k], self.x_hat[k]);
         }
@@ -1258,9 +1271,15 @@ impl HodnnController {
                 dz[4 * o + k] = self.observer_gain[k] * r;
             }
         }
+        self.diag.singular_jacobian_at = None;
         match solve_output_derivative_system(&jac, &dz) {
             Some(dx) => self.x_hat += dx,
-            None => self.x_hat.fill(f64::NAN),
+            None => {
+                let mut at = [0.0; 8];
+                at.copy_from_slice(self.x_hat.as_slice());
+                self.diag.singular_jacobian_at = Some(at);
+                self.x_hat.fill(f64::NAN);
+            }
         }
     }
 
@@ -1677,7 +1696,8 @@ crate::impl_codec!(Diagnostics {
     det_g2,
     det_g4,
     k_max_entry,
-    f2_hat
+    f2_hat,
+    singular_jacobian_at
 });
 crate::impl_codec!(HodnnController {
     params,
@@ -1961,6 +1981,21 @@ mod tests {
             moved > 0.5 * t0[1][0][0].abs(),
             "unprojected weight moved only {moved}"
         );
+    }
+
+    #[test]
+    fn a_singular_observer_jacobian_is_named_with_the_state_it_happened_at() {
+        let mut p = HodnnParams::recommended();
+        p.theta_g[0] = [[1.0, 2.0], [0.5, 1.0]]; // ĝ1 singular: so is the ζ̇ block of ∂Ĥ/∂x̂
+        let mut c = HodnnController::new(p);
+        let u = c.sample(0.0, [0.1, -0.2], [[0.0; 5]; 2]);
+        assert!(u.iter().any(|v| !v.is_finite()));
+        let cause = c.failure_cause();
+        assert!(
+            cause.contains("eq. (7) has no solution") && cause.contains("[1.000e-1, -2.000e-1"),
+            "{cause}"
+        );
+        assert!(!cause.contains("VSC"), "the VSC is off: {cause}");
     }
 
     #[test]
