@@ -1725,6 +1725,28 @@ crate::impl_codec!(HodnnController {
 mod tests {
     use super::*;
 
+    /// Every weight of the identifier non-zero (the paper's a_io and ĝ1 included), so each
+    /// term of the analytic Jacobian is exercised.
+    pub(super) fn busy_identifier() -> Identifier {
+        let mut p = HodnnParams::paper();
+        p.logistic_scale = [2.0, 1.5, 4.0, 3.0];
+        p.theta_g[0] = [[1.1, 0.2], [-0.3, 0.9]];
+        p.theta_g[2] = [[0.8, -0.1], [0.25, 1.2]];
+        p.a[1] = [0.7, 1.3];
+        let mut id = Identifier::from_params(&p);
+        id.theta_h1 = [0.3, -0.2];
+        id.theta_h3 = [-0.4, 0.6];
+        for o in 0..2 {
+            for k in 0..9 {
+                id.theta_h2[o][k] = 0.5 * ((3 * k + 7 * o) as f64).sin() + 0.1;
+            }
+            for k in 0..4 {
+                id.theta_h4[o][k] = 0.7 * ((5 * k + 2 * o) as f64).cos();
+            }
+        }
+        id
+    }
+
     /// The adaptation (9) of one sample with u held in the model flow.
     fn adapt(c: &mut HodnnController, u: &Vector2<f64>) {
         let z0 = c.identifier.logistic_inputs(&c.x_hat);
@@ -1741,19 +1763,10 @@ mod tests {
             p.cross_term = cross_term;
             p.vsc_enabled = true;
             let mut c = HodnnController::new(p);
-            for o in 0..2 {
-                for k in 0..9 {
-                    c.identifier.theta_h2[o][k] = 0.5 * ((3 * k + 7 * o) as f64).sin() + 0.1;
-                }
-                for k in 0..4 {
-                    c.identifier.theta_h4[o][k] = 0.7 * ((5 * k + 2 * o) as f64).cos();
-                }
-                for i in 0..4 {
-                    c.k_vsc[i][o] = [0.3, 0.1, 0.2, 0.05, 0.07];
-                }
+            c.identifier = busy_identifier();
+            for i in 0..4 {
+                c.k_vsc[i] = [[0.3, 0.1, 0.2, 0.05, 0.07]; 2];
             }
-            c.identifier.theta_g[0] = [[1.1, 0.2], [-0.3, 0.9]];
-            c.identifier.theta_g[2] = [[0.8, -0.1], [0.25, 1.2]];
             c.xd_prev = [Vector2::new(0.4, -0.2); 4];
             c.x_hat = Vec8::from_column_slice(&[0.8, -0.4, 1.1, -0.7, 0.9, -0.2, 2.0, -1.5]);
             c.reference = [[0.5, 0.3, -0.2, 1.0, -2.0], [-0.4, 0.1, 0.6, -1.5, 3.0]];
@@ -1767,22 +1780,19 @@ mod tests {
                 "u must reach x4d: {}",
                 full.x4d_du
             );
-            for i in 0..4 {
-                for o in 0..2 {
-                    let e = (moved.e[i][o] - full.e[i][o]).abs();
+            let close = |a: f64, b: f64| (a - b).abs() < 1e-12 * (1.0 + b.abs());
+            for o in 0..2 {
+                for i in 0..4 {
                     assert!(
-                        e < 1e-12 * (1.0 + full.e[i][o].abs()),
-                        "e{} {o}: {e:e}",
+                        close(moved.e[i][o], full.e[i][o]),
+                        "e{} of joint {o}",
                         i + 1
                     );
                 }
-            }
-            for i in 0..3 {
-                for o in 0..2 {
-                    let e = (moved.xd[i][o] - full.xd[i][o]).abs();
+                for i in 0..3 {
                     assert!(
-                        e < 1e-12 * (1.0 + full.xd[i][o].abs()),
-                        "x{}d {o}: {e:e}",
+                        close(moved.xd[i][o], full.xd[i][o]),
+                        "x{}d of joint {o}",
                         i + 2
                     );
                 }
@@ -2013,29 +2023,8 @@ mod tests {
 
 #[cfg(test)]
 mod jacobian_tests {
+    use super::tests::busy_identifier;
     use super::*;
-
-    /// Every weight of the identifier non-zero (the paper's a_io and ĝ1 included), so each
-    /// term of the analytic Jacobian is exercised.
-    fn busy_identifier() -> Identifier {
-        let mut p = HodnnParams::paper();
-        p.logistic_scale = [2.0, 1.5, 4.0, 3.0];
-        p.theta_g[0] = [[1.1, 0.2], [-0.3, 0.9]];
-        p.theta_g[2] = [[0.8, -0.1], [0.25, 1.2]];
-        p.a[1] = [0.7, 1.3];
-        let mut id = Identifier::from_params(&p);
-        id.theta_h1 = [0.3, -0.2];
-        id.theta_h3 = [-0.4, 0.6];
-        for o in 0..2 {
-            for k in 0..9 {
-                id.theta_h2[o][k] = 0.5 * ((3 * k + 7 * o) as f64).sin() + 0.1;
-            }
-            for k in 0..4 {
-                id.theta_h4[o][k] = 0.7 * ((5 * k + 2 * o) as f64).cos();
-            }
-        }
-        id
-    }
 
     #[test]
     fn the_finite_difference_jacobian_of_h_is_accurate() {
