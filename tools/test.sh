@@ -15,3 +15,6 @@ cargo run --release -q -p fmu-pack
 cargo build --release -q -p fmu-cosim
 echo "== pytest python-tests"
 .venv/bin/python -m pytest python-tests -q -p no:cacheprovider
+echo "== cost figures (printed for the log, not asserted: docs/performance.md)"
+cargo bench -q --bench step_cost
+target/release/fmu-cosim --repeat 3 --set plant.disturbance_atan_gain=0.01 | tail -1
