@@ -16,12 +16,16 @@
 //! - ξ̇_i = f̂_i + ĝ_i ξ_(i+1), f̂_io = −a_io ξ_io + θ_hioᵀ z_hio, ĝ_iop = θ_giopᵀ z_giop (eq. 5):
 //!   [`Identifier::terms`], weights in [`Identifier`], regressors `regressor_h2/h4/g`.
 //! - Ĥ (eq. 6), [∂Ĥ/∂x̂] and the observer (7): [`Identifier::output_derivative_map`],
-//!   [`Identifier::output_derivative_jacobian`], `HodnnController::observer_predict`/`observer_correct`.
+//!   [`Identifier::output_derivative_jacobian`] (analytic; block solve in
+//!   `solve_output_derivative_system`), `HodnnController::observer_predict`/`observer_correct`.
 //! - e_i = x̂_i − x_id, x_(i+1)d and u of (8): `HodnnController::virtual_controls`, `control_law`.
 //! - Smooth VSC u_(i+1)dvsc = K_ioᵀ φ̄_io (8): `HodnnController::vsc_jet`.
 //! - Adaptation laws (9) for K, θ_h, θ_g: `HodnnController::adaptation`.
 //! - ẋ_id (derivatives of the virtual controls) are exact time derivatives along the identifier
-//!   flow, computed with truncated Taylor series ([`Jet`]).
+//!   flow, computed with truncated Taylor series ([`JetN`]), each quantity on as many
+//!   coefficients as u needs of it.
+//!
+//! Cost: about 1.3 µs per sample (docs/performance.md); no step of a sample allocates.
 
 #![allow(clippy::needless_range_loop)] // the index loops mirror the paper's subscripts i, o, p, k
 
@@ -649,7 +653,8 @@ impl Identifier {
 /// Number of Taylor coefficients carried by a [`Jet`].
 pub const JN: usize = 5;
 
-/// The jets of the virtual controls: orders 0..4.
+/// The reference jet θd … θd⁽⁴⁾ (orders 0..4), the longest the backstepping of (8) needs: the
+/// virtual controls then work on 4, 3, 2 and 1 coefficients.
 pub type Jet = JetN<JN>;
 
 /// Truncated Taylor series in time, c_k = f^(k)(t)/k!, k = 0..N−1. Used to take the exact
