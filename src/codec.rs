@@ -2,7 +2,7 @@
 //! little-endian numbers, no pointers, no padding, every field written in a fixed order, so that
 //! bytes written by one process are read by another.
 //!
-//! Structs implement [`Codec`] with [`impl_codec!`], which lists their fields once.
+//! Structs implement [`Codec`] with [`crate::impl_codec!`], which lists their fields once.
 
 /// Why bytes could not be decoded.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -80,12 +80,12 @@ pub struct HodnnParams {
     /// θ_h1o, θ_h3o (regressor 1) (paper 0).
     pub theta_h1: [f64; 2],
     pub theta_h3: [f64; 2],
-    /// θ_h2o, regressor z_h2o = [z1,z2,z3,z4,z3z4,z3²,z4²,z7,z8] (paper 0).
+    /// θ_h2o, regressor z_h2o = \[z1,z2,z3,z4,z3z4,z3²,z4²,z7,z8\] (paper 0).
     pub theta_h2: [[f64; 9]; 2],
-    /// θ_h4o, regressors z_h41 = [z1,z3,z5,z7], z_h42 = [z2,z4,z6,z8] (paper "θf4o(0) = 0.5").
+    /// θ_h4o, regressors z_h41 = \[z1,z3,z5,z7\], z_h42 = \[z2,z4,z6,z8\] (paper "θf4o(0) = 0.5").
     pub theta_h4: [[f64; 4]; 2],
     /// θ_g iop: ĝ1, ĝ3, ĝ4 constant (regressor 1), ĝ2 = θ_g2 · z2 (paper: θg1 = θg3 = 0,
-    /// θg2 = [[6,−5],[2,20]], θg4 = diag(60, 70)).
+    /// θg2 = \[\[6,−5\],\[2,20\]\], θg4 = diag(60, 70)).
     pub theta_g: [[[f64; 2]; 2]; 4],
     /// Keep the motor-rate regressors z7, z8 in f̂2 (paper: yes). With `false` their weights
     /// are held at 0: the model becomes a strict-feedback chain (relative degree 4), u no
@@ -102,7 +102,7 @@ pub struct HodnnParams {
     /// Backstepping gains c_i of (8) (paper 50 each) and VSC widths μ_i (paper 0.1).
     pub c: [f64; 4],
     pub mu: [f64; 4],
-    /// g_(i)U bounds used in the cross term (paper: g1U = g3U = I, g2U = [[4,8],[8,30]]).
+    /// g_(i)U bounds used in the cross term (paper: g1U = g3U = I, g2U = \[\[4,8\],\[8,30\]\]).
     pub g_upper: [[[f64; 2]; 2]; 3],
     pub cross_term: CrossTerm,
     pub derivative_mode: DerivativeMode,
@@ -376,7 +376,7 @@ impl Identifier {
         d
     }
     /// Identifier terms evaluated on Taylor jets (same formulas as [`Identifier::terms`]);
-    /// `z0` = [`Identifier::logistic_inputs`] at the jets' values (x[j].c[0]).
+    /// `z0` = [`Identifier::logistic_inputs`] at the jets' values (`x[j].c[0]`).
     pub fn terms_jet<const N: usize>(
         &self,
         x: &[JetN<N>; 8],
@@ -696,7 +696,7 @@ impl<const N: usize> JetN<N> {
     pub fn logistic(self) -> Self {
         self.logistic_from(logistic(self.c[0]))
     }
-    /// The logistic s(v) of this jet v, given its value s(v.c[0]) (no exponential): from
+    /// The logistic s(v) of this jet v, given its value s(`v.c[0]`) (no exponential): from
     /// s' = w v', w = s(1 − s), coefficient k ≥ 1 is (1/k) Σ_(j=1..k) j v_j w_(k−j), and
     /// w_k = s_k − Σ_(i=0..k) s_i s_(k−i).
     #[inline]
