@@ -149,6 +149,19 @@ fn through_the_c_abi() {
         false,
     );
     timings("fmi2DoStep, plant (1 ms, C ABI)", false, true);
+    // Per-call latency of the controller's step over 40 s of the loop (40 000 calls): the tail
+    // matters in a real-time loop, not only the median.
+    let mut calls: Vec<f64> = (0..40_000).map(|_| step(true, false) * 1e6).collect();
+    calls.sort_by(|a, b| a.total_cmp(b));
+    let q = |p: f64| calls[((calls.len() - 1) as f64 * p).round() as usize];
+    println!(
+        "{:<52} p50 {:>7.3} us   p99 {:>7.3}   p99.9 {:>7.3}   max {:>7.3}",
+        "fmi2DoStep, controller, per call (40 000 calls)",
+        q(0.5),
+        q(0.99),
+        q(0.999),
+        calls[calls.len() - 1]
+    );
     unsafe {
         fmi2FreeInstance(p);
         fmi2FreeInstance(c);
