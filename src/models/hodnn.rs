@@ -447,47 +447,21 @@ impl Identifier {
         }
         d
     }
-    /// Taylor expansion (orders 0..N−1, N ≤ 5) of the model trajectory through x with u held:
-    /// exact time derivatives along the identifier flow.
+    /// Taylor expansion (orders 0..3) of the model trajectory through x with u held: exact time
+    /// derivatives along the identifier flow. `z0` = [`Identifier::logistic_inputs`] at x.
+    pub fn trajectory_jets(&self, x: &Vec8, z0: &[f64; 8], u: &Vector2<f64>) -> [JetN<4>; 8] {
+        self.trajectory_and_terms(x, z0, u).0
+    }
+    /// [`Identifier::trajectory_jets`], with the model terms f̂, ĝ on the trajectory's first 3
+    /// coefficients, which its last step evaluates anyway: the backstepping (8) needs f̂1 to
+    /// order 3 (linear: formed by the caller from the trajectory), and f̂2, ĝ2 to order 2 only
+    /// (see [`HodnnController::virtual_controls`]).
     ///
     /// Coefficient k + 1 of the trajectory is coefficient k of the flow, which only needs the
     /// trajectory's coefficients 0..k: each step evaluates the flow on jets truncated to k + 1
     /// coefficients. Coefficient k of every jet operation depends on coefficients 0..k alone,
     /// computed in the same order, so the result is the same to the last bit as evaluating
     /// every step at the full length, at about a third of the cost.
-    /// `z0` = [`Identifier::logistic_inputs`] at x (computed once for every step).
-    pub fn trajectory_jets<const N: usize>(
-        &self,
-        x: &Vec8,
-        z0: &[f64; 8],
-        u: &Vector2<f64>,
-    ) -> [JetN<N>; 8] {
-        assert!(
-            (1..=5).contains(&N),
-            "trajectory jets of 1 to 5 coefficients"
-        );
-        let mut xj = [JetN::<N>::cst(0.0); 8];
-        for i in 0..8 {
-            xj[i] = JetN::<N>::cst(x[i]);
-        }
-        if N > 1 {
-            self.taylor_step::<N, 1>(&mut xj, z0, u);
-        }
-        if N > 2 {
-            self.taylor_step::<N, 2>(&mut xj, z0, u);
-        }
-        if N > 3 {
-            self.taylor_step::<N, 3>(&mut xj, z0, u);
-        }
-        if N > 4 {
-            self.taylor_step::<N, 4>(&mut xj, z0, u);
-        }
-        xj
-    }
-    /// [`Identifier::trajectory_jets`] to order 3 (4 coefficients), with the model terms f̂, ĝ
-    /// on the trajectory's first 3 coefficients, which its last step evaluates anyway: the
-    /// backstepping (8) needs f̂1 to order 3 (linear: formed by the caller from the
-    /// trajectory), and f̂2, ĝ2 to order 2 only (see [`HodnnController::virtual_controls`]).
     #[allow(clippy::type_complexity)]
     fn trajectory_and_terms(
         &self,
@@ -509,7 +483,7 @@ impl Identifier {
         }
         (xj, f, g)
     }
-    /// One step of [`Identifier::trajectory_jets`]: coefficient M of the trajectory from the
+    /// One step of [`Identifier::trajectory_and_terms`]: coefficient M of the trajectory from the
     /// flow evaluated on its first M coefficients.
     #[inline]
     fn taylor_step<const N: usize, const M: usize>(
@@ -529,7 +503,7 @@ impl Identifier {
     pub fn output_derivative_map(&self, x: &Vec8, u: &Vector2<f64>) -> Vec8 {
         // Orders 0..3 are all Ĥ needs: jets of 4 coefficients (cheaper than the 5 of the
         // virtual controls).
-        let xj = self.trajectory_jets::<4>(x, &self.logistic_inputs(x), u);
+        let xj = self.trajectory_jets(x, &self.logistic_inputs(x), u);
         let mut z = Vec8::zeros();
         for o in 0..2 {
             z[4 * o] = xj[o].c[0];
@@ -691,10 +665,6 @@ impl<const N: usize> JetN<N> {
             c[k] = (k + 1) as f64 * self.c[k + 1];
         }
         JetN { c }
-    }
-    /// The logistic function s(v) = 1/(1 + e^(−v)) of this jet v.
-    pub fn logistic(self) -> Self {
-        self.logistic_from(logistic(self.c[0]))
     }
     /// The logistic s(v) of this jet v, given its value s(`v.c[0]`) (no exponential): from
     /// s' = w v', w = s(1 − s), coefficient k ≥ 1 is (1/k) Σ_(j=1..k) j v_j w_(k−j), and
@@ -1133,7 +1103,7 @@ impl HodnnController {
                         v[4 * o + k] = p.observer_l[k] / p.observer_eta.powi(k as i32 + 1) * r;
                     }
                 }
-                match jac.lu().solve(&v) {
+                match solve_output_derivative_system(&jac, &v) {
                     Some(dx) => d += dx,
                     None => d.fill(f64::NAN),
                 }
@@ -1853,8 +1823,19 @@ mod tests {
         assert_eq!(zs[0], 0.5);
         assert!((zs[6] - 0.75).abs() < 1e-15);
         assert_eq!(zs[7], 0.0);
-        let jet = (Jet::cst(-1e6) * 0.25).logistic();
-        assert!(jet.c.iter().all(|c| c.is_finite()));
+        // The jets of the model trajectory through that far-out state stay finite.
+        let xj = id.trajectory_jets(&x, &zs, &Vector2::new(15.0, -15.0));
+        assert!(xj.iter().all(|j| j.c.iter().all(|c| c.is_finite())));
+        let (f, g) = id.terms_jet(&xj, &zs);
+        assert!(f
+            .iter()
+            .flatten()
+            .all(|j| j.c.iter().all(|c| c.is_finite())));
+        assert!(g
+            .iter()
+            .flatten()
+            .flatten()
+            .all(|j| j.c.iter().all(|c| c.is_finite())));
     }
 
     #[test]
