@@ -24,6 +24,11 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "python-tests"))
+
+from closed_loop import Run, metrics  # noqa: E402
+
+COLUMNS = ["time", "theta1", "theta2", "u1", "u2", "theta_d1", "theta_d2"]  # fmu-cosim --csv
 COSIM = REPO / "target" / "release" / "fmu-cosim"
 DIST = REPO / "dist"
 HEADLINE = ["plant.disturbance_atan_gain=0.01"]
@@ -54,15 +59,8 @@ def run(sets, stop):
 
 
 def figures(d):
-    """RMS error per joint and max abs error after 2 s per joint (rad)."""
-    t, e = d[:, 0], d[:, 1:3] - d[:, 5:7]
-    late = t >= 2.0
-    return {
-        "rms1": float(np.sqrt(np.mean(e[:, 0] ** 2))),
-        "rms2": float(np.sqrt(np.mean(e[:, 1] ** 2))),
-        "max1": float(np.abs(e[late, 0]).max()),
-        "max2": float(np.abs(e[late, 1]).max()),
-    }
+    """RMS error per joint and max abs error after 2 s per joint (rad), as tools/compare.py."""
+    return metrics(Run(COLUMNS, d))
 
 
 def study(extra, stop):
@@ -82,9 +80,9 @@ def report(title, rows):
     print("|---|---|---|---|")
     for label, f, diff in rows:
         print(f"| {label} | {f['rms1'] * 1e3:.2f} / {f['rms2'] * 1e3:.2f} | "
-              f"{f['max1'] * 1e3:.2f} / {f['max2'] * 1e3:.2f} | {diff:.1e} |")
-    for key, name in (("rms1", "RMS j1"), ("rms2", "RMS j2"), ("max1", "max after 2 s j1"),
-                      ("max2", "max after 2 s j2")):
+              f"{f['max_after_settle1'] * 1e3:.2f} / {f['max_after_settle2'] * 1e3:.2f} | {diff:.1e} |")
+    for key, name in (("rms1", "RMS j1"), ("rms2", "RMS j2"), ("max_after_settle1", "max after 2 s j1"),
+                      ("max_after_settle2", "max after 2 s j2")):
         values = [f[key] * 1e3 for _, f, _ in rows]
         print(f"{name:18s} min {min(values):6.2f}  median {statistics.median(values):6.2f}  "
               f"max {max(values):6.2f} mrad")

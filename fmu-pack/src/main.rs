@@ -268,16 +268,22 @@ white noise, payload ×3 windows, the arctan term of d_a1, d_a4 read as ×0.01).
     ))
 }
 
-/// Writes a zip archive of `entries` (name, bytes, Unix mode), deflated.
-/// Writes the archive next to `path` and renames it into place: a simulation that is reading
-/// the previous `.fmu` while the tool runs never sees a half-written one.
+/// Writes a zip archive of `entries` (name, bytes, Unix mode), deflated, next to `path` and
+/// renames it into place: a simulation that is reading the previous `.fmu` while the tool runs
+/// never sees a half-written one, and a failed write leaves no partial file.
 fn write_zip(path: &Path, entries: Vec<(String, Vec<u8>, u32)>) -> Result<(), String> {
     let partial = path.with_extension("partial");
-    write_zip_to(&partial, path, entries)?;
-    std::fs::rename(&partial, path)
-        .map_err(|e| format!("cannot move {} into place: {e}", path.display()))
+    let written = write_zip_to(&partial, path, entries).and_then(|()| {
+        std::fs::rename(&partial, path)
+            .map_err(|e| format!("cannot move {} into place: {e}", path.display()))
+    });
+    if written.is_err() {
+        let _ = std::fs::remove_file(&partial);
+    }
+    written
 }
 
+/// The archive itself, written to `partial` (`path` names it in error messages).
 fn write_zip_to(
     partial: &Path,
     path: &Path,
