@@ -360,7 +360,7 @@ fn rust_module(d: &Description, guid: &str, final_xml_file: &str) -> String {
     .unwrap();
     writeln!(w, "#[allow(dead_code)]").unwrap();
     writeln!(w, "pub mod {} {{", module_name(&d.model_name)).unwrap();
-    writeln!(w, "    use crate::fmi::description::*;").unwrap();
+    writeln!(w, "    use crate::description::*;").unwrap();
     writeln!(
         w,
         "    pub const MODEL_IDENTIFIER: &str = {:?};",
@@ -451,16 +451,24 @@ fn rust_module(d: &Description, guid: &str, final_xml_file: &str) -> String {
         "    pub static DESCRIPTION: ModelDescription = ModelDescription {{"
     )
     .unwrap();
-    writeln!(w, "        model_identifier: MODEL_IDENTIFIER, guid: GUID, variables: VARIABLES, log_categories: LOG_CATEGORIES,").unwrap();
+    writeln!(w, "        model_identifier: MODEL_IDENTIFIER, guid: GUID, xml: MODEL_DESCRIPTION_XML, variables: VARIABLES, log_categories: LOG_CATEGORIES,").unwrap();
     writeln!(
         w,
         "        default_stop_time: {:?},",
         d.default_stop_time.unwrap()
     )
     .unwrap();
+    writeln!(w, "        handle_tag: {:#018x},", handle_tag(guid)).unwrap();
     writeln!(w, "    }};").unwrap();
     writeln!(w, "}}").unwrap();
     s
+}
+
+/// FNV-1a of the GUID: the tag of this model's instance and FMU-state handles.
+fn handle_tag(guid: &str) -> u64 {
+    guid.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    })
 }
 
 fn module_name(model: &str) -> String {
@@ -489,6 +497,7 @@ fn main() {
         .collect();
     files.sort();
     let mut generated = String::new();
+    let mut modules = Vec::new();
     for path in &files {
         println!("cargo:rerun-if-changed={}", path.display());
         let xml = std::fs::read_to_string(path).unwrap();
@@ -507,6 +516,13 @@ fn main() {
         let final_name = format!("{}.modelDescription.xml", d.model_name);
         std::fs::write(Path::new(&out_dir).join(&final_name), final_xml).unwrap();
         generated.push_str(&rust_module(&d, &guid, &final_name));
+        modules.push(module_name(&d.model_name));
     }
+    generated.push_str("/// Every model description of this project.\n");
+    generated.push_str("pub static ALL: &[&crate::description::ModelDescription] = &[\n");
+    for m in &modules {
+        generated.push_str(&format!("    &{m}::DESCRIPTION,\n"));
+    }
+    generated.push_str("];\n");
     std::fs::write(Path::new(&out_dir).join("model_descriptions.rs"), generated).unwrap();
 }

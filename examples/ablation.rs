@@ -1,14 +1,14 @@
 //! The measurement behind each deviation from Section IV (docs/paper-notes.md): the default
 //! configuration with that one deviation reverted to the paper, on the Fig. 3 scenario (40 s,
 //! deadzone, backlash, noise, payload x3 windows), for both readings of the arctan term.
-//! Plain Rust closed loop (src/models/closed_loop.rs), the master order of the FMU masters.
+//! Plain Rust closed loop (crates/closed-loop/src/closed_loop.rs), the master order of the FMU masters.
 //!
 //! cargo run --release --example ablation [-- --stop 40]
 
-use flexible_joint_fmu::models::closed_loop::{simulate, Metrics};
-use flexible_joint_fmu::models::controller::{ControllerParams, SampledController};
-use flexible_joint_fmu::models::hodnn::ObserverMode;
-use flexible_joint_fmu::models::plant::{Plant, PlantParams};
+use flexible_joint_controller::observer::ObserverMode;
+use flexible_joint_controller::{ControllerParams, SampledController};
+use flexible_joint_loop::closed_loop::{simulate, Metrics};
+use flexible_joint_plant::{Plant, PlantParams};
 
 type Revert = fn(&mut ControllerParams);
 
@@ -58,44 +58,46 @@ fn main() {
             "a1o = a3o = 15, θh1, θh3, ĝ1, ĝ3 adaptive (from ĝ1 = ĝ3 = I: 0 is singular)",
             "4, 5, 7, 8",
             |p| {
-                p.hodnn.a[0] = [15.0; 2];
-                p.hodnn.a[2] = [15.0; 2];
-                p.hodnn.adapt_kinematic_rows = true;
+                p.hodnn.identifier.a[0] = [15.0; 2];
+                p.hodnn.identifier.a[2] = [15.0; 2];
+                p.hodnn.adaptation.kinematic_rows = true;
             },
         ),
         ("D2", "a2o = a4o = 15", "5", |p| {
-            p.hodnn.a[1] = [15.0; 2];
-            p.hodnn.a[3] = [15.0; 2];
+            p.hodnn.identifier.a[1] = [15.0; 2];
+            p.hodnn.identifier.a[3] = [15.0; 2];
         }),
         (
             "D3",
             "θg2(0) = [[6, −5], [2, 20]], θg4(0) = diag(60, 70), θh4(0) = 0.5",
             "5",
             |p| {
-                p.hodnn.theta_g[1] = [[6.0, -5.0], [2.0, 20.0]];
-                p.hodnn.theta_g[3] = [[60.0, 0.0], [0.0, 70.0]];
-                p.hodnn.theta_h4 = [[0.5; 4]; 2];
+                p.hodnn.identifier.theta_g[1] = [[6.0, -5.0], [2.0, 20.0]];
+                p.hodnn.identifier.theta_g[3] = [[60.0, 0.0], [0.0, 70.0]];
+                p.hodnn.identifier.theta_h4 = [[0.5; 4]; 2];
             },
         ),
         ("D4", "logistic input scale κ = 1", "5", |p| {
-            p.hodnn.logistic_scale = [1.0; 4]
+            p.hodnn.identifier.kappa = [1.0; 4]
         }),
         (
             "D5",
             "observer (7) as printed: continuous, l = (113, 3332, 9220, 6000), η = 0.1",
             "7",
-            |p| p.hodnn.observer_mode = ObserverMode::Continuous,
+            |p| p.hodnn.observer.mode = ObserverMode::Continuous,
         ),
-        ("D6", "c_i = 50", "8", |p| p.hodnn.c = [50.0; 4]),
+        ("D6", "c_i = 50", "8", |p| {
+            p.hodnn.backstepping.c = [50.0; 4]
+        }),
         ("D7", "smooth VSC on, K unbounded", "8, 9", |p| {
-            p.hodnn.vsc_enabled = true
+            p.hodnn.backstepping.vsc_enabled = true
         }),
         ("D8", "reference jerk unfiltered (τj = 0)", "8", |p| {
-            p.hodnn.ref_jerk_tau = 0.0
+            p.hodnn.backstepping.reference_jerk_tau = 0.0
         }),
         ("D9", "σg = 0, leakage σθ", "9", |p| {
-            p.hodnn.sigma_g = 0.0;
-            p.hodnn.leak_to_initial = false;
+            p.hodnn.adaptation.sigma_g = 0.0;
+            p.hodnn.adaptation.leak_to_initial = false;
         }),
     ];
     println!("Fig. 3 scenario, {stop} s. Each cell: RMS e1 / e2 (rad); max |e| after 2 s (rad); samples at ±u_max; mean |u_k − u_(k−1)| (N·m)\n");
@@ -109,7 +111,7 @@ fn main() {
     // D10 changes nothing when the arm starts at θ = 0: measure it from θ(0) = (0.1, −0.2).
     let start = [0.1, -0.2];
     let on = run(|_| {}, 0.01, stop, start);
-    let off = run(|p| p.hodnn.observer_init_from_y = false, 0.01, stop, start);
+    let off = run(|p| p.hodnn.observer.init_from_y = false, 0.01, stop, start);
     println!(
         "| D10 | x̂(0) = 0 (arm starting at θ = (0.1, −0.2) rad) | 7 | {} (default, from θ = (0.1, −0.2): {}) | |",
         cell(&off),

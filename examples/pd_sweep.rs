@@ -3,9 +3,9 @@
 //!
 //! cargo run --release --example pd_sweep [-- ATAN_GAIN]
 
-use flexible_joint_fmu::models::closed_loop::simulate;
-use flexible_joint_fmu::models::controller::{ControlLaw, ControllerParams, SampledController};
-use flexible_joint_fmu::models::plant::{Plant, PlantParams};
+use flexible_joint_controller::{ControlLaw, ControllerParams, SampledController};
+use flexible_joint_loop::closed_loop::simulate;
+use flexible_joint_plant::{Plant, PlantParams};
 
 fn main() {
     let atan: f64 = std::env::args()

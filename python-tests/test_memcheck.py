@@ -6,6 +6,8 @@ import re
 import shutil
 import subprocess
 
+import pytest
+
 from fmusim import DIST, REPO
 
 COSIM = REPO / "target" / "release" / "fmu-cosim"
@@ -23,14 +25,17 @@ def test_closed_loop_under_memcheck():
     assert "definitely lost: 0 bytes" in r.stderr and "indirectly lost: 0 bytes" in r.stderr
 
 
-def test_api_fuzzer_under_memcheck():
-    """A short run of tests/fuzz_api.rs (random calls, NULLs, bad bytes) under memcheck."""
+@pytest.mark.parametrize("fmu", ["plant", "controller"])
+def test_api_fuzzer_under_memcheck(fmu):
+    """A short run of the API fuzzer (tests/fuzz: random calls, NULLs, bad bytes) on each FMU
+    under memcheck."""
     valgrind = shutil.which("valgrind")
     assert valgrind
-    built = subprocess.run(["cargo", "test", "--release", "--test", "fuzz_api", "--no-run"],
+    target = f"fuzz_{fmu}"
+    built = subprocess.run(["cargo", "test", "--release", "--test", target, "--no-run"],
                            cwd=REPO, capture_output=True, text=True)
     assert built.returncode == 0, built.stderr
-    m = re.search(r"Executable tests/fuzz_api\.rs \((\S+)\)", built.stderr)
+    m = re.search(rf"Executable tests/{target}\.rs \((\S+)\)", built.stderr)
     assert m, built.stderr
     env = dict(os.environ, FUZZ_CALLS="3000", FUZZ_SEED="11")
     r = subprocess.run([valgrind, "--error-exitcode=99", "--leak-check=full",

@@ -1,19 +1,21 @@
-//! The exported C API driven directly (through the rlib): the state machine against the
-//! standard's table in every reachable state, and instances on threads.
+//! The exported C API of the plant FMU driven directly (through its rlib): the generic
+//! layer's state machine against the standard's table in every reachable state, FMU states,
+//! and instances on threads.
 
-use flexible_joint_fmu::export::*;
-use flexible_joint_fmu::fmi::state::{Call, State};
-use flexible_joint_fmu::fmi::types::*;
-use flexible_joint_fmu::md::flexible_joint_plant::{vr, GUID};
+mod api {
+    pub use flexible_joint_fmu::md::flexible_joint_plant as md;
+    pub use plant_fmu::fmi2_api::*;
+}
+
+use api::md::vr;
+use api::*;
+use flexible_joint_fmu::fmi2::*;
+use flexible_joint_fmu::state::{Call, State};
 use std::ffi::{c_char, CStr};
 use std::sync::Mutex;
 
 mod common;
-use common::Log;
-
-fn instantiate(log: &Log) -> Fmi2Component {
-    common::instantiate(GUID, log)
-}
+use common::{instantiate, Log};
 
 /// Drives a fresh instance into `state`.
 unsafe fn reach(c: Fmi2Component, state: State) {
@@ -170,13 +172,13 @@ fn reset_works_from_every_state_it_is_allowed_in() {
     }
 }
 
-/// The Fig. 3 closed loop (plant + default controller) for 2 s with noise seed `seed`:
-/// the link angles and the torques at every step.
+/// The Fig. 3 closed loop for 2 s with noise seed `seed`, the plant through its C API, the
+/// default controller in plain Rust: the link angles and the torques at every step.
 fn closed_run(seed: i32) -> Vec<f64> {
-    use flexible_joint_fmu::md::flexible_joint_controller as ctrl;
+    use flexible_joint_controller::{ControllerParams, Measurement, SampledController};
     let log: Log = Mutex::new(Vec::new());
     let p = instantiate(&log);
-    let c = common::instantiate(ctrl::GUID, &log);
+    let mut controller = SampledController::new(ControllerParams::default_configuration());
     let mut out = Vec::new();
     unsafe {
         assert_eq!(
@@ -184,26 +186,26 @@ fn closed_run(seed: i32) -> Vec<f64> {
             Fmi2Status::Ok
         );
         common::initialize(p, &[(vr::DISTURBANCE_ATAN_GAIN, 0.01)]);
-        common::initialize(c, &[]);
         let mut t = 0.0;
         for _ in 0..2000 {
             let mut y = [0.0; 2];
-            let mut u = [0.0; 2];
             assert_eq!(
                 fmi2GetReal(p, [vr::THETA1, vr::THETA2].as_ptr(), 2, y.as_mut_ptr()),
                 Fmi2Status::Ok
             );
-            fmi2SetReal(c, [ctrl::vr::Y1, ctrl::vr::Y2].as_ptr(), 2, y.as_ptr());
-            fmi2GetReal(c, [ctrl::vr::U1, ctrl::vr::U2].as_ptr(), 2, u.as_mut_ptr());
+            let m = Measurement {
+                y,
+                command: [0.0; 2],
+            };
+            controller.advance(t, 0.001, &m, false).unwrap();
+            let u = controller.state.output;
             fmi2SetReal(p, [vr::U1, vr::U2].as_ptr(), 2, u.as_ptr());
-            assert_eq!(fmi2DoStep(c, t, 0.001, 1), Fmi2Status::Ok);
             assert_eq!(fmi2DoStep(p, t, 0.001, 1), Fmi2Status::Ok);
             t += 0.001;
             out.extend(y);
             out.extend(u);
         }
         fmi2FreeInstance(p);
-        fmi2FreeInstance(c);
     }
     out
 }
@@ -248,13 +250,59 @@ fn a_freed_or_foreign_component_is_refused() {
 }
 
 #[test]
-fn every_model_of_the_library_has_its_own_guid() {
-    let guids: std::collections::BTreeSet<_> = MODELS.iter().map(|m| m.guid).collect();
-    assert_eq!(guids.len(), MODELS.len());
-    for m in MODELS {
-        assert!(m.model_description_xml.contains(m.guid));
-        assert!(!m.model_description_xml.contains("@GUID@"));
+fn a_component_or_state_of_another_model_is_refused() {
+    // A live instance of the plant FMU's library, and buffers laid out as another model's
+    // component or state would be (a different magic number in the first word).
+    let log: Log = Mutex::new(Vec::new());
+    let c = instantiate(&log);
+    let mut foreign = [0x464A_2D46_4D55_0001u64 ^ 1, 0, 0, 0];
+    let other = foreign.as_mut_ptr() as Fmi2Component;
+    unsafe {
+        assert_eq!(fmi2Terminate(other), Fmi2Status::Error);
+        reach(c, State::StepComplete);
+        log.lock().unwrap().clear();
+        assert_eq!(fmi2SetFMUstate(c, other), Fmi2Status::Error);
+        let messages = log.lock().unwrap().clone();
+        assert!(
+            messages
+                .iter()
+                .any(|m| m.2.contains("not an FMU state of FlexibleJointPlant")),
+            "{messages:?}"
+        );
+        fmi2FreeInstance(c);
     }
+}
+
+#[test]
+fn the_compiled_guid_is_the_one_in_the_packed_model_description() {
+    assert!(api::md::MODEL_DESCRIPTION_XML.contains(api::md::GUID));
+    assert!(!api::md::MODEL_DESCRIPTION_XML.contains("@GUID@"));
+    let log: Log = Mutex::new(Vec::new());
+    let other = flexible_joint_fmu::md::flexible_joint_controller::GUID;
+    let cb = common::callbacks(&log);
+    let guid = std::ffi::CString::new(other).unwrap();
+    let c = unsafe {
+        fmi2Instantiate(
+            c"test".as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            FMI2_FALSE,
+            FMI2_FALSE,
+        )
+    };
+    assert!(
+        c.is_null(),
+        "the controller's GUID does not instantiate the plant"
+    );
+    let messages = log.lock().unwrap().clone();
+    assert!(
+        messages
+            .iter()
+            .any(|m| m.2.contains("this binary is FlexibleJointPlant")),
+        "{messages:?}"
+    );
 }
 
 /// Steps `n` times from `t` with a torque that varies with time, returns the link angles.

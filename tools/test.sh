@@ -19,4 +19,5 @@ echo "== pytest python-tests"
 .venv/bin/python -m pytest python-tests -q -p no:cacheprovider
 echo "== cost figures (printed for the log, not asserted: docs/performance.md)"
 cargo bench -q --bench step_cost
+cargo bench -q --bench plant_step_cost
 target/release/fmu-cosim --repeat 3 --set plant.disturbance_atan_gain=0.01 | tail -1

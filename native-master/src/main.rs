@@ -10,8 +10,9 @@
 //!     [--set plant.NAME=VALUE ...] [--set controller.NAME=VALUE ...] [--csv FILE] [--repeat N]
 //! ```
 
-use flexible_joint_fmu::fmi::types::*;
-use libc::{c_char, c_int, c_void, size_t};
+use flexible_joint_fmu::fmi2::abi::*;
+use flexible_joint_fmu::fmi2::*;
+use libc::{c_char, c_int, c_void};
 use quick_xml::events::Event;
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -56,36 +57,19 @@ extern "C" fn sink(
     messages.borrow_mut().push((status, text));
 }
 
-type Instantiate = unsafe extern "C" fn(
-    Fmi2String,
-    Fmi2Type,
-    Fmi2String,
-    Fmi2String,
-    *const Fmi2CallbackFunctions,
-    Fmi2Boolean,
-    Fmi2Boolean,
-) -> Fmi2Component;
-type Setup =
-    unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> Fmi2Status;
-type Mode = unsafe extern "C" fn(Fmi2Component) -> Fmi2Status;
-type Free = unsafe extern "C" fn(Fmi2Component);
-type GetReal = unsafe extern "C" fn(Fmi2Component, *const u32, size_t, *mut f64) -> Fmi2Status;
-type SetReal = unsafe extern "C" fn(Fmi2Component, *const u32, size_t, *const f64) -> Fmi2Status;
-type SetInt = unsafe extern "C" fn(Fmi2Component, *const u32, size_t, *const c_int) -> Fmi2Status;
-type DoStep = unsafe extern "C" fn(Fmi2Component, f64, f64, Fmi2Boolean) -> Fmi2Status;
-
+/// The FMI functions the master calls, with the standard's signatures.
 struct Functions {
-    instantiate: Instantiate,
-    setup_experiment: Setup,
-    enter_initialization_mode: Mode,
-    exit_initialization_mode: Mode,
-    terminate: Mode,
-    free_instance: Free,
-    get_real: GetReal,
-    set_real: SetReal,
-    set_integer: SetInt,
-    set_boolean: SetInt,
-    do_step: DoStep,
+    instantiate: Fmi2InstantiateFn,
+    setup_experiment: Fmi2SetupExperimentFn,
+    enter_initialization_mode: Fmi2EnterInitializationModeFn,
+    exit_initialization_mode: Fmi2ExitInitializationModeFn,
+    terminate: Fmi2TerminateFn,
+    free_instance: Fmi2FreeInstanceFn,
+    get_real: Fmi2GetRealFn,
+    set_real: Fmi2SetRealFn,
+    set_integer: Fmi2SetIntegerFn,
+    set_boolean: Fmi2SetBooleanFn,
+    do_step: Fmi2DoStepFn,
 }
 
 /// One loaded and instantiated FMU.
@@ -94,7 +78,7 @@ struct Fmu {
     library: *mut c_void,
     functions: Functions,
     component: Fmi2Component,
-    variables: HashMap<String, (u32, String)>,
+    variables: Variables,
     messages: Box<Messages>,
     _env: Box<LoggerEnv>,
     _dir: TempDir,
@@ -126,7 +110,10 @@ fn unpack(fmu: &Path) -> Result<TempDir, String> {
 }
 
 /// (guid, modelIdentifier, name → (value reference, type)) from modelDescription.xml.
-fn read_description(xml: &str) -> Result<(String, String, HashMap<String, (u32, String)>), String> {
+/// Variable name → (value reference, type name).
+type Variables = HashMap<String, (u32, String)>;
+
+fn read_description(xml: &str) -> Result<(String, String, Variables), String> {
     let mut reader = quick_xml::Reader::from_str(xml);
     let (mut guid, mut identifier) = (String::new(), String::new());
     let mut variables = HashMap::new();
@@ -185,28 +172,34 @@ impl Fmu {
             return fail(format!("dlopen {}: {why}", so.display()));
         }
         macro_rules! symbol {
-            ($name:literal) => {{
+            ($name:literal, $type:ty) => {{
                 let p =
                     unsafe { libc::dlsym(library, concat!($name, "\0").as_ptr() as *const c_char) };
                 if p.is_null() {
                     return fail(format!("{}: missing symbol {}", so.display(), $name));
                 }
                 // SAFETY: the FMI 2.0 standard fixes the symbol's C signature.
-                unsafe { std::mem::transmute::<*mut c_void, _>(p) }
+                unsafe { std::mem::transmute::<*mut c_void, $type>(p) }
             }};
         }
         let functions = Functions {
-            instantiate: symbol!("fmi2Instantiate"),
-            setup_experiment: symbol!("fmi2SetupExperiment"),
-            enter_initialization_mode: symbol!("fmi2EnterInitializationMode"),
-            exit_initialization_mode: symbol!("fmi2ExitInitializationMode"),
-            terminate: symbol!("fmi2Terminate"),
-            free_instance: symbol!("fmi2FreeInstance"),
-            get_real: symbol!("fmi2GetReal"),
-            set_real: symbol!("fmi2SetReal"),
-            set_integer: symbol!("fmi2SetInteger"),
-            set_boolean: symbol!("fmi2SetBoolean"),
-            do_step: symbol!("fmi2DoStep"),
+            instantiate: symbol!("fmi2Instantiate", Fmi2InstantiateFn),
+            setup_experiment: symbol!("fmi2SetupExperiment", Fmi2SetupExperimentFn),
+            enter_initialization_mode: symbol!(
+                "fmi2EnterInitializationMode",
+                Fmi2EnterInitializationModeFn
+            ),
+            exit_initialization_mode: symbol!(
+                "fmi2ExitInitializationMode",
+                Fmi2ExitInitializationModeFn
+            ),
+            terminate: symbol!("fmi2Terminate", Fmi2TerminateFn),
+            free_instance: symbol!("fmi2FreeInstance", Fmi2FreeInstanceFn),
+            get_real: symbol!("fmi2GetReal", Fmi2GetRealFn),
+            set_real: symbol!("fmi2SetReal", Fmi2SetRealFn),
+            set_integer: symbol!("fmi2SetInteger", Fmi2SetIntegerFn),
+            set_boolean: symbol!("fmi2SetBoolean", Fmi2SetBooleanFn),
+            do_step: symbol!("fmi2DoStep", Fmi2DoStepFn),
         };
         let messages: Box<Messages> = Box::new(RefCell::new(Vec::new()));
         let env = Box::new(LoggerEnv {

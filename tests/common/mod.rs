@@ -1,9 +1,13 @@
-//! What the C-API tests and the benchmark share: a logger that collects messages, the callback
+//! What the C-API tests and the benchmarks share: a logger that collects messages, the callback
 //! struct, instantiation and initialization through the exported functions.
+//!
+//! Each test binary drives one FMU crate (each exports the same `fmi2*` symbols, so two cannot
+//! be linked into one binary) and names it in a module `api`:
+//! `mod api { pub use plant_fmu::fmi2_api::*; pub use flexible_joint_fmu::md::flexible_joint_plant as md; }`.
 #![allow(dead_code)] // each test crate uses a part
 
-use flexible_joint_fmu::export::*;
-use flexible_joint_fmu::fmi::types::*;
+use crate::api::*;
+use flexible_joint_fmu::fmi2::*;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::Mutex;
 
@@ -52,8 +56,13 @@ pub fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
     }
 }
 
-/// A new Co-Simulation instance of the model with `guid`, logging into `log`.
-pub fn instantiate(guid: &str, log: &Log) -> Fmi2Component {
+/// A new Co-Simulation instance of the FMU of `api`, logging into `log`.
+pub fn instantiate(log: &Log) -> Fmi2Component {
+    instantiate_with_guid(md::GUID, log)
+}
+
+/// [`instantiate`] with the GUID `guid`.
+pub fn instantiate_with_guid(guid: &str, log: &Log) -> Fmi2Component {
     let cb = callbacks(log);
     let guid = CString::new(guid).unwrap();
     let c = unsafe {

@@ -1,0 +1,395 @@
+//! The output-feedback backstepping HODNN controller of Chatlatanagulchai & Meckl,
+//! "Backstepping High-Order Differential Neural Network Control of Flexible-Joint
+//! Manipulator", Section III: one sample of it ([`HodnnController::sample`]) runs the observer
+//! (7) on the identifier (4)–(5), the backstepping law (8) and the adaptation laws (9).
+//!
+//! Plain Rust and nalgebra, no globals, no heap allocation in a sample. State ordering
+//! everywhere: `x = [x11, x12, x21, x22, x31, x32, x41, x42]` (x1 link angles, x2 link rates,
+//! x3 motor angles, x4 motor rates). The reference θd and its derivatives, the sample period
+//! and the saturation limit come from the caller ([`crate::sampled::SampledController`]).
+//!
+//! Where the paper's equations are:
+//! - (4)–(5), the identifier ξ̇_i = f̂_i + ĝ_i ξ_(i+1): [`crate::identifier`];
+//! - (6), the output-derivative map Ĥ and its Jacobian: [`crate::output_derivatives`];
+//! - (7), the observer: [`crate::observer`];
+//! - (8), backstepping with the smooth VSC terms: [`crate::backstepping`], on the Taylor jets
+//!   of [`crate::jet`];
+//! - (9), the adaptation laws: [`crate::adaptation`].
+//!
+//! Written first as a standalone study (docs/controller-study.md), where every deviation from
+//! Section IV was measured; the presets ([`crate::presets`]) are the configuration it chose
+//! and Section IV as printed.
+//!
+//! Cost: about 1.3 µs per sample (docs/performance.md); no step of a sample allocates.
+
+#![allow(clippy::needless_range_loop)] // the index loops mirror the paper's subscripts
+
+use crate::adaptation::AdaptationParams;
+use crate::backstepping::BacksteppingParams;
+use crate::identifier::Identifier;
+use crate::observer::{observer_chain_gain, LogisticCache, ObserverParams};
+use nalgebra::{SMatrix, SVector, Vector2, Vector4};
+
+pub type Vec8 = SVector<f64, 8>;
+pub type Mat8 = SMatrix<f64, 8, 8>;
+
+/// Every tunable of the HODNN law, by the part of the paper it belongs to.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HodnnParams {
+    /// The identifier (5): constants, initial weights, regressors.
+    pub identifier: Identifier,
+    /// The observer (7).
+    pub observer: ObserverParams,
+    /// The backstepping law (8).
+    pub backstepping: BacksteppingParams,
+    /// The adaptation laws (9).
+    pub adaptation: AdaptationParams,
+    /// Time constant (s) of a first-order low-pass on the saturated u; 0 = off (Section IV).
+    pub u_filter_tau: f64,
+}
+
+/// Diagnostics of the last sample (for studies; not needed by a caller).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Diagnostics {
+    /// e_i = x̂_i − x_id, i = 1..4.
+    pub e: [[f64; 2]; 4],
+    /// x2d, x3d, x4d, u (unsaturated).
+    pub virtual_controls: [[f64; 2]; 4],
+    pub det_g2: f64,
+    pub det_g4: f64,
+    pub k_max_entry: f64,
+    pub f2_hat: [f64; 2],
+    /// The predicted x̂ at which the correction of (7) had no solution ([∂Ĥ/∂x̂] singular),
+    /// if it had none at this sample (x̂ is then NaN).
+    pub singular_jacobian_at: Option<[f64; 8]>,
+}
+
+/// The controller: call [`HodnnController::sample`] once per sample.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HodnnController {
+    pub params: HodnnParams,
+    /// The sample period (s) and the saturation limit ±u_max (N·m), from the caller.
+    pub(crate) dt: f64,
+    pub(crate) u_max: f64,
+    /// The adapted identifier weights, and the initial ones (the leakage target).
+    pub identifier: Identifier,
+    pub(crate) identifier0: Identifier,
+    /// Adaptive VSC gains K_io (5 entries each), i = 1..4.
+    pub(crate) k_vsc: [[[f64; 5]; 2]; 4],
+    /// Observer state x̂.
+    pub x_hat: Vec8,
+    /// The identifier's own state ξ of (4)–(5), integrated open loop with the applied u from
+    /// ξ(0) = 0; its output is ζ = ξ1. Re-synchronized to x̂ if it ever becomes non-finite.
+    pub xi: Vec8,
+    /// How many times ξ was re-synchronized to x̂.
+    pub xi_resets: u64,
+    /// The Jacobian ∂Ĥ/∂x̂ of the last refresh and the samples since (see `jacobian_period`).
+    pub(crate) jacobian: Mat8,
+    pub(crate) jacobian_age: u64,
+    /// Per joint, [θd, θ̇d, θ̈d, θd⁽³⁾, θd⁽⁴⁾] at the present sample (from the caller).
+    pub(crate) reference: [[f64; 5]; 2],
+    /// Per joint, the smoothed reference jerk and its derivative (see `reference_jerk_tau`).
+    pub(crate) jerk_filter: [[f64; 2]; 2],
+    /// Per-joint sampled-observer gain K (ζ coordinates).
+    pub(crate) observer_gain: Vector4<f64>,
+    /// u applied over the last sample (after saturation and optional filter).
+    pub u_applied: Vector2<f64>,
+    /// Virtual controls of the previous sample (for the |x_(i+1)d| entries of φ̄).
+    pub(crate) xd_prev: [Vector2<f64>; 4],
+    pub(crate) y_prev: Vector2<f64>,
+    pub(crate) last_t: f64,
+    pub started: bool,
+    pub diag: Diagnostics,
+    pub(crate) logistic_cache: LogisticCache,
+}
+
+impl HodnnController {
+    /// A controller with the parameters `params`, sampled every `dt` seconds, its output
+    /// saturated at ±`u_max`.
+    pub fn new(params: HodnnParams, dt: f64, u_max: f64) -> Self {
+        let observer_gain = observer_chain_gain(&params.observer.poles, dt);
+        HodnnController {
+            dt,
+            u_max,
+            identifier0: params.identifier.clone(),
+            identifier: params.identifier.clone(),
+            k_vsc: [[[0.0; 5]; 2]; 4],
+            x_hat: Vec8::zeros(),
+            xi: Vec8::zeros(),
+            xi_resets: 0,
+            jacobian: Mat8::zeros(),
+            jacobian_age: 0,
+            reference: [[0.0; 5]; 2],
+            jerk_filter: [[0.0; 2]; 2],
+            observer_gain,
+            u_applied: Vector2::zeros(),
+            xd_prev: [Vector2::zeros(); 4],
+            y_prev: Vector2::zeros(),
+            last_t: 0.0,
+            started: false,
+            diag: Diagnostics::default(),
+            logistic_cache: LogisticCache::empty(),
+            params,
+        }
+    }
+
+    /// One controller sample: measured link angles y(t) and the reference of each joint,
+    /// [θd, θ̇d, θ̈d, θd⁽³⁾, θd⁽⁴⁾], → saturated torque command u(t).
+    pub fn sample(&mut self, t: f64, y: [f64; 2], reference: [[f64; 5]; 2]) -> [f64; 2] {
+        let yv = Vector2::new(y[0], y[1]);
+        if !self.started && self.params.observer.init_from_y {
+            for o in 0..2 {
+                self.x_hat[o] = y[o];
+                self.xi[o] = y[o];
+            }
+        }
+        if self.started {
+            let h = t - self.last_t;
+            self.observer_predict(h);
+            self.identifier_predict(h);
+        }
+        self.reference = reference;
+        self.observer_correct(&yv);
+        self.filter_reference_jerk(t, &reference);
+        // The logistic inputs at the corrected x̂, shared by the control law and adaptation.
+        let z0 = self.identifier.logistic_inputs(&self.x_hat);
+        self.logistic_cache = LogisticCache::new(self.x_hat, z0);
+        let (u_raw, chain, u_flow) = self.control_law(&z0);
+        let lim = self.u_max;
+        let u_sat = Vector2::new(u_raw[0].clamp(-lim, lim), u_raw[1].clamp(-lim, lim));
+        let u_sat = if u_sat[0].is_finite() && u_sat[1].is_finite() {
+            u_sat
+        } else {
+            Vector2::new(f64::NAN, f64::NAN)
+        };
+        let u_adapt = if u_sat[0].is_finite() {
+            u_sat
+        } else {
+            Vector2::zeros()
+        };
+        let chain = self.chain_at(&chain, &u_flow, &u_adapt);
+        self.adaptation(&u_sat, &z0, &chain);
+        let u_out = if self.params.u_filter_tau > 0.0 && self.started {
+            let a = self.dt / (self.params.u_filter_tau + self.dt);
+            self.u_applied + (u_sat - self.u_applied) * a
+        } else {
+            u_sat
+        };
+        self.u_applied = u_out;
+        self.y_prev = yv;
+        self.last_t = t;
+        self.started = true;
+        [u_out[0], u_out[1]]
+    }
+
+    /// value.
+    pub fn failure_cause(&self) -> String {
+        let k_max = self
+            .k_vsc
+            .iter()
+            .flatten()
+            .flatten()
+            .fold(0.0f64, |m, k| m.max(k.abs()));
+        let site = self.failure_site(k_max);
+        if self.params.backstepping.vsc_enabled {
+            format!("{site} (largest adaptive VSC gain K = {k_max:.3e})")
+        } else {
+            site
+        }
+    }
+
+    fn failure_site(&self, k_max: f64) -> String {
+        const STATES: [&str; 8] = [
+            "x^11", "x^12", "x^21", "x^22", "x^31", "x^32", "x^41", "x^42",
+        ];
+        if let Some(at) = self.diag.singular_jacobian_at {
+            let values: Vec<String> = at.iter().map(|v| format!("{v:.3e}")).collect();
+            return format!(
+                "the observer correction of eq. (7) has no solution: dH^/dx^ is singular at the predicted observer state [{}] ({})",
+                values.join(", "),
+                STATES.join(", ")
+            );
+        }
+        if let Some(k) = self.x_hat.iter().position(|v| !v.is_finite()) {
+            return format!("the observer state {} is {}", STATES[k], self.x_hat[k]);
+        }
+        let terms = self.identifier.terms(&self.x_hat);
+        for (i, g) in terms.g.iter().enumerate() {
+            let det = g.determinant();
+            if det == 0.0 || !det.is_finite() {
+                return format!(
+                    "g^{} is singular at the observer state (det = {det}): x{}d = -g^{}^-1(...) has no value",
+                    i + 1,
+                    i + 2,
+                    i + 1
+                );
+            }
+        }
+        if !k_max.is_finite() {
+            return "the adaptive VSC gains K of eq. (9) are not finite".into();
+        }
+        let weights_finite = self.theta_h().chain(self.theta_g()).all(|w| w.is_finite());
+        if !weights_finite {
+            return "the identifier weights theta_h, theta_g of eq. (9) are not finite".into();
+        }
+        let v = self.diag.virtual_controls;
+        format!(
+            "the virtual controls of eq. (8) overflowed (x2d = {:?}, x3d = {:?}, x4d = {:?})",
+            v[0], v[1], v[2]
+        )
+    }
+
+    /// Euclidean norms of the θh and θg weights (health outputs).
+    pub fn weight_norms(&self) -> (f64, f64) {
+        let norm = |w: &mut dyn Iterator<Item = f64>| w.map(|w| w * w).sum::<f64>().sqrt();
+        (norm(&mut self.theta_h()), norm(&mut self.theta_g()))
+    }
+
+    /// Every θh weight: θh1, θh3, θh2, θh4.
+    fn theta_h(&self) -> impl Iterator<Item = f64> + '_ {
+        let id = &self.identifier;
+        id.theta_h1
+            .iter()
+            .chain(&id.theta_h3)
+            .chain(id.theta_h2.iter().flatten())
+            .chain(id.theta_h4.iter().flatten())
+            .copied()
+    }
+
+    /// Every θg weight.
+    fn theta_g(&self) -> impl Iterator<Item = f64> + '_ {
+        self.identifier.theta_g.iter().flatten().flatten().copied()
+    }
+
+    /// The largest adaptive VSC gain K.
+    pub fn vsc_gain_max(&self) -> f64 {
+        self.k_vsc
+            .iter()
+            .flatten()
+            .flatten()
+            .fold(0.0f64, |m, k| m.max(*k))
+    }
+}
+
+flexible_joint_common::impl_codec!(HodnnParams {
+    identifier,
+    observer,
+    backstepping,
+    adaptation,
+    u_filter_tau
+});
+flexible_joint_common::impl_codec!(Diagnostics {
+    e,
+    virtual_controls,
+    det_g2,
+    det_g4,
+    k_max_entry,
+    f2_hat,
+    singular_jacobian_at
+});
+flexible_joint_common::impl_codec!(HodnnController {
+    params,
+    dt,
+    u_max,
+    identifier,
+    identifier0,
+    k_vsc,
+    x_hat,
+    xi,
+    xi_resets,
+    jacobian,
+    jacobian_age,
+    reference,
+    jerk_filter,
+    observer_gain,
+    u_applied,
+    xd_prev,
+    y_prev,
+    last_t,
+    started,
+    diag,
+    logistic_cache
+});
+
+#[cfg(test)]
+pub(crate) mod test_support {
+    //! Fixtures shared by the tests of the parts.
+    use super::*;
+    use nalgebra::Vector2;
+
+    /// Every weight of the identifier non-zero (the paper's a_io and ĝ1 included), so each
+    /// term of the analytic Jacobian is exercised.
+    pub(crate) fn busy_identifier() -> Identifier {
+        let mut p = HodnnParams::paper();
+        p.identifier.kappa = [2.0, 1.5, 4.0, 3.0];
+        p.identifier.theta_g[0] = [[1.1, 0.2], [-0.3, 0.9]];
+        p.identifier.theta_g[2] = [[0.8, -0.1], [0.25, 1.2]];
+        p.identifier.a[1] = [0.7, 1.3];
+        let mut id = p.identifier.clone();
+        id.theta_h1 = [0.3, -0.2];
+        id.theta_h3 = [-0.4, 0.6];
+        for o in 0..2 {
+            for k in 0..9 {
+                id.theta_h2[o][k] = 0.5 * ((3 * k + 7 * o) as f64).sin() + 0.1;
+            }
+            for k in 0..4 {
+                id.theta_h4[o][k] = 0.7 * ((5 * k + 2 * o) as f64).cos();
+            }
+        }
+        id
+    }
+
+    /// The adaptation (9) of one sample with u held in the model flow.
+    pub(crate) fn adapt(c: &mut HodnnController, u: &Vector2<f64>) {
+        let z0 = c.identifier.logistic_inputs(&c.x_hat);
+        let chain = c.virtual_controls(&z0, u);
+        c.adaptation(u, &z0, &chain);
+    }
+
+    /// A model that is (almost exactly) linear: a = 0, θh = 0, ĝ constant; the logistic input
+    /// of ĝ2 = θg2·z2 sits at s(0) = 1/2 because κ1 is huge.
+    pub(crate) fn linear_params() -> HodnnParams {
+        let mut p = HodnnParams::recommended();
+        p.identifier.a = [[0.0; 2]; 4];
+        p.identifier.theta_h2 = [[0.0; 9]; 2];
+        p.identifier.theta_h4 = [[0.0; 4]; 2];
+        p.identifier.kappa = [1e12; 4];
+        p.identifier.theta_g[1] = [[4.0, 0.0], [0.0, 6.0]]; // ĝ2 = diag(2, 3)
+        p.identifier.theta_g[3] = [[50.0, 0.0], [0.0, 70.0]];
+        p.adaptation.gamma_h = 0.0;
+        p.adaptation.gamma_g = 0.0;
+        p
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_singular_observer_jacobian_is_named_with_the_state_it_happened_at() {
+        let mut p = HodnnParams::recommended();
+        p.identifier.theta_g[0] = [[1.0, 2.0], [0.5, 1.0]]; // ĝ1 singular: so is the ζ̇ block of ∂Ĥ/∂x̂
+        let mut c = HodnnController::new(p, 1e-3, 15.0);
+        let u = c.sample(0.0, [0.1, -0.2], [[0.0; 5]; 2]);
+        assert!(u.iter().any(|v| !v.is_finite()));
+        let cause = c.failure_cause();
+        assert!(
+            cause.contains("eq. (7) has no solution") && cause.contains("[1.000e-1, -2.000e-1"),
+            "{cause}"
+        );
+        assert!(!cause.contains("VSC"), "the VSC is off: {cause}");
+    }
+
+    #[test]
+    fn the_paper_literal_law_fails_at_the_first_sample_with_a_singular_g1() {
+        let mut c = HodnnController::new(HodnnParams::paper(), 1e-3, 15.0);
+        let u = c.sample(0.0, [0.0, 0.0], [[0.0; 5]; 2]);
+        assert!(u.iter().any(|v| !v.is_finite()));
+        assert!(
+            c.failure_cause().contains("g^1 is singular"),
+            "{}",
+            c.failure_cause()
+        );
+    }
+}

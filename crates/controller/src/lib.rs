@@ -1,0 +1,30 @@
+//! The controller of Chatlatanagulchai and Meckl, Section III, in plain Rust (no FMI types),
+//! from the measured link angles only. It depends on nothing of the plant.
+//!
+//! Each file is a part of the paper:
+//! - [`identifier`]: the HODNN identifier, eqs. (4)–(5);
+//! - [`output_derivatives`]: the output-derivative map Ĥ, eq. (6), and its Jacobian;
+//! - [`observer`]: the observer, eq. (7);
+//! - [`backstepping`]: backstepping with the smooth VSC terms, eq. (8), on the Taylor jets of
+//!   [`jet`];
+//! - [`adaptation`]: the adaptation laws, eq. (9);
+//! - [`hodnn`]: one sample of the whole law;
+//! - [`mod@reference`]: the Section IV reference (square wave through 1/(s + 2)³);
+//! - [`sampled`]: the sample clock, the saturation ±u_max and the health signals around the
+//!   law; [`baseline`]: the link-angle PD law it is compared with (not in the paper);
+//! - [`presets`]: the default configuration and Section IV as printed.
+
+pub mod adaptation;
+pub mod backstepping;
+pub mod baseline;
+pub mod hodnn;
+pub mod identifier;
+pub mod jet;
+pub mod observer;
+pub mod output_derivatives;
+pub mod presets;
+pub mod reference;
+pub mod sampled;
+
+pub use hodnn::{HodnnController, HodnnParams};
+pub use sampled::{ControlLaw, ControllerParams, ControllerState, Measurement, SampledController};

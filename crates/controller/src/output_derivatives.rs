@@ -1,0 +1,282 @@
+//! The output-derivative map Ĥ of eq. (6) and its Jacobian ∂Ĥ/∂x̂, through which the
+//! observer (7) corrects its state: per joint, ζ = [y, ẏ, ÿ, y⃛] of the identifier model's
+//! trajectory through x̂ with u held, computed exactly from the trajectory jets; the Jacobian
+//! analytic (or by central differences, the cross-check), solved by its blocks.
+
+#![allow(clippy::needless_range_loop)] // the index loops mirror the paper's subscripts
+
+use crate::hodnn::{Mat8, Vec8};
+use crate::identifier::Identifier;
+use nalgebra::{Matrix2, Matrix4, Vector2, Vector4};
+
+impl Identifier {
+    /// Output-derivative map Ĥ of (6): per joint [ζ, ζ̇, ζ̈, ζ⃛] for fixed u, ordered
+    /// [ζ1, ζ̇1, ζ̈1, ζ⃛1, ζ2, ζ̇2, ζ̈2, ζ⃛2] (exact, from the trajectory jets).
+    pub fn output_derivative_map(&self, x: &Vec8, u: &Vector2<f64>) -> Vec8 {
+        // Orders 0..3 are all Ĥ needs: jets of 4 coefficients (cheaper than the 5 of the
+        // virtual controls).
+        let xj = self.trajectory_jets(x, &self.logistic_inputs(x), u);
+        let mut z = Vec8::zeros();
+        for o in 0..2 {
+            z[4 * o] = xj[o].c[0];
+            z[4 * o + 1] = xj[o].c[1];
+            z[4 * o + 2] = 2.0 * xj[o].c[2];
+            z[4 * o + 3] = 6.0 * xj[o].c[3];
+        }
+        z
+    }
+    /// Jacobian ∂Ĥ/∂x̂ of the observer (7): analytic ([`Identifier::output_derivative_jacobian`])
+    /// when `step` is 0, central differences of the exact map with that step otherwise.
+    pub fn observer_jacobian(&self, x: &Vec8, u: &Vector2<f64>, step: f64) -> Mat8 {
+        if step > 0.0 {
+            self.output_derivative_jacobian_fd(x, u, step)
+        } else {
+            self.output_derivative_jacobian(x, u)
+        }
+    }
+    /// Jacobian ∂Ĥ/∂x̂ of the output-derivative map (6), analytic, for any weights.
+    ///
+    /// With F the model flow (5) (u held), per joint o: ζ = x1o, ζ̇ = F1o,
+    /// ζ̈ = −a1o ζ̇ + Σp θg1op F2p and ζ⃛ = −a1o ζ̈ + Σp θg1op Ḟ2p, Ḟ2p = ∇F2p·F (ĝ1 and ĝ3
+    /// are constant, f̂1 and f̂3 linear, so the kinematic rows are exact). The rows then need
+    /// the flow's Jacobian A = ∂F/∂x and ∂Ḟ2p/∂x = (∇²F2p) F + Aᵀ ∇F2p, whose Hessian has the
+    /// few entries of the Section IV regressor z_h2 and of ĝ2 = θg2·z2, with z_j = s(x_j/κ):
+    /// z' = s(1 − s)/κ, z'' = s(1 − s)(1 − 2s)/κ².
+    pub fn output_derivative_jacobian(&self, x: &Vec8, u: &Vector2<f64>) -> Mat8 {
+        let z = self.logistic_inputs(x);
+        let mut dz = [0.0; 8];
+        let mut ddz = [0.0; 8];
+        for j in 0..8 {
+            let inv = 1.0 / self.kappa[j / 2];
+            let slope = z[j] * (1.0 - z[j]);
+            dz[j] = slope * inv;
+            ddz[j] = slope * (1.0 - 2.0 * z[j]) * inv * inv;
+        }
+        let flow = self.flow_at(x, z, u);
+        // A = ∂F/∂x.
+        let mut a = Mat8::zeros();
+        for o in 0..2 {
+            a[(o, o)] = -self.a[0][o];
+            a[(4 + o, 4 + o)] = -self.a[2][o];
+            for p in 0..2 {
+                a[(o, 2 + p)] = self.theta_g[0][o][p];
+                a[(4 + o, 6 + p)] = self.theta_g[2][o][p];
+            }
+            // F4o = −a4o x4o + θh4oᵀ [z_o, z_(2+o), z_(4+o), z_(6+o)] + θg4 u
+            a[(6 + o, 6 + o)] = -self.a[3][o];
+            for k in 0..4 {
+                let j = 2 * k + o;
+                a[(6 + o, j)] += self.theta_h4[o][k] * dz[j];
+            }
+            // F2o = −a2o x2o + θh2oᵀ [z1, z2, z3, z4, z3z4, z3², z4², z7, z8] + z2 θg2o x3
+            let w = &self.theta_h2[o];
+            let tg = self.theta_g[1][o];
+            let g_x3 = tg[0] * x[4] + tg[1] * x[5];
+            a[(2 + o, 0)] = w[0] * dz[0];
+            a[(2 + o, 1)] = (w[1] + g_x3) * dz[1];
+            a[(2 + o, 2)] = (w[2] + w[4] * z[3] + 2.0 * w[5] * z[2]) * dz[2];
+            a[(2 + o, 3)] = (w[3] + w[4] * z[2] + 2.0 * w[6] * z[3]) * dz[3];
+            a[(2 + o, 2 + o)] -= self.a[1][o];
+            a[(2 + o, 4)] = z[1] * tg[0];
+            a[(2 + o, 5)] = z[1] * tg[1];
+            a[(2 + o, 6)] = w[7] * dz[6];
+            a[(2 + o, 7)] = w[8] * dz[7];
+        }
+        // ∂Ḟ2p/∂x = (∇²F2p) F + Aᵀ ∇F2p.
+        let mut d_f2_dot = [Vec8::zeros(); 2];
+        for p in 0..2 {
+            let w = &self.theta_h2[p];
+            let tg = self.theta_g[1][p];
+            let g_x3 = tg[0] * x[4] + tg[1] * x[5];
+            let mut hess = Mat8::zeros();
+            hess[(0, 0)] = w[0] * ddz[0];
+            hess[(1, 1)] = (w[1] + g_x3) * ddz[1];
+            hess[(1, 4)] = dz[1] * tg[0];
+            hess[(1, 5)] = dz[1] * tg[1];
+            hess[(4, 1)] = hess[(1, 4)];
+            hess[(5, 1)] = hess[(1, 5)];
+            hess[(2, 2)] =
+                (w[2] + w[4] * z[3] + 2.0 * w[5] * z[2]) * ddz[2] + 2.0 * w[5] * dz[2] * dz[2];
+            hess[(3, 3)] =
+                (w[3] + w[4] * z[2] + 2.0 * w[6] * z[3]) * ddz[3] + 2.0 * w[6] * dz[3] * dz[3];
+            hess[(2, 3)] = w[4] * dz[2] * dz[3];
+            hess[(3, 2)] = hess[(2, 3)];
+            hess[(6, 6)] = w[7] * ddz[6];
+            hess[(7, 7)] = w[8] * ddz[7];
+            d_f2_dot[p] = hess * flow + a.tr_mul(&a.row(2 + p).transpose());
+        }
+        let mut j = Mat8::zeros();
+        for o in 0..2 {
+            let a1 = self.a[0][o];
+            let g1 = self.theta_g[0][o];
+            let r1 = a.row(o).transpose();
+            let r2 = r1 * -a1 + a.row(2).transpose() * g1[0] + a.row(3).transpose() * g1[1];
+            let r3 = r2 * -a1 + d_f2_dot[0] * g1[0] + d_f2_dot[1] * g1[1];
+            j[(4 * o, o)] = 1.0;
+            j.set_row(4 * o + 1, &r1.transpose());
+            j.set_row(4 * o + 2, &r2.transpose());
+            j.set_row(4 * o + 3, &r3.transpose());
+        }
+        j
+    }
+    /// Jacobian ∂Ĥ/∂x̂ by central differences of the exact map, step hj (the cross-check of
+    /// the analytic [`Identifier::output_derivative_jacobian`]).
+    pub fn output_derivative_jacobian_fd(&self, x: &Vec8, u: &Vector2<f64>, hj: f64) -> Mat8 {
+        let mut j = Mat8::zeros();
+        for c in 0..8 {
+            let mut xp = *x;
+            let mut xm = *x;
+            xp[c] += hj;
+            xm[c] -= hj;
+            let col = (self.output_derivative_map(&xp, u) - self.output_derivative_map(&xm, u))
+                / (2.0 * hj);
+            j.set_column(c, &col);
+        }
+        j
+    }
+}
+
+/// Whether the rows of ζ are exactly unit rows and those of ζ̇ exactly free of x3, x4.
+pub(crate) fn is_block_triangular(j: &Mat8) -> bool {
+    (0..2).all(|o| {
+        (0..8).all(|c| j[(4 * o, c)] == if c == o { 1.0 } else { 0.0 })
+            && (4..8).all(|c| j[(4 * o + 1, c)] == 0.0)
+    })
+}
+
+/// Solves [∂Ĥ/∂x̂] Δx = Δζ. The analytic Jacobian is block triangular: the rows of ζ are unit
+/// rows (Δx1 = Δζ), the rows of ζ̇ involve x1, x2 only, leaving a 2×2 system for Δx2 and a
+/// 4×4 one for Δx3, Δx4 (det J = det of the two blocks). Any other matrix (central
+/// differences) goes through a full LU. None if singular.
+pub(crate) fn solve_output_derivative_system(j: &Mat8, dz: &Vec8) -> Option<Vec8> {
+    if !is_block_triangular(j) {
+        return j.lu().solve(dz);
+    }
+    let mut dx = Vec8::zeros();
+    dx[0] = dz[0];
+    dx[1] = dz[4];
+    let rate_rows = [1, 5];
+    let m2 = Matrix2::from_fn(|r, c| j[(rate_rows[r], 2 + c)]);
+    let rhs2 = Vector2::from_fn(|r, _| {
+        let row = rate_rows[r];
+        dz[row] - j[(row, 0)] * dx[0] - j[(row, 1)] * dx[1]
+    });
+    let dx2 = m2.try_inverse()? * rhs2;
+    dx[2] = dx2[0];
+    dx[3] = dx2[1];
+    let upper_rows = [2, 3, 6, 7];
+    let m4 = Matrix4::from_fn(|r, c| j[(upper_rows[r], 4 + c)]);
+    let rhs4 = Vector4::from_fn(|r, _| {
+        let row = upper_rows[r];
+        dz[row] - (0..4).map(|c| j[(row, c)] * dx[c]).sum::<f64>()
+    });
+    let dx34 = m4.lu().solve(&rhs4)?;
+    for k in 0..4 {
+        dx[4 + k] = dx34[k];
+    }
+    Some(dx)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hodnn::test_support::{busy_identifier, linear_params};
+    use crate::hodnn::HodnnParams;
+
+    #[test]
+    fn output_derivative_map_of_a_linear_chain() {
+        // y = x1, ẏ = x2, ÿ = ĝ2 x3, y⃛ = ĝ2 x4 for the linear model.
+        let id = linear_params().identifier;
+        let x = Vec8::from_column_slice(&[0.1, -0.2, 0.3, 0.4, -0.5, 0.6, 0.7, -0.8]);
+        let h = id.output_derivative_map(&x, &Vector2::new(0.3, -0.1));
+        let expected = [
+            0.1,
+            0.3,
+            2.0 * -0.5,
+            2.0 * 0.7,
+            -0.2,
+            0.4,
+            3.0 * 0.6,
+            3.0 * -0.8,
+        ];
+        for k in 0..8 {
+            assert!(
+                (h[k] - expected[k]).abs() < 1e-9,
+                "entry {k}: {} vs {}",
+                h[k],
+                expected[k]
+            );
+        }
+    }
+
+    #[test]
+    fn the_finite_difference_jacobian_of_h_is_accurate() {
+        // Central differences of the exact (jet) map with step 1e-6, against a Richardson
+        // extrapolation of steps 1e-3 and 5e-4 (error O(h^4) ~ 1e-12).
+        let p = HodnnParams::recommended();
+        let id = p.identifier.clone();
+        let x = Vec8::from_column_slice(&[0.8, -0.4, 1.1, -0.7, 0.9, -0.2, 2.0, -1.5]);
+        let u = Vector2::new(1.2, -0.6);
+        let jac = id.output_derivative_jacobian_fd(&x, &u, 1e-6);
+        let j1 = id.output_derivative_jacobian_fd(&x, &u, 1e-3);
+        let j2 = id.output_derivative_jacobian_fd(&x, &u, 5e-4);
+        let reference = (j2 * 4.0 - j1) / 3.0;
+        let scale = reference.abs().max();
+        let err = (jac - reference).abs().max() / scale;
+        println!("relative error of the Jacobian of H^: {err:e}");
+        assert!(err < 1e-8, "{err:e}");
+        assert!(jac.determinant().abs() > 0.0);
+    }
+
+    #[test]
+    fn the_block_solve_of_the_observer_correction_matches_a_full_lu() {
+        let x = Vec8::from_column_slice(&[0.8, -0.4, 1.1, -0.7, 0.9, -0.2, 2.0, -1.5]);
+        let u = Vector2::new(1.2, -0.6);
+        let dz = Vec8::from_column_slice(&[1.0, -2.0, 3.0, 0.5, -0.25, 4.0, -1.0, 2.0]);
+        for id in [busy_identifier(), HodnnParams::recommended().identifier] {
+            let analytic = id.output_derivative_jacobian(&x, &u);
+            let differences = id.output_derivative_jacobian_fd(&x, &u, 1e-5);
+            assert!(is_block_triangular(&analytic));
+            assert!(!is_block_triangular(&differences));
+            for jac in [analytic, differences] {
+                let ours = solve_output_derivative_system(&jac, &dz).expect("regular");
+                let lu = jac.lu().solve(&dz).expect("regular");
+                let err = (ours - lu).amax() / lu.amax();
+                assert!(err < 1e-12, "{err:e}");
+            }
+        }
+        // A singular block is refused, as the full matrix is singular.
+        let mut singular = HodnnParams::paper().identifier;
+        singular.theta_g[0] = [[1.0, 2.0], [0.5, 1.0]];
+        let jac = singular.output_derivative_jacobian(&x, &u);
+        assert!(solve_output_derivative_system(&jac, &dz).is_none());
+    }
+
+    #[test]
+    fn the_analytic_jacobian_of_h_agrees_with_differences_of_the_jet_map() {
+        // Richardson-extrapolated central differences of the exact jet map (error ~1e-12)
+        // against the analytic Jacobian, at states on both sides of the logistic centres.
+        let cases = [
+            (HodnnParams::recommended().identifier, 1.0),
+            (busy_identifier(), 1.0),
+            (busy_identifier(), -1.7),
+        ];
+        for (id, sign) in cases {
+            let x = Vec8::from_column_slice(&[0.8, -0.4, 1.1, -0.7, 0.9, -0.2, 2.0, -1.5]) * sign;
+            let u = Vector2::new(1.2, -0.6);
+            let analytic = id.output_derivative_jacobian(&x, &u);
+            let j1 = id.output_derivative_jacobian_fd(&x, &u, 1e-3);
+            let j2 = id.output_derivative_jacobian_fd(&x, &u, 5e-4);
+            let reference = (j2 * 4.0 - j1) / 3.0;
+            let err = (analytic - reference).abs().max() / reference.abs().max();
+            println!("analytic vs differences, relative: {err:e}");
+            assert!(err < 1e-9, "{err:e}\n{analytic}\n{reference}");
+            // The step switch selects the method.
+            assert_eq!(id.observer_jacobian(&x, &u, 0.0), analytic);
+            assert_eq!(
+                id.observer_jacobian(&x, &u, 1e-3),
+                id.output_derivative_jacobian_fd(&x, &u, 1e-3)
+            );
+        }
+    }
+}

@@ -1,0 +1,95 @@
+//! The payload changes of Section IV: M(x1) and V(x1, x2) multiplied by a factor inside
+//! windows of time.
+
+/// The payload changes of Section IV: M and V are multiplied by `factor` inside `count`
+/// windows of length `duration`, the first starting at `first_on`, one every `period`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PayloadSchedule {
+    pub enabled: bool,
+    /// Section IV: 3.
+    pub factor: f64,
+    /// Section IV: 5 s.
+    pub first_on: f64,
+    /// Section IV: 4 s (5–9, 15–19, 25–29, 35–39 s).
+    pub duration: f64,
+    /// Section IV: 10 s.
+    pub period: f64,
+    /// Section IV: 4.
+    pub count: i32,
+}
+
+impl PayloadSchedule {
+    /// Tolerance on the window edges, so that t = 5 − 1e-15 (a time computed in floating
+    /// point) counts as inside the window that starts at 5 s.
+    const EDGE: f64 = 1e-9;
+
+    pub const PAPER: PayloadSchedule = PayloadSchedule {
+        enabled: true,
+        factor: 3.0,
+        first_on: 5.0,
+        duration: 4.0,
+        period: 10.0,
+        count: 4,
+    };
+
+    /// The factor on M and V at time `t`: 1, or `factor` inside a window.
+    pub fn scale(&self, t: f64) -> f64 {
+        if !self.enabled || self.count <= 0 {
+            return 1.0;
+        }
+        let since = t - self.first_on + Self::EDGE;
+        if since < 0.0 {
+            return 1.0;
+        }
+        let window = (since / self.period).floor();
+        if window >= self.count as f64 {
+            return 1.0;
+        }
+        if since - window * self.period < self.duration {
+            self.factor
+        } else {
+            1.0
+        }
+    }
+}
+
+flexible_joint_common::impl_codec!(PayloadSchedule {
+    enabled,
+    factor,
+    first_on,
+    duration,
+    period,
+    count
+});
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn payload_schedule_switches_where_section_iv_says() {
+        let s = PayloadSchedule::PAPER;
+        let on = [5.0, 5.5, 8.999, 15.0, 18.99, 25.0, 35.0, 38.999];
+        let off = [
+            0.0, 4.999, 9.0, 9.5, 14.999, 19.0, 29.0, 34.99, 39.0, 45.0, 55.0,
+        ];
+        for t in on {
+            assert_eq!(s.scale(t), 3.0, "t = {t}");
+        }
+        for t in off {
+            assert_eq!(s.scale(t), 1.0, "t = {t}");
+        }
+        // A time computed in floating point just below an edge counts as the edge.
+        assert_eq!(s.scale(0.1 * 50.0 - 1e-14), 3.0);
+        assert_eq!(s.scale(9.0 - 1e-14), 1.0);
+        assert_eq!(
+            PayloadSchedule {
+                enabled: false,
+                ..s
+            }
+            .scale(6.0),
+            1.0
+        );
+        assert_eq!(PayloadSchedule { count: 1, ..s }.scale(16.0), 1.0);
+    }
+}

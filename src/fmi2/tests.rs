@@ -1,0 +1,183 @@
+//! The error and fatal states through the exported functions, with models that fail or panic.
+
+use super::exports::*;
+use super::handles::{component, component_magic, Component};
+use super::*;
+use crate::description::ModelDescription;
+use crate::instance::{FmuModel, Instance, ModelFailure};
+use crate::logger::Logger;
+use crate::state::State;
+use std::ffi::{c_char, c_int, CStr};
+use std::sync::Mutex;
+
+static LOG: Mutex<Vec<(i32, String)>> = Mutex::new(Vec::new());
+
+/// Non-variadic stand-in for the variadic logger (see tests/c_api.rs for why this is sound
+/// on the platforms the tests run on).
+unsafe extern "C" fn logger(
+    _env: *mut std::ffi::c_void,
+    _name: *const c_char,
+    status: c_int,
+    _category: *const c_char,
+    _format: *const c_char,
+    text: *const c_char,
+) {
+    let text = CStr::from_ptr(text).to_string_lossy().into_owned();
+    LOG.lock().unwrap().push((status, text));
+}
+
+/// A model whose step breaks: it panics (`PANIC`), or fails with fmi2Error.
+#[derive(Clone)]
+struct Broken<const PANIC: bool>;
+
+impl<const PANIC: bool> flexible_joint_common::codec::Codec for Broken<PANIC> {
+    fn encode(&self, _out: &mut Vec<u8>) {}
+    fn decode(
+        _r: &mut flexible_joint_common::codec::Reader,
+    ) -> Result<Self, flexible_joint_common::codec::DecodeError> {
+        Ok(Broken)
+    }
+}
+
+impl<const PANIC: bool> FmuModel for Broken<PANIC> {
+    fn description() -> &'static ModelDescription {
+        &crate::md::flexible_joint_plant::DESCRIPTION
+    }
+    fn new() -> Self {
+        Broken
+    }
+    fn get_real(&mut self, _vr: u32) -> Option<f64> {
+        Some(0.0)
+    }
+    fn set_real(&mut self, _vr: u32, _value: f64) -> bool {
+        true
+    }
+    fn get_integer(&mut self, _vr: u32) -> Option<i32> {
+        Some(0)
+    }
+    fn set_integer(&mut self, _vr: u32, _value: i32) -> bool {
+        true
+    }
+    fn get_boolean(&mut self, _vr: u32) -> Option<bool> {
+        Some(false)
+    }
+    fn set_boolean(&mut self, _vr: u32, _value: bool) -> bool {
+        true
+    }
+    fn exit_initialization(&mut self, _start_time: f64) -> Result<(), ModelFailure> {
+        Ok(())
+    }
+    fn do_step(&mut self, _t: f64, _h: f64) -> Result<(), ModelFailure> {
+        if PANIC {
+            panic!("deliberate panic in do_step");
+        }
+        Err(ModelFailure::error("deliberate failure".into()))
+    }
+}
+
+type Panicky = Broken<true>;
+type Failing = Broken<false>;
+
+fn test_logger() -> Logger {
+    type Fixed = unsafe extern "C" fn(
+        *mut std::ffi::c_void,
+        *const c_char,
+        c_int,
+        *const c_char,
+        *const c_char,
+        *const c_char,
+    );
+    // SAFETY: see `logger`.
+    let callback = unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(logger) };
+    Logger::new(callback, std::ptr::null_mut(), "test", false)
+}
+
+#[test]
+fn the_error_state_allows_what_the_standard_allows_and_nothing_else() {
+    type M = Failing;
+    let c = Box::into_raw(Box::new(Component {
+        magic: component_magic::<M>(),
+        instance: Instance::<M>::new(test_logger()),
+    })) as Fmi2Component;
+    unsafe {
+        assert_eq!(enter_initialization_mode::<M>(c), Fmi2Status::Ok);
+        assert_eq!(exit_initialization_mode::<M>(c), Fmi2Status::Ok);
+        let mut state: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(get_fmu_state::<M>(c, &mut state), Fmi2Status::Ok);
+        assert_eq!(do_step::<M>(c, 0.0, 0.001), Fmi2Status::Error);
+        assert_eq!(component::<M>(c).unwrap().instance.state(), State::Error);
+        // Forbidden in the error state.
+        assert_eq!(do_step::<M>(c, 0.0, 0.001), Fmi2Status::Error);
+        assert_eq!(terminate::<M>(c), Fmi2Status::Error);
+        assert_eq!(
+            set_real::<M>(c, [0u32].as_ptr(), 1, [1.0].as_ptr()),
+            Fmi2Status::Error
+        );
+        let mut t = 0.0;
+        assert_eq!(
+            get_real_status::<M>(c, FMI2_LAST_SUCCESSFUL_TIME, &mut t),
+            Fmi2Status::Error
+        );
+        // Allowed: debug reads, logging, FMU state, reset, free.
+        let mut y = [1.0];
+        assert_eq!(
+            get_real::<M>(c, [0u32].as_ptr(), 1, y.as_mut_ptr()),
+            Fmi2Status::Ok
+        );
+        assert_eq!(
+            set_debug_logging::<M>(c, 1, 0, std::ptr::null()),
+            Fmi2Status::Ok
+        );
+        let mut other: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(get_fmu_state::<M>(c, &mut other), Fmi2Status::Ok);
+        // Restoring the state taken before the failure leaves the error state.
+        assert_eq!(set_fmu_state::<M>(c, state), Fmi2Status::Ok);
+        assert_eq!(
+            component::<M>(c).unwrap().instance.state(),
+            State::StepComplete
+        );
+        assert_eq!(do_step::<M>(c, 0.0, 0.001), Fmi2Status::Error);
+        assert_eq!(reset::<M>(c), Fmi2Status::Ok);
+        assert_eq!(
+            component::<M>(c).unwrap().instance.state(),
+            State::Instantiated
+        );
+        assert_eq!(free_fmu_state::<M>(c, &mut state), Fmi2Status::Ok);
+        assert_eq!(free_fmu_state::<M>(c, &mut other), Fmi2Status::Ok);
+        assert_eq!(do_step::<M>(c, 0.0, 0.001), Fmi2Status::Error);
+        free_instance::<M>(c);
+    }
+    let log = LOG.lock().unwrap();
+    assert!(log
+        .iter()
+        .any(|(_, text)| text.contains("deliberate failure")));
+}
+
+#[test]
+fn a_panic_is_caught_logged_and_answered_with_fatal() {
+    type M = Panicky;
+    let c = Box::into_raw(Box::new(Component {
+        magic: component_magic::<M>(),
+        instance: Instance::<M>::new(test_logger()),
+    })) as Fmi2Component;
+    unsafe {
+        assert_eq!(enter_initialization_mode::<M>(c), Fmi2Status::Ok);
+        assert_eq!(exit_initialization_mode::<M>(c), Fmi2Status::Ok);
+        assert_eq!(do_step::<M>(c, 0.0, 0.001), Fmi2Status::Fatal);
+        assert_eq!(component::<M>(c).unwrap().instance.state(), State::Fatal);
+        // Poisoned: nothing but fmi2FreeInstance is accepted.
+        assert_eq!(reset::<M>(c), Fmi2Status::Error);
+        let mut y = [0.0];
+        assert_eq!(
+            get_real::<M>(c, [0u32].as_ptr(), 1, y.as_mut_ptr()),
+            Fmi2Status::Error
+        );
+        free_instance::<M>(c);
+    }
+    let log = LOG.lock().unwrap();
+    assert!(log
+        .iter()
+        .any(|(status, text)| *status == Fmi2Status::Fatal as i32
+            && text.contains("fmi2DoStep")
+            && text.contains("deliberate panic")));
+}

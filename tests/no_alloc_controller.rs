@@ -1,0 +1,62 @@
+//! The success paths of the controller FMU's fmi2DoStep, fmi2GetReal and fmi2SetReal allocate
+//! nothing: a counting global allocator sees zero allocations over 2000 closed-loop steps
+//! through its exported C API, the plant in plain Rust.
+
+mod alloc_counter;
+mod api {
+    pub use controller_fmu::fmi2_api::*;
+    pub use flexible_joint_fmu::md::flexible_joint_controller as md;
+}
+mod common;
+
+use alloc_counter::{allocations_of, SERIAL};
+use api::md::vr;
+use api::*;
+use flexible_joint_fmu::fmi2::*;
+use flexible_joint_plant::{Plant, PlantParams};
+
+#[test]
+fn do_step_get_real_and_set_real_do_not_allocate() {
+    let _serial = SERIAL.lock().unwrap();
+    let log: &'static common::Log = Box::leak(Box::new(std::sync::Mutex::new(Vec::new())));
+    let c = common::instantiate(log);
+    // A threshold the loop never reaches: the alarm's warning is (rightly) formatted.
+    common::initialize(c, &[(vr::ERROR_THRESHOLD, 100.0)]);
+    let mut plant = Plant::new(PlantParams::paper());
+    let health = [
+        vr::XHAT41,
+        vr::F21_HAT,
+        vr::E42,
+        vr::DET_G4_HAT,
+        vr::THETA_H_NORM,
+        vr::SATURATION_FRACTION,
+    ];
+    let mut t = 0.0;
+    let (steps, allocations) = allocations_of(|| unsafe {
+        let mut steps = 0;
+        for _ in 0..2000 {
+            let x = plant.state();
+            let y = [x[0], x[1]];
+            let mut u = [0.0; 2];
+            let mut other = [0.0; 6];
+            assert_eq!(
+                fmi2SetReal(c, [vr::Y1, vr::Y2].as_ptr(), 2, y.as_ptr()),
+                Fmi2Status::Ok
+            );
+            assert_eq!(
+                fmi2GetReal(c, [vr::U1, vr::U2].as_ptr(), 2, u.as_mut_ptr()),
+                Fmi2Status::Ok
+            );
+            fmi2GetReal(c, health.as_ptr(), 6, other.as_mut_ptr());
+            assert_eq!(fmi2DoStep(c, t, 0.001, 1), Fmi2Status::Ok);
+            plant.set_input(u);
+            plant.step(0.001).unwrap();
+            t += 0.001;
+            steps += 1;
+        }
+        steps
+    });
+    unsafe { fmi2FreeInstance(c) };
+    assert_eq!(steps, 2000);
+    assert_eq!(allocations, 0, "allocations on the success path");
+}

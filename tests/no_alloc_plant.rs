@@ -1,0 +1,82 @@
+//! The success paths of the plant FMU's fmi2DoStep, fmi2GetReal and fmi2SetReal allocate
+//! nothing: a counting global allocator sees zero allocations over 2000 closed-loop steps
+//! through its exported C API, the controller in plain Rust.
+
+mod alloc_counter;
+mod api {
+    pub use flexible_joint_fmu::md::flexible_joint_plant as md;
+    pub use plant_fmu::fmi2_api::*;
+}
+mod common;
+
+use alloc_counter::{allocations_of, SERIAL};
+use api::md::vr;
+use api::*;
+use flexible_joint_controller::{ControllerParams, Measurement, SampledController};
+use flexible_joint_fmu::fmi2::*;
+
+fn instantiate() -> Fmi2Component {
+    let log: &'static common::Log = Box::leak(Box::new(std::sync::Mutex::new(Vec::new())));
+    let c = common::instantiate(log);
+    common::initialize(c, &[]);
+    c
+}
+
+#[test]
+fn do_step_get_real_and_set_real_do_not_allocate() {
+    let _serial = SERIAL.lock().unwrap();
+    let p = instantiate();
+    let mut controller = SampledController::new(ControllerParams::default_configuration());
+    let outputs = [
+        vr::THETA1,
+        vr::DTHETA2,
+        vr::TAU1,
+        vr::T2,
+        vr::F21,
+        vr::PAYLOAD_SCALE,
+    ];
+    let mut t = 0.0;
+    let (steps, allocations) = allocations_of(|| unsafe {
+        let mut steps = 0;
+        for _ in 0..2000 {
+            let mut y = [0.0; 2];
+            let mut other = [0.0; 6];
+            assert_eq!(
+                fmi2GetReal(p, [vr::THETA1, vr::THETA2].as_ptr(), 2, y.as_mut_ptr()),
+                Fmi2Status::Ok
+            );
+            let m = Measurement {
+                y,
+                command: [0.0; 2],
+            };
+            controller.advance(t, 0.001, &m, false).unwrap();
+            let u = controller.state.output;
+            assert_eq!(
+                fmi2SetReal(p, [vr::U1, vr::U2].as_ptr(), 2, u.as_ptr()),
+                Fmi2Status::Ok
+            );
+            fmi2GetReal(p, outputs.as_ptr(), 6, other.as_mut_ptr());
+            assert_eq!(fmi2DoStep(p, t, 0.001, 1), Fmi2Status::Ok);
+            t += 0.001;
+            steps += 1;
+        }
+        steps
+    });
+    unsafe { fmi2FreeInstance(p) };
+    assert_eq!(steps, 2000);
+    assert_eq!(allocations, 0, "allocations on the success path");
+}
+
+#[test]
+fn the_counter_sees_an_allocation() {
+    // Negative control: the allocator really counts (an error path formats its message).
+    let _serial = SERIAL.lock().unwrap();
+    let p = instantiate();
+    let (status, allocations) = allocations_of(|| unsafe {
+        let mut y = [0.0];
+        fmi2GetReal(p, [9999u32].as_ptr(), 1, y.as_mut_ptr())
+    });
+    assert_eq!(status, Fmi2Status::Error);
+    assert!(allocations > 0);
+    unsafe { fmi2FreeInstance(p) };
+}
