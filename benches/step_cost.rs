@@ -26,7 +26,7 @@ use timing::{measure, report, BATCHES, PER_BATCH};
 /// The closed loop in plain Rust: the plant moves, so every sample is a real one.
 fn models() {
     let mut pp = PlantParams::paper();
-    pp.disturbance_atan_gain = 0.01;
+    pp.disturbance.atan_gain = 0.01;
     for (law, label) in [(ControlLaw::Hodnn, "HODNN"), (ControlLaw::Pd, "PD")] {
         let mut p = Plant::new(pp.clone());
         let mut cp = ControllerParams::default_configuration();
@@ -60,7 +60,7 @@ fn through_the_c_abi() {
     let c = common::instantiate(log);
     common::initialize(c, &[]);
     let mut pp = PlantParams::paper();
-    pp.disturbance_atan_gain = 0.01;
+    pp.disturbance.atan_gain = 0.01;
     let mut plant = Plant::new(pp);
     let mut t = 0.0;
     let mut u = [0.0; 2];
@@ -110,7 +110,7 @@ fn through_the_c_abi() {
 /// controller samples in one communication step (the HODNN law, 1 ms samples).
 fn growth() {
     let mut pp = PlantParams::paper();
-    pp.disturbance_atan_gain = 0.01;
+    pp.disturbance.atan_gain = 0.01;
     for substeps in [1u32, 2, 4, 8] {
         let mut q = pp.clone();
         q.max_substep = 0.001 / substeps as f64;

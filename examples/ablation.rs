@@ -14,7 +14,7 @@ type Revert = fn(&mut ControllerParams);
 
 fn run(revert: Revert, atan_gain: f64, stop: f64, start: [f64; 2]) -> Metrics {
     let mut pp = PlantParams::paper();
-    pp.disturbance_atan_gain = atan_gain;
+    pp.disturbance.atan_gain = atan_gain;
     pp.initial_state[0] = start[0];
     pp.initial_state[1] = start[1];
     let mut plant = Plant::new(pp);

@@ -19,7 +19,7 @@ fn main() {
                 for zeta2 in [0.1, 0.3, 1.0, 3.0] {
                     for tau in [0.002, 0.01] {
                         let mut pp = PlantParams::paper();
-                        pp.disturbance_atan_gain = atan;
+                        pp.disturbance.atan_gain = atan;
                         let mut plant = Plant::new(pp);
                         let mut cp = ControllerParams::default_configuration();
                         cp.law = ControlLaw::Pd;

@@ -1,760 +1,220 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription
-  fmiVersion="2.0"
-  modelName="FlexibleJointController"
-  guid="@GUID@"
-  description="Output-feedback backstepping HODNN controller of the flexible-joint manipulator from the link angles only (Chatlatanagulchai and Meckl, Section III): identifier (4)-(5), observer (7), backstepping (8), adaptation (9), saturation, the Section IV reference"
-  author="flexible-joint-fmu developers"
-  version="0.2.0"
-  generationTool="flexible-joint-fmu build.rs"
-  variableNamingConvention="flat"
-  numberOfEventIndicators="0">
-  <CoSimulation
-    modelIdentifier="FlexibleJointController"
-    canHandleVariableCommunicationStepSize="true"
-    canNotUseMemoryManagementFunctions="true"
-    canBeInstantiatedOnlyOncePerProcess="false"
-    canGetAndSetFMUstate="true"
-    canSerializeFMUstate="true"
-    providesDirectionalDerivative="false"/>
-  <UnitDefinitions>
-    <Unit name="rad"><BaseUnit rad="1"/></Unit>
-    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
-    <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/></Unit>
-    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
-    <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
-    <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
-    <Unit name="s"><BaseUnit s="1"/></Unit>
-    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
-    <Unit name="rad/s3"><BaseUnit s="-3" rad="1"/></Unit>
-    <Unit name="1"/>
-  </UnitDefinitions>
-  <LogCategories>
-    <Category name="logEvents" description="Initialization and other events"/>
-    <Category name="logStatusWarning" description="Warnings: the tracking alarm"/>
-    <Category name="logStatusDiscard" description="Steps that could not be completed (fmi2Discard), with the matrix or state that failed and the time"/>
-    <Category name="logStatusError" description="Errors: refused calls and bad arguments (always logged)"/>
-    <Category name="logStatusFatal" description="Fatal errors (always logged)"/>
-  </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="40" stepSize="0.001"/>
-  <ModelVariables>
-    <!-- index 1 -->
-    <ScalarVariable name="y1" valueReference="0" description="Measured link angle theta1 (y1 = x11): connect to the plant's theta1" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
-    </ScalarVariable>
-    <!-- index 2 -->
-    <ScalarVariable name="y2" valueReference="1" description="Measured link angle theta2 (y2 = x12): connect to the plant's theta2" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
-    </ScalarVariable>
-    <!-- index 3 -->
-    <ScalarVariable name="r1" valueReference="2" description="External command for joint 1, shaped by the prefilter (used when reference_source = 1)" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
-    </ScalarVariable>
-    <!-- index 4 -->
-    <ScalarVariable name="r2" valueReference="3" description="External command for joint 2, shaped by the prefilter (used when reference_source = 1)" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
-    </ScalarVariable>
-    <!-- index 5 -->
-    <ScalarVariable name="u1" valueReference="4" description="Torque command u1 of the present sample, saturated at +-u_max (computed from the present y)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 6 -->
-    <ScalarVariable name="u2" valueReference="5" description="Torque command u2 of the present sample, saturated at +-u_max (computed from the present y)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 7 -->
-    <ScalarVariable name="theta_d1" valueReference="6" description="Reference theta_d1 of the present sample (Section IV: square wave through 1/(s+2)^3)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 8 -->
-    <ScalarVariable name="theta_d2" valueReference="7" description="Reference theta_d2 of the present sample" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 9 -->
-    <ScalarVariable name="tracking_error1" valueReference="8" description="Tracking error y1 - theta_d1 of the present sample" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 10 -->
-    <ScalarVariable name="tracking_error2" valueReference="9" description="Tracking error y2 - theta_d2 of the present sample" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 11 -->
-    <ScalarVariable name="xhat11" valueReference="10" description="Observer state x^11 of eq. (7): estimated link angle of joint 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 12 -->
-    <ScalarVariable name="xhat12" valueReference="11" description="Observer state x^12 of eq. (7): estimated link angle of joint 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 13 -->
-    <ScalarVariable name="xhat21" valueReference="12" description="Observer state x^21 of eq. (7): estimated link rate of joint 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 14 -->
-    <ScalarVariable name="xhat22" valueReference="13" description="Observer state x^22 of eq. (7): estimated link rate of joint 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 15 -->
-    <ScalarVariable name="xhat31" valueReference="14" description="Observer state x^31 of eq. (7): estimated motor angle of joint 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 16 -->
-    <ScalarVariable name="xhat32" valueReference="15" description="Observer state x^32 of eq. (7): estimated motor angle of joint 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 17 -->
-    <ScalarVariable name="xhat41" valueReference="16" description="Observer state x^41 of eq. (7): estimated motor rate of joint 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 18 -->
-    <ScalarVariable name="xhat42" valueReference="17" description="Observer state x^42 of eq. (7): estimated motor rate of joint 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 19 -->
-    <ScalarVariable name="zeta1" valueReference="18" description="Output zeta1 = xi11 of the HODNN identifier (4)-(5), integrated open loop with the applied u" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 20 -->
-    <ScalarVariable name="zeta2" valueReference="19" description="Output zeta2 = xi12 of the HODNN identifier (4)-(5)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 21 -->
-    <ScalarVariable name="f21_hat" valueReference="20" description="f^21 of the identifier at the observer state (Fig. 3e; compare with the plant's f21)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
-    </ScalarVariable>
-    <!-- index 22 -->
-    <ScalarVariable name="f22_hat" valueReference="21" description="f^22 of the identifier at the observer state (Fig. 3f)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
-    </ScalarVariable>
-    <!-- index 23 -->
-    <ScalarVariable name="e11" valueReference="22" description="Backstepping error e11 = x^11 - x11d of eq. (8)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 24 -->
-    <ScalarVariable name="e12" valueReference="23" description="Backstepping error e12 = x^12 - x12d of eq. (8)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 25 -->
-    <ScalarVariable name="e21" valueReference="24" description="Backstepping error e21 = x^21 - x21d of eq. (8)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 26 -->
-    <ScalarVariable name="e22" valueReference="25" description="Backstepping error e22 = x^22 - x22d of eq. (8)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 27 -->
-    <ScalarVariable name="e31" valueReference="26" description="Backstepping error e31 = x^31 - x31d of eq. (8)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 28 -->
-    <ScalarVariable name="e32" valueReference="27" description="Backstepping error e32 = x^32 - x32d of eq. (8)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 29 -->
-    <ScalarVariable name="e41" valueReference="28" description="Backstepping error e41 = x^41 - x41d of eq. (8)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 30 -->
-    <ScalarVariable name="e42" valueReference="29" description="Backstepping error e42 = x^42 - x42d of eq. (8)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 31 -->
-    <ScalarVariable name="det_g2_hat" valueReference="30" description="det g^2 at the observer state (health: the inverse in x3d needs it away from 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 32 -->
-    <ScalarVariable name="det_g4_hat" valueReference="31" description="det g^4 at the observer state (health: the inverse in u needs it away from 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 33 -->
-    <ScalarVariable name="theta_h_norm" valueReference="32" description="Euclidean norm of all theta_h weights (health)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="theta_g_norm" valueReference="33" description="Euclidean norm of all theta_g weights (health)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 35 -->
-    <ScalarVariable name="vsc_gain_max" valueReference="34" description="Largest adaptive VSC gain K of eq. (9) (health)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 36 -->
-    <ScalarVariable name="saturation_fraction" valueReference="35" description="Fraction of the samples so far with abs(u) at u_max (health)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 37 -->
-    <ScalarVariable name="saturated" valueReference="36" description="True when abs(u1) or abs(u2) is at u_max in the present sample (health)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 38 -->
-    <ScalarVariable name="tracking_alarm" valueReference="37" description="True once abs(y - theta_d) has passed error_threshold on a joint (health; logged as a warning with the time)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 39 -->
-    <ScalarVariable name="control_law" valueReference="38" description="0 = the paper's backstepping HODNN output feedback (default), 1 = link-angle PD baseline (not in the paper)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 40 -->
-    <ScalarVariable name="sample_period" valueReference="39" description="Controller sample period (Section IV: 1 ms); fmi2DoStep runs every sample instant inside the step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-6" start="0.001"/>
-    </ScalarVariable>
-    <!-- index 41 -->
-    <ScalarVariable name="u_max" valueReference="40" description="Input saturation limit +-u_max (Section IV: 15)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0" start="15"/>
-    </ScalarVariable>
-    <!-- index 42 -->
-    <ScalarVariable name="reference_source" valueReference="41" description="0 = square wave of Section IV through the prefilter, 1 = external command r1, r2 through the unit-gain prefilter" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 43 -->
-    <ScalarVariable name="reference_amplitude" valueReference="42" description="Amplitude of the zero-mean square wave (Section IV: 10; theta_d = amplitude/pole^3 = 1.25 rad)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s3" start="10"/>
-    </ScalarVariable>
-    <!-- index 44 -->
-    <ScalarVariable name="reference_period" valueReference="43" description="Period of the square wave (Section IV: 20 s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="20"/>
-    </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="reference_pole" valueReference="44" description="Pole p of the prefilter 1/(s+p)^3 (Section IV: 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="2"/>
-    </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable name="error_threshold" valueReference="45" description="Tracking error abs(y - theta_d) that raises tracking_alarm and a warning" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0" start="1"/>
-    </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable name="a11" valueReference="46" description="a_11 of eq. (5) (Section IV: 15; deviation D1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable name="a12" valueReference="47" description="a_12 of eq. (5) (Section IV: 15; deviation D1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 49 -->
-    <ScalarVariable name="a21" valueReference="48" description="a_21 of eq. (5) (Section IV: 15; deviation D2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.2093469148119581"/>
-    </ScalarVariable>
-    <!-- index 50 -->
-    <ScalarVariable name="a22" valueReference="49" description="a_22 of eq. (5) (Section IV: 15; deviation D2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="1.4348993723301808"/>
-    </ScalarVariable>
-    <!-- index 51 -->
-    <ScalarVariable name="a31" valueReference="50" description="a_31 of eq. (5) (Section IV: 15; deviation D1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 52 -->
-    <ScalarVariable name="a32" valueReference="51" description="a_32 of eq. (5) (Section IV: 15; deviation D1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 53 -->
-    <ScalarVariable name="a41" valueReference="52" description="a_41 of eq. (5) (Section IV: 15; deviation D2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="3.452623238694103"/>
-    </ScalarVariable>
-    <!-- index 54 -->
-    <ScalarVariable name="a42" valueReference="53" description="a_42 of eq. (5) (Section IV: 15; deviation D2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="4.286702584535317"/>
-    </ScalarVariable>
-    <!-- index 55 -->
-    <ScalarVariable name="kappa1" valueReference="54" description="Input scale of the logistic regressors of x1: z = s(xi/kappa) (Section IV: 1, i.e. none; deviation D4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-9" start="2"/>
-    </ScalarVariable>
-    <!-- index 56 -->
-    <ScalarVariable name="kappa2" valueReference="55" description="Input scale of the logistic regressors of x2: z = s(xi/kappa) (Section IV: 1, i.e. none; deviation D4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-9" start="2"/>
-    </ScalarVariable>
-    <!-- index 57 -->
-    <ScalarVariable name="kappa3" valueReference="56" description="Input scale of the logistic regressors of x3: z = s(xi/kappa) (Section IV: 1, i.e. none; deviation D4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-9" start="4"/>
-    </ScalarVariable>
-    <!-- index 58 -->
-    <ScalarVariable name="kappa4" valueReference="57" description="Input scale of the logistic regressors of x4: z = s(xi/kappa) (Section IV: 1, i.e. none; deviation D4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-9" start="4"/>
-    </ScalarVariable>
-    <!-- index 59 -->
-    <ScalarVariable name="theta_h11" valueReference="58" description="Initial weight theta_h11 of f^11 (regressor 1) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 60 -->
-    <ScalarVariable name="theta_h12" valueReference="59" description="Initial weight theta_h12 of f^12 (regressor 1) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 61 -->
-    <ScalarVariable name="theta_h31" valueReference="60" description="Initial weight theta_h31 of f^31 (regressor 1) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 62 -->
-    <ScalarVariable name="theta_h32" valueReference="61" description="Initial weight theta_h32 of f^32 (regressor 1) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 63 -->
-    <ScalarVariable name="theta_h21_1" valueReference="62" description="Initial weight of z1 in f^21 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="theta_h21_2" valueReference="63" description="Initial weight of z2 in f^21 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="theta_h21_3" valueReference="64" description="Initial weight of z3 in f^21 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="theta_h21_4" valueReference="65" description="Initial weight of z4 in f^21 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="theta_h21_5" valueReference="66" description="Initial weight of z3z4 in f^21 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="theta_h21_6" valueReference="67" description="Initial weight of z3^2 in f^21 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="theta_h21_7" valueReference="68" description="Initial weight of z4^2 in f^21 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 70 -->
-    <ScalarVariable name="theta_h21_8" valueReference="69" description="Initial weight of z7 in f^21 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 71 -->
-    <ScalarVariable name="theta_h21_9" valueReference="70" description="Initial weight of z8 in f^21 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 72 -->
-    <ScalarVariable name="theta_h22_1" valueReference="71" description="Initial weight of z1 in f^22 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 73 -->
-    <ScalarVariable name="theta_h22_2" valueReference="72" description="Initial weight of z2 in f^22 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 74 -->
-    <ScalarVariable name="theta_h22_3" valueReference="73" description="Initial weight of z3 in f^22 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 75 -->
-    <ScalarVariable name="theta_h22_4" valueReference="74" description="Initial weight of z4 in f^22 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 76 -->
-    <ScalarVariable name="theta_h22_5" valueReference="75" description="Initial weight of z3z4 in f^22 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 77 -->
-    <ScalarVariable name="theta_h22_6" valueReference="76" description="Initial weight of z3^2 in f^22 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 78 -->
-    <ScalarVariable name="theta_h22_7" valueReference="77" description="Initial weight of z4^2 in f^22 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 79 -->
-    <ScalarVariable name="theta_h22_8" valueReference="78" description="Initial weight of z7 in f^22 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 80 -->
-    <ScalarVariable name="theta_h22_9" valueReference="79" description="Initial weight of z8 in f^22 (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 81 -->
-    <ScalarVariable name="theta_h41_1" valueReference="80" description="Initial weight of z1 in f^41 (Section IV: theta_f41(0) = 0.5, read as every entry; deviation D3: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 82 -->
-    <ScalarVariable name="theta_h41_2" valueReference="81" description="Initial weight of z3 in f^41 (Section IV: theta_f41(0) = 0.5, read as every entry; deviation D3: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 83 -->
-    <ScalarVariable name="theta_h41_3" valueReference="82" description="Initial weight of z5 in f^41 (Section IV: theta_f41(0) = 0.5, read as every entry; deviation D3: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 84 -->
-    <ScalarVariable name="theta_h41_4" valueReference="83" description="Initial weight of z7 in f^41 (Section IV: theta_f41(0) = 0.5, read as every entry; deviation D3: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 85 -->
-    <ScalarVariable name="theta_h42_1" valueReference="84" description="Initial weight of z2 in f^42 (Section IV: theta_f42(0) = 0.5, read as every entry; deviation D3: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 86 -->
-    <ScalarVariable name="theta_h42_2" valueReference="85" description="Initial weight of z4 in f^42 (Section IV: theta_f42(0) = 0.5, read as every entry; deviation D3: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 87 -->
-    <ScalarVariable name="theta_h42_3" valueReference="86" description="Initial weight of z6 in f^42 (Section IV: theta_f42(0) = 0.5, read as every entry; deviation D3: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 88 -->
-    <ScalarVariable name="theta_h42_4" valueReference="87" description="Initial weight of z8 in f^42 (Section IV: theta_f42(0) = 0.5, read as every entry; deviation D3: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 89 -->
-    <ScalarVariable name="theta_g111" valueReference="88" description="Initial weight of g^111 = theta * 1 (Section IV: 0; deviation D1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
-    </ScalarVariable>
-    <!-- index 90 -->
-    <ScalarVariable name="theta_g112" valueReference="89" description="Initial weight of g^112 = theta * 1 (Section IV: 0; deviation D1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 91 -->
-    <ScalarVariable name="theta_g121" valueReference="90" description="Initial weight of g^121 = theta * 1 (Section IV: 0; deviation D1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 92 -->
-    <ScalarVariable name="theta_g122" valueReference="91" description="Initial weight of g^122 = theta * 1 (Section IV: 0; deviation D1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
-    </ScalarVariable>
-    <!-- index 93 -->
-    <ScalarVariable name="theta_g211" valueReference="92" description="Initial weight of g^211 = theta * z2 (Section IV: 6; deviation D3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="3.1920168970337897"/>
-    </ScalarVariable>
-    <!-- index 94 -->
-    <ScalarVariable name="theta_g212" valueReference="93" description="Initial weight of g^212 = theta * z2 (Section IV: -5; deviation D3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="-5.3750290658283335"/>
-    </ScalarVariable>
-    <!-- index 95 -->
-    <ScalarVariable name="theta_g221" valueReference="94" description="Initial weight of g^221 = theta * z2 (Section IV: 2; deviation D3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="-5.482289863578892"/>
-    </ScalarVariable>
-    <!-- index 96 -->
-    <ScalarVariable name="theta_g222" valueReference="95" description="Initial weight of g^222 = theta * z2 (Section IV: 20; deviation D3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="28.095748300213284"/>
-    </ScalarVariable>
-    <!-- index 97 -->
-    <ScalarVariable name="theta_g311" valueReference="96" description="Initial weight of g^311 = theta * 1 (Section IV: 0; deviation D1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
-    </ScalarVariable>
-    <!-- index 98 -->
-    <ScalarVariable name="theta_g312" valueReference="97" description="Initial weight of g^312 = theta * 1 (Section IV: 0; deviation D1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 99 -->
-    <ScalarVariable name="theta_g321" valueReference="98" description="Initial weight of g^321 = theta * 1 (Section IV: 0; deviation D1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 100 -->
-    <ScalarVariable name="theta_g322" valueReference="99" description="Initial weight of g^322 = theta * 1 (Section IV: 0; deviation D1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
-    </ScalarVariable>
-    <!-- index 101 -->
-    <ScalarVariable name="theta_g411" valueReference="100" description="Initial weight of g^411 = theta * 1 (Section IV: 60; deviation D3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="58.8235294117647"/>
-    </ScalarVariable>
-    <!-- index 102 -->
-    <ScalarVariable name="theta_g412" valueReference="101" description="Initial weight of g^412 = theta * 1 (Section IV: 0; deviation D3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 103 -->
-    <ScalarVariable name="theta_g421" valueReference="102" description="Initial weight of g^421 = theta * 1 (Section IV: 0; deviation D3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 104 -->
-    <ScalarVariable name="theta_g422" valueReference="103" description="Initial weight of g^422 = theta * 1 (Section IV: 70; deviation D3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="71.42857142857143"/>
-    </ScalarVariable>
-    <!-- index 105 -->
-    <ScalarVariable name="f2_motor_rate_terms" valueReference="104" description="Keep z7, z8 (motor rates) in the regressors of f^2 (Section IV: yes)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 106 -->
-    <ScalarVariable name="adapt_kinematic_rows" valueReference="105" description="Adapt theta_h1, theta_h3, theta_g1, theta_g3 (Section IV: all weights adapt; deviation D1: fixed, the plant has x1' = x2, x3' = x4)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- index 107 -->
-    <ScalarVariable name="observer_mode" valueReference="106" description="0 = eq. (7) as printed (continuous, gains l/eta^k, integrated over the sample), 1 = sampled: model prediction, then correction through the inverse Jacobian of H^ with discrete pole placement (deviation D5)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="1"/>
-    </ScalarVariable>
-    <!-- index 108 -->
-    <ScalarVariable name="l1" valueReference="107" description="Observer gain l1 of eq. (7) (Section IV: 113; used when observer_mode = 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="113"/>
-    </ScalarVariable>
-    <!-- index 109 -->
-    <ScalarVariable name="l2" valueReference="108" description="Observer gain l2 of eq. (7) (Section IV: 3332; used when observer_mode = 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="3332"/>
-    </ScalarVariable>
-    <!-- index 110 -->
-    <ScalarVariable name="l3" valueReference="109" description="Observer gain l3 of eq. (7) (Section IV: 9220; used when observer_mode = 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="9220"/>
-    </ScalarVariable>
-    <!-- index 111 -->
-    <ScalarVariable name="l4" valueReference="110" description="Observer gain l4 of eq. (7) (Section IV: 6000; used when observer_mode = 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="6000"/>
-    </ScalarVariable>
-    <!-- index 112 -->
-    <ScalarVariable name="eta" valueReference="111" description="Observer high-gain parameter eta of eq. (7) (Section IV: 0.1; used when observer_mode = 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-9" max="1" start="0.1"/>
-    </ScalarVariable>
-    <!-- index 113 -->
-    <ScalarVariable name="observer_pole1" valueReference="112" description="Pole 1 of the sampled observer's output-derivative chain, -observer_pole (used when observer_mode = 1; deviation D5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="1e-9" start="150"/>
-    </ScalarVariable>
-    <!-- index 114 -->
-    <ScalarVariable name="observer_pole2" valueReference="113" description="Pole 2 of the sampled observer's output-derivative chain, -observer_pole (used when observer_mode = 1; deviation D5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="1e-9" start="180"/>
-    </ScalarVariable>
-    <!-- index 115 -->
-    <ScalarVariable name="observer_pole3" valueReference="114" description="Pole 3 of the sampled observer's output-derivative chain, -observer_pole (used when observer_mode = 1; deviation D5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="1e-9" start="210"/>
-    </ScalarVariable>
-    <!-- index 116 -->
-    <ScalarVariable name="observer_pole4" valueReference="115" description="Pole 4 of the sampled observer's output-derivative chain, -observer_pole (used when observer_mode = 1; deviation D5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="1e-9" start="240"/>
-    </ScalarVariable>
-    <!-- index 117 -->
-    <ScalarVariable name="c1" valueReference="116" description="Backstepping gain c1 of eq. (8) (Section IV: 50; deviation D6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="12"/>
-    </ScalarVariable>
-    <!-- index 118 -->
-    <ScalarVariable name="c2" valueReference="117" description="Backstepping gain c2 of eq. (8) (Section IV: 50; deviation D6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="6"/>
-    </ScalarVariable>
-    <!-- index 119 -->
-    <ScalarVariable name="c3" valueReference="118" description="Backstepping gain c3 of eq. (8) (Section IV: 50; deviation D6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="12"/>
-    </ScalarVariable>
-    <!-- index 120 -->
-    <ScalarVariable name="c4" valueReference="119" description="Backstepping gain c4 of eq. (8) (Section IV: 50; deviation D6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="4"/>
-    </ScalarVariable>
-    <!-- index 121 -->
-    <ScalarVariable name="mu1" valueReference="120" description="Width mu1 of the smooth VSC of eq. (8) (Section IV: 0.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-12" start="0.1"/>
-    </ScalarVariable>
-    <!-- index 122 -->
-    <ScalarVariable name="mu2" valueReference="121" description="Width mu2 of the smooth VSC of eq. (8) (Section IV: 0.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-12" start="0.1"/>
-    </ScalarVariable>
-    <!-- index 123 -->
-    <ScalarVariable name="mu3" valueReference="122" description="Width mu3 of the smooth VSC of eq. (8) (Section IV: 0.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-12" start="0.1"/>
-    </ScalarVariable>
-    <!-- index 124 -->
-    <ScalarVariable name="mu4" valueReference="123" description="Width mu4 of the smooth VSC of eq. (8) (Section IV: 0.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-12" start="0.1"/>
-    </ScalarVariable>
-    <!-- index 125 -->
-    <ScalarVariable name="g111U" valueReference="124" description="Bound g_111U of abs(g_111) in the cross term of eq. (8) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
-    </ScalarVariable>
-    <!-- index 126 -->
-    <ScalarVariable name="g112U" valueReference="125" description="Bound g_112U of abs(g_112) in the cross term of eq. (8) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 127 -->
-    <ScalarVariable name="g121U" valueReference="126" description="Bound g_121U of abs(g_121) in the cross term of eq. (8) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 128 -->
-    <ScalarVariable name="g122U" valueReference="127" description="Bound g_122U of abs(g_122) in the cross term of eq. (8) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
-    </ScalarVariable>
-    <!-- index 129 -->
-    <ScalarVariable name="g211U" valueReference="128" description="Bound g_211U of abs(g_211) in the cross term of eq. (8) (Section IV: 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="4"/>
-    </ScalarVariable>
-    <!-- index 130 -->
-    <ScalarVariable name="g212U" valueReference="129" description="Bound g_212U of abs(g_212) in the cross term of eq. (8) (Section IV: 8)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="8"/>
-    </ScalarVariable>
-    <!-- index 131 -->
-    <ScalarVariable name="g221U" valueReference="130" description="Bound g_221U of abs(g_221) in the cross term of eq. (8) (Section IV: 8)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="8"/>
-    </ScalarVariable>
-    <!-- index 132 -->
-    <ScalarVariable name="g222U" valueReference="131" description="Bound g_222U of abs(g_222) in the cross term of eq. (8) (Section IV: 30)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="30"/>
-    </ScalarVariable>
-    <!-- index 133 -->
-    <ScalarVariable name="g311U" valueReference="132" description="Bound g_311U of abs(g_311) in the cross term of eq. (8) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
-    </ScalarVariable>
-    <!-- index 134 -->
-    <ScalarVariable name="g312U" valueReference="133" description="Bound g_312U of abs(g_312) in the cross term of eq. (8) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 135 -->
-    <ScalarVariable name="g321U" valueReference="134" description="Bound g_321U of abs(g_321) in the cross term of eq. (8) (Section IV: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 136 -->
-    <ScalarVariable name="g322U" valueReference="135" description="Bound g_322U of abs(g_322) in the cross term of eq. (8) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
-    </ScalarVariable>
-    <!-- index 137 -->
-    <ScalarVariable name="cross_term" valueReference="136" description="Cross term of eq. (8): 0 = g_(i-1)U e_(i-1) as printed, 1 = g^_(i-1)^T e_(i-1), 2 = none" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
-    </ScalarVariable>
-    <!-- index 138 -->
-    <ScalarVariable name="derivative_mode" valueReference="137" description="How the derivatives of the virtual controls in eq. (8) are formed (the paper does not say): 0 = exact along the model flow with the previous u, 1 = the same with one Newton step on the algebraic loop in u" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 139 -->
-    <ScalarVariable name="jacobian_step" valueReference="138" description="Jacobian of H^ in the observer (7): 0 = analytic (exact); a positive value = central differences of H^ with this step (a cross-check, 16 evaluations of H^ per sample)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- index 140 -->
-    <ScalarVariable name="jacobian_period" valueReference="139" description="Recompute the observer's Jacobian of H^ every this many samples (eq. (7): every sample, 1; larger values trade accuracy of the correction for speed, see docs/performance.md)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="1000" start="1"/>
-    </ScalarVariable>
-    <!-- index 141 -->
-    <ScalarVariable name="vsc_enabled" valueReference="140" description="Smooth variable structure terms K^T phi of eq. (8) and their adaptation (9) (Section IV: on; deviation D7: off)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- index 142 -->
-    <ScalarVariable name="vsc_k_max" valueReference="141" description="Upper bound on every adaptive VSC gain K; 0 = unbounded (Section IV: unbounded)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- index 143 -->
-    <ScalarVariable name="gamma_k" valueReference="142" description="Adaptation gain Gamma_k of eq. (9) (Section IV: 10)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="10"/>
-    </ScalarVariable>
-    <!-- index 144 -->
-    <ScalarVariable name="sigma_k" valueReference="143" description="Leakage sigma_k of eq. (9) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="1"/>
-    </ScalarVariable>
-    <!-- index 145 -->
-    <ScalarVariable name="gamma_h" valueReference="144" description="Adaptation gain Gamma_h of eq. (9) (Section IV: 10)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="10"/>
-    </ScalarVariable>
-    <!-- index 146 -->
-    <ScalarVariable name="sigma_h" valueReference="145" description="Leakage sigma_h of eq. (9) (Section IV: 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="1"/>
-    </ScalarVariable>
-    <!-- index 147 -->
-    <ScalarVariable name="gamma_g" valueReference="146" description="Adaptation gain Gamma_g of eq. (9) (Section IV: 0.01)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="0.01"/>
-    </ScalarVariable>
-    <!-- index 148 -->
-    <ScalarVariable name="sigma_g" valueReference="147" description="Leakage sigma_g of eq. (9) (Section IV: 0; deviation D9: 800, the paper's own rule sigma >= min(2 c_i)/Gamma_g)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="800"/>
-    </ScalarVariable>
-    <!-- index 149 -->
-    <ScalarVariable name="leak_to_initial" valueReference="148" description="Leakage toward the initial weights, sigma (theta - theta(0)), instead of sigma theta (Section IV: sigma theta; deviation D9)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 150 -->
-    <ScalarVariable name="g_projection" valueReference="149" description="Projection of the g^2, g^4 weights (not in the paper): each within +-g_projection_fraction of its initial value, det kept above g_projection_det_ratio of its initial value" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- index 151 -->
-    <ScalarVariable name="g_projection_fraction" valueReference="150" description="Projection box of the g^2, g^4 weights, relative to their initial values" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="0.5"/>
-    </ScalarVariable>
-    <!-- index 152 -->
-    <ScalarVariable name="g_projection_det_ratio" valueReference="151" description="Smallest det g^ / det g^(0) the projection allows" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="0.25"/>
-    </ScalarVariable>
-    <!-- index 153 -->
-    <ScalarVariable name="adapt_deadband" valueReference="152" description="Adaptation paused while max abs(e1) is below this (not in the paper: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- index 154 -->
-    <ScalarVariable name="reference_jerk_tau" valueReference="153" description="Time constant of the critically damped filter on the reference jerk used in the feed-forward of x4d and u (deviation D8; Section IV: none, 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="0.02"/>
-    </ScalarVariable>
-    <!-- index 155 -->
-    <ScalarVariable name="observer_init_from_y" valueReference="154" description="Start the observer and the identifier at x^1(0) = xi1(0) = y(0), the first measurement (Section IV: all initial values zero; identical when the arm starts at theta = 0)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 156 -->
-    <ScalarVariable name="u_filter_tau" valueReference="155" description="Time constant of a first-order low-pass on the saturated u (not in the paper: 0 = off)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- index 157 -->
-    <ScalarVariable name="pd_kp1" valueReference="156" description="PD baseline (control_law = 1): proportional gain of joint 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="0.1"/>
-    </ScalarVariable>
-    <!-- index 158 -->
-    <ScalarVariable name="pd_kp2" valueReference="157" description="PD baseline: proportional gain of joint 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="0.2"/>
-    </ScalarVariable>
-    <!-- index 159 -->
-    <ScalarVariable name="pd_kd1" valueReference="158" description="PD baseline: derivative gain of joint 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0.3"/>
-    </ScalarVariable>
-    <!-- index 160 -->
-    <ScalarVariable name="pd_kd2" valueReference="159" description="PD baseline: derivative gain of joint 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0.06"/>
-    </ScalarVariable>
-    <!-- index 161 -->
-    <ScalarVariable name="pd_derivative_time_constant" valueReference="160" description="PD baseline: time constant of the filter on the differenced link angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="0.01"/>
-    </ScalarVariable>
-  </ModelVariables>
-  <ModelStructure>
-    <Outputs>
-      <Unknown index="5" dependencies="1 2 3 4"/>
-      <Unknown index="6" dependencies="1 2 3 4"/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies="1"/>
-      <Unknown index="10" dependencies="2"/>
-      <Unknown index="11" dependencies="1 2 3 4"/>
-      <Unknown index="12" dependencies="1 2 3 4"/>
-      <Unknown index="13" dependencies="1 2 3 4"/>
-      <Unknown index="14" dependencies="1 2 3 4"/>
-      <Unknown index="15" dependencies="1 2 3 4"/>
-      <Unknown index="16" dependencies="1 2 3 4"/>
-      <Unknown index="17" dependencies="1 2 3 4"/>
-      <Unknown index="18" dependencies="1 2 3 4"/>
-      <Unknown index="19" dependencies="1 2 3 4"/>
-      <Unknown index="20" dependencies="1 2 3 4"/>
-      <Unknown index="21" dependencies="1 2 3 4"/>
-      <Unknown index="22" dependencies="1 2 3 4"/>
-      <Unknown index="23" dependencies="1 2 3 4"/>
-      <Unknown index="24" dependencies="1 2 3 4"/>
-      <Unknown index="25" dependencies="1 2 3 4"/>
-      <Unknown index="26" dependencies="1 2 3 4"/>
-      <Unknown index="27" dependencies="1 2 3 4"/>
-      <Unknown index="28" dependencies="1 2 3 4"/>
-      <Unknown index="29" dependencies="1 2 3 4"/>
-      <Unknown index="30" dependencies="1 2 3 4"/>
-      <Unknown index="31" dependencies="1 2 3 4"/>
-      <Unknown index="32" dependencies="1 2 3 4"/>
-      <Unknown index="33" dependencies="1 2 3 4"/>
-      <Unknown index="34" dependencies="1 2 3 4"/>
-      <Unknown index="35" dependencies="1 2 3 4"/>
-      <Unknown index="36" dependencies="1 2 3 4"/>
-      <Unknown index="37" dependencies="1 2 3 4"/>
-      <Unknown index="38" dependencies="1 2"/>
-    </Outputs>
-    <InitialUnknowns>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-    </InitialUnknowns>
-  </ModelStructure>
-</fmiModelDescription>
+<!-- The one declaration of every variable of the FlexibleJointController FMU. build.rs writes
+     from it the FMI 2.0 modelDescription.xml, the value references, the variable table and the
+     get/set binding of fmus/controller; the controller crate's build.rs writes its two presets,
+     ControllerParams::default_configuration() from the start values and
+     ControllerParams::paper_literal() from the values of Section IV (`paper`, where it differs).
+     A parameter whose value differs names its deviation of docs/paper-notes.md. Vocabulary and
+     an example: docs/architecture.md. -->
+<Model name="FlexibleJointController"
+       description="Output-feedback backstepping HODNN controller of the flexible-joint manipulator from the link angles only (Chatlatanagulchai and Meckl, Section III): identifier (4)-(5), observer (7), backstepping (8), adaptation (9), saturation, the Section IV reference"
+       stopTime="40" stepSize="0.001">
+  <LogCategory name="logEvents" description="Initialization and other events"/>
+  <LogCategory name="logStatusWarning" description="Warnings: the tracking alarm"/>
+  <LogCategory name="logStatusDiscard" description="Steps that could not be completed (fmi2Discard), with the matrix or state that failed and the time"/>
+  <LogCategory name="logStatusError" description="Errors: refused calls and bad arguments (always logged)"/>
+  <LogCategory name="logStatusFatal" description="Fatal errors (always logged)"/>
+
+  <Inputs changed="self.input_set({changed})">
+    <Real name="y{I}" size="2" unit="rad" start="0" set="self.measurement.y[{i}]"
+          description="Measured link angle theta{I} (y{I} = x1{I}): connect to the plant's theta{I}"/>
+    <Real name="r{I}" size="2" unit="rad" start="0" set="self.measurement.command[{i}]"
+          description="External command for joint {I}, shaped by the prefilter (used when reference.source = 1)"/>
+  </Inputs>
+
+  <!-- Every output is a sample, held until the next one. -->
+  <Outputs variability="discrete" dependsOn="y1 y2 r1 r2">
+    <Real name="u{I}" size="2" unit="N.m" get="self.view().output[{i}]"
+          description="Torque command u{I} of the present sample, saturated at +-u_max (computed from the present y)"/>
+    <Real name="theta_d{I}" size="2" unit="rad" dependsOn=""
+          get="self.controller.state.reference[{i}].derivatives()[0]"
+          description="Reference theta_d{I} of the present sample (Section IV: square wave through 1/(s+2)^3)"/>
+    <Real name="tracking_error{I}" size="2" unit="rad" dependsOn="y{I}"
+          get="self.measurement.y[{i}] - self.controller.state.reference[{i}].derivatives()[0]"
+          description="Tracking error y{I} - theta_d{I} of the present sample"/>
+    <Real name="xhat{I}{J}" size="4,2" unit="rad rad rad/s rad/s rad rad rad/s rad/s"
+          labels="link angle; link angle; link rate; link rate; motor angle; motor angle; motor rate; motor rate"
+          get="self.view().hodnn.x_hat[{k}]"
+          description="Observer state x^{I}{J} of eq. (7): estimated {label} of joint {J}"/>
+    <Real name="zeta{I}" size="2" unit="rad" get="self.view().hodnn.xi[{i}]"
+          description="Output zeta{I} = xi1{I} of the HODNN identifier (4)-(5), integrated open loop with the applied u"/>
+    <Real name="f2{I}_hat" size="2" unit="rad/s2" get="self.view().hodnn.diag.f2_hat[{i}]"
+          description="f^2{I} of the identifier at the observer state (Fig. 3e, 3f; compare with the plant's f2{I})"/>
+    <Real name="e{I}{J}" size="4,2" unit="rad rad rad/s rad/s rad rad rad/s rad/s" get="self.view().hodnn.diag.e[{i}][{j}]"
+          description="Backstepping error e{I}{J} = x^{I}{J} - x{I}{J}d of eq. (8)"/>
+    <Real name="det_g2_hat" unit="1/s4" get="self.view().hodnn.diag.det_g2"
+          unitNote="det of g^2, whose entries are 1/s2 (g^2 x3 in dx2: rad/s2 from rad)"
+          description="det g^2 at the observer state (health: the inverse in x3d needs it away from 0)"/>
+    <Real name="det_g4_hat" unit="rad2/(kg2.m4)" get="self.view().hodnn.diag.det_g4"
+          unitNote="det of g^4, whose entries are rad/(kg.m2) (g^4 u in dx4: rad/s2 from N.m)"
+          description="det g^4 at the observer state (health: the inverse in u needs it away from 0)"/>
+    <Real name="theta_h_norm" unit="1" get="self.view().hodnn.weight_norms().0"
+          unitNote="a norm over weights of rad/s (theta_h1, theta_h3) and rad/s2 (theta_h2, theta_h4): a health figure, in no single unit"
+          description="Euclidean norm of all theta_h weights (health)"/>
+    <Real name="theta_g_norm" unit="1" get="self.view().hodnn.weight_norms().1"
+          unitNote="a norm over the weights of g^1..g^4, of units 1, 1/s2, 1 and rad/(kg.m2)"
+          description="Euclidean norm of all theta_g weights (health)"/>
+    <Real name="vsc_gain_max" unit="1" get="self.view().hodnn.vsc_gain_max()"
+          unitNote="the entries of K_io multiply regressors of different units (eq. 8): no single unit"
+          description="Largest adaptive VSC gain K of eq. (9) (health)"/>
+    <Real name="saturation_fraction" unit="1" get="self.view().saturation_fraction()"
+          description="Fraction of the samples so far with abs(u) at u_max (health)"/>
+    <Boolean name="saturated" get="self.view().saturated"
+          description="True when abs(u1) or abs(u2) is at u_max in the present sample (health)"/>
+    <Boolean name="tracking_alarm" dependsOn="y1 y2" get="self.view().alarm"
+          description="True once abs(y - theta_d) has passed error_threshold on a joint (health; logged as a warning with the time)"/>
+  </Outputs>
+
+  <Parameters type="ControllerParams" at="self.controller.params" changed="self.parameters_changed()">
+    <Integer name="control_law" field="law" start="0" min="0" max="1"
+             description="0 = the paper's backstepping HODNN output feedback (default), 1 = link-angle PD baseline (not in the paper)"/>
+    <Real name="sample_period" unit="s" start="0.001" paper="0.001" min="1e-6"
+          description="Controller sample period; fmi2DoStep runs every sample instant inside the step"/>
+    <Real name="u_max" unit="N.m" start="15" paper="15" min="0" description="Input saturation limit +-u_max"/>
+    <Real name="error_threshold" unit="rad" start="1" min="0"
+          description="Tracking error abs(y - theta_d) that raises tracking_alarm and a warning"/>
+
+    <Struct field="reference" type="ReferenceParams">
+      <Integer name="reference.source" start="0" min="0" max="1"
+               description="0 = square wave of Section IV through the prefilter, 1 = external command r1, r2 through the unit-gain prefilter"/>
+      <Real name="reference.amplitude" unit="rad/s3" start="10" paper="10"
+            unitNote="the square wave passes 1/(s+p)^3 to become theta_d (rad), so it is rad/s3"
+            description="Amplitude of the zero-mean square wave (theta_d = amplitude/pole^3 = 1.25 rad)"/>
+      <Real name="reference.period" unit="s" start="20" paper="20" min="0" description="Period of the square wave"/>
+      <Real name="reference.pole" unit="1/s" start="2" paper="2" min="0" description="Pole p of the prefilter 1/(s+p)^3"/>
+    </Struct>
+
+    <Struct field="hodnn" type="HodnnParams">
+      <!-- The identifier (4)-(5): xi'_i = f^_i + g^_i xi_(i+1), f^_io = -a_io xi_io + theta_hio^T z_hio, g^_iop = theta_giop^T z_giop. -->
+      <Struct field="identifier" type="Identifier">
+        <Real name="identifier.a" size="4,2" unit="1/s"
+              start="0 0 0.2093469148119581 1.4348993723301808 0 0 3.452623238694103 4.286702584535317"
+              paper="15" deviation="D1 D1 D2 D2 D1 D1 D2 D2"
+              description="a_{I}{J} of eq. (5)"/>
+        <Real name="identifier.kappa" size="4" unit="rad rad/s rad rad/s" start="2 2 4 4" paper="1" deviation="D4" min="1e-9"
+              unitNote="z = s(xi_i/kappa_i) needs a dimensionless argument: kappa_i has the unit of xi_i (x1, x3 rad; x2, x4 rad/s)"
+              description="Input scale of the logistic regressors of x{I}: z = s(xi/kappa) (1: no scale)"/>
+        <Real name="identifier.theta_h1" size="2" unit="rad/s" start="0" paper="0"
+              unitNote="theta_h1o is f^1o (rad/s) with the regressor 1"
+              description="Initial weight theta_h1{I} of f^1{I} (regressor 1)"/>
+        <Real name="identifier.theta_h2" size="2,9" unit="rad/s2" start="0" paper="0"
+              labels="z1 z2 z3 z4 z3*z4 z3^2 z4^2 z7 z8 z1 z2 z3 z4 z3*z4 z3^2 z4^2 z7 z8"
+              unitNote="theta_h2o multiplies dimensionless regressors into f^2o, an acceleration: rad/s2"
+              description="Initial weight of {label} in f^2{I}"/>
+        <Real name="identifier.theta_h3" size="2" unit="rad/s" start="0" paper="0"
+              description="Initial weight theta_h3{I} of f^3{I} (regressor 1)"/>
+        <Real name="identifier.theta_h4" size="2,4" unit="rad/s2" start="0" paper="0.5" deviation="D3"
+              labels="z1 z3 z5 z7 z2 z4 z6 z8"
+              description="Initial weight of {label} in f^4{I} (Section IV prints theta_f4{I}(0) = 0.5, read as every entry)"/>
+        <Real name="identifier.theta_g1" size="2,2" field="theta_g[0]" unit="1" start="1 0 0 1" paper="0" deviation="D1"
+              unitNote="g^1 x2 is dx1: rad/s from rad/s, so g^1 is dimensionless"
+              description="Initial weight of g^1{I}{J} = theta * 1"/>
+        <Real name="identifier.theta_g2" size="2,2" field="theta_g[1]" unit="1/s2"
+              start="3.1920168970337897 -5.3750290658283335 -5.482289863578892 28.095748300213284"
+              paper="6 -5 2 20" deviation="D3"
+              unitNote="g^2 x3 is dx2: rad/s2 from a motor angle in rad, with g^2 = theta_g2 z2 and z2 dimensionless: 1/s2"
+              description="Initial weight of g^2{I}{J} = theta * z2"/>
+        <Real name="identifier.theta_g3" size="2,2" field="theta_g[2]" unit="1" start="1 0 0 1" paper="0" deviation="D1"
+              description="Initial weight of g^3{I}{J} = theta * 1"/>
+        <Real name="identifier.theta_g4" size="2,2" field="theta_g[3]" unit="rad/(kg.m2)"
+              start="58.8235294117647 0 0 71.42857142857143" paper="60 0 0 70" deviation="D3"
+              unitNote="g^4 u is dx4: rad/s2 from a torque in N.m = kg.m2/s2, so rad/(kg.m2), the unit of J^-1 (with the radian kept)"
+              description="Initial weight of g^4{I}{J} = theta * 1"/>
+        <Boolean name="identifier.f2_motor_rate_terms" start="true" paper="true"
+                 description="Keep z7, z8 (motor rates) in the regressors of f^2"/>
+      </Struct>
+
+      <!-- The observer (7). -->
+      <Struct field="observer" type="ObserverParams">
+        <Integer name="observer.mode" start="1" paper="0" deviation="D5" min="0" max="1"
+                 description="0 = eq. (7) as printed (continuous, gains l/eta^k, integrated over the sample), 1 = sampled: model prediction, then correction through the inverse Jacobian of H^ with discrete pole placement"/>
+        <Real name="observer.l" size="4" unit="1/s 1/s2 1/s3 1/s4" start="113 3332 9220 6000" paper="113 3332 9220 6000"
+              unitNote="l_k/eta^k (eta dimensionless) multiplies y - x^1 (rad) into the k-th output derivative (rad/s^k)"
+              description="Observer gain l{I} of eq. (7), used when observer.mode = 0"/>
+        <Real name="observer.eta" unit="1" start="0.1" paper="0.1" min="1e-9" max="1"
+              description="Observer high-gain parameter eta of eq. (7), used when observer.mode = 0"/>
+        <Real name="observer.pole" size="4" field="poles" unit="1/s" start="150 180 210 240" min="1e-9" deviation="D5"
+              description="Pole {I} of the sampled observer's output-derivative chain, -observer.pole[{I}] (used when observer.mode = 1; deviation D5)"/>
+        <Real name="observer.jacobian_step" unit="1" start="0" min="0"
+              unitNote="one step for every state, each in its own unit (rad or rad/s)"
+              description="Jacobian of H^ in the observer (7): 0 = analytic (exact); a positive value = central differences of H^ with this step (a cross-check, 16 evaluations of H^ per sample)"/>
+        <Integer name="observer.jacobian_period" start="1" min="1" max="1000"
+                 description="Recompute the observer's Jacobian of H^ every this many samples (eq. (7): every sample, 1; larger values trade accuracy of the correction for speed, see docs/performance.md)"/>
+        <Boolean name="observer.init_from_y" start="true" paper="false" deviation="D10"
+                 description="Start the observer and the identifier at x^1(0) = xi1(0) = y(0), the first measurement (Section IV: all initial values zero; identical when the arm starts at theta = 0)"/>
+      </Struct>
+
+      <!-- Backstepping with the smooth VSC terms (8). -->
+      <Struct field="backstepping" type="BacksteppingParams">
+        <Real name="backstepping.c" size="4" unit="1/s" start="12 6 12 4" paper="50" deviation="D6" min="0"
+              description="Backstepping gain c{I} of eq. (8)"/>
+        <Real name="backstepping.mu" size="4" unit="rad rad/s rad rad/s" start="0.1" paper="0.1" min="1e-12"
+              unitNote="atan(e_i/mu_i) in phi of eq. (8) needs a dimensionless argument: mu_i has the unit of e_i"
+              description="Width mu{I} of the smooth VSC of eq. (8)"/>
+        <Real name="backstepping.g1U" size="2,2" field="g_upper[0]" unit="1" start="1 0 0 1" paper="1 0 0 1"
+              description="Bound g_1U{I}{J} of abs(g_1{I}{J}) in the cross term of eq. (8)"/>
+        <Real name="backstepping.g2U" size="2,2" field="g_upper[1]" unit="1/s2" start="4 8 8 30" paper="4 8 8 30"
+              unitNote="a bound of abs(g_2), which is 1/s2"
+              description="Bound g_2U{I}{J} of abs(g_2{I}{J}) in the cross term of eq. (8)"/>
+        <Real name="backstepping.g3U" size="2,2" field="g_upper[2]" unit="1" start="1 0 0 1" paper="1 0 0 1"
+              description="Bound g_3U{I}{J} of abs(g_3{I}{J}) in the cross term of eq. (8)"/>
+        <Integer name="backstepping.cross_term" start="0" paper="0" min="0" max="2"
+                 description="Cross term of eq. (8): 0 = g_(i-1)U e_(i-1) as printed, 1 = g^_(i-1)^T e_(i-1), 2 = none"/>
+        <Integer name="backstepping.derivative_mode" start="0" min="0" max="1"
+                 description="How the derivatives of the virtual controls in eq. (8) are formed (the paper does not say): 0 = exact along the model flow with the previous u, 1 = the same with one Newton step on the algebraic loop in u"/>
+        <Boolean name="backstepping.vsc_enabled" start="false" paper="true" deviation="D7"
+                 description="Smooth variable structure terms K^T phi of eq. (8) and their adaptation (9)"/>
+        <Real name="backstepping.reference_jerk_tau" unit="s" start="0.02" paper="0" deviation="D8" min="0"
+              description="Time constant of the critically damped filter on the reference jerk used in the feed-forward of x4d and u (0 = none)"/>
+      </Struct>
+
+      <!-- The adaptation laws (9). -->
+      <Struct field="adaptation" type="AdaptationParams">
+        <Real name="adaptation.gamma_k" unit="1" start="10" paper="10" min="0"
+              unitNote="K_io mixes entries of different units (see vsc_gain_max); the paper uses one Gamma_k for all"
+              description="Adaptation gain Gamma_k of eq. (9)"/>
+        <Real name="adaptation.sigma_k" unit="1" start="1" paper="1" min="0" unitNote="as adaptation.gamma_k"
+              description="Leakage sigma_k of eq. (9)"/>
+        <Real name="adaptation.gamma_h" unit="1/s2" start="10" paper="10" min="0"
+              unitNote="theta_h' = Gamma_h (z e - sigma_h theta_h): theta_h1 (rad/s) per second from e1 (rad), theta_h2 (rad/s2) per second from z e2 (rad/s), the same for rows 3 and 4: 1/s2"
+              description="Adaptation gain Gamma_h of eq. (9)"/>
+        <Real name="adaptation.sigma_h" unit="s" start="1" paper="1" min="0"
+              unitNote="sigma_h theta_h has the unit of z e: rad from theta_h1 (rad/s), rad/s from theta_h2 (rad/s2): s"
+              description="Leakage sigma_h of eq. (9)"/>
+        <Real name="adaptation.gamma_g" unit="1" start="0.01" paper="0.01" min="0"
+              unitNote="theta_g' = Gamma_g (z e_i x_(i+1)d - sigma_g theta_g) needs 1/(rad2.s2) in row 2 and s2/(kg2.m4) in row 4: the paper's one Gamma_g has no consistent unit"
+              description="Adaptation gain Gamma_g of eq. (9)"/>
+        <Real name="adaptation.sigma_g" unit="1" start="800" paper="0" deviation="D9" min="0"
+              unitNote="as adaptation.gamma_g (rad2.s in row 2, kg2.m4/s3 in row 4)"
+              description="Leakage sigma_g of eq. (9) (800: the paper's own rule sigma &gt;= min(2 c_i)/Gamma_g)"/>
+        <Boolean name="adaptation.leak_to_initial" start="true" paper="false" deviation="D9"
+                 description="Leakage toward the initial weights, sigma (theta - theta(0)), instead of sigma theta"/>
+        <Boolean name="adaptation.kinematic_rows" start="false" paper="true" deviation="D1"
+                 description="Adapt theta_h1, theta_h3, theta_g1, theta_g3 (false: fixed, the plant has x1' = x2, x3' = x4)"/>
+        <Real name="adaptation.vsc_k_max" unit="1" start="0" min="0" unitNote="as vsc_gain_max"
+              description="Upper bound on every adaptive VSC gain K; 0 = unbounded (Section IV: unbounded)"/>
+        <Boolean name="adaptation.g_projection" start="false"
+                 description="Projection of the g^2, g^4 weights (not in the paper): each within +-adaptation.g_projection_fraction of its initial value, det kept above adaptation.g_projection_det_ratio of its initial value"/>
+        <Real name="adaptation.g_projection_fraction" unit="1" start="0.5" min="0"
+              description="Projection box of the g^2, g^4 weights, relative to their initial values"/>
+        <Real name="adaptation.g_projection_det_ratio" unit="1" start="0.25" min="0"
+              description="Smallest det g^ / det g^(0) the projection allows"/>
+        <Real name="adaptation.deadband" unit="rad" start="0" min="0"
+              description="Adaptation paused while max abs(e1) is below this (not in the paper: 0)"/>
+      </Struct>
+
+      <Real name="u_filter_tau" unit="s" start="0" min="0"
+            description="Time constant of a first-order low-pass on the saturated u (not in the paper: 0 = off)"/>
+    </Struct>
+
+    <!-- The link-angle PD baseline (control_law = 1), not in the paper. -->
+    <Struct field="pd" type="PdGains">
+      <Real name="pd.kp" size="2" unit="N.m/rad" start="0.1 0.2"
+            description="PD baseline (control_law = 1): proportional gain of joint {I}"/>
+      <Real name="pd.kd" size="2" unit="N.m.s/rad" start="0.3 0.06"
+            description="PD baseline: derivative gain of joint {I}"/>
+      <Real name="pd.derivative_time_constant" unit="s" start="0.01" min="0"
+            description="PD baseline: time constant of the filter on the differenced link angle"/>
+    </Struct>
+  </Parameters>
+</Model>

@@ -1,353 +1,98 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription
-  fmiVersion="2.0"
-  modelName="FlexibleJointPlant"
-  guid="@GUID@"
-  description="Two-link flexible-joint manipulator of Chatlatanagulchai and Meckl, eq. (1) with the Section IV numbers, actuator deadzone (2), backlash (3), additive disturbances and payload changes"
-  author="flexible-joint-fmu developers"
-  version="0.1.0"
-  generationTool="flexible-joint-fmu build.rs"
-  variableNamingConvention="flat"
-  numberOfEventIndicators="0">
-  <CoSimulation
-    modelIdentifier="FlexibleJointPlant"
-    canHandleVariableCommunicationStepSize="true"
-    canNotUseMemoryManagementFunctions="true"
-    canBeInstantiatedOnlyOncePerProcess="false"
-    canGetAndSetFMUstate="true"
-    canSerializeFMUstate="true"
-    providesDirectionalDerivative="false"/>
-  <UnitDefinitions>
-    <Unit name="rad"><BaseUnit rad="1"/></Unit>
-    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
-    <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/></Unit>
-    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
-    <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
-    <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
-    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
-    <Unit name="s"><BaseUnit s="1"/></Unit>
-    <Unit name="1"/>
-  </UnitDefinitions>
-  <LogCategories>
-    <Category name="logEvents" description="Initialization, payload switches and other events"/>
-    <Category name="logStatusWarning" description="Warnings"/>
-    <Category name="logStatusDiscard" description="Steps that could not be completed (fmi2Discard)"/>
-    <Category name="logStatusError" description="Errors: refused calls and bad arguments (always logged)"/>
-    <Category name="logStatusFatal" description="Fatal errors (always logged)"/>
-  </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="40" stepSize="0.001"/>
-  <ModelVariables>
-    <!-- index 1 -->
-    <ScalarVariable name="u1" valueReference="0" description="Commanded torque u1 of motor 1, before deadzone (2) and backlash (3)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
-    </ScalarVariable>
-    <!-- index 2 -->
-    <ScalarVariable name="u2" valueReference="1" description="Commanded torque u2 of motor 2, before deadzone (2) and backlash (3)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
-    </ScalarVariable>
-    <!-- index 3 -->
-    <ScalarVariable name="theta1" valueReference="2" description="Link 1 angle theta1 (y1 = x11 of eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 4 -->
-    <ScalarVariable name="theta2" valueReference="3" description="Link 2 angle theta2, relative to link 1 (y2 = x12 of eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 5 -->
-    <ScalarVariable name="dtheta1" valueReference="4" description="Link 1 angular velocity (x21 of eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 6 -->
-    <ScalarVariable name="dtheta2" valueReference="5" description="Link 2 angular velocity (x22 of eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 7 -->
-    <ScalarVariable name="theta5" valueReference="6" description="Motor/sprocket 1 angle theta5 (x31 of eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 8 -->
-    <ScalarVariable name="theta6" valueReference="7" description="Motor/sprocket 2 angle theta6 (x32 of eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 9 -->
-    <ScalarVariable name="dtheta5" valueReference="8" description="Motor/sprocket 1 angular velocity (x41 of eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 10 -->
-    <ScalarVariable name="dtheta6" valueReference="9" description="Motor/sprocket 2 angular velocity (x42 of eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 11 -->
-    <ScalarVariable name="tau1" valueReference="10" description="Deadzone output tau1 of eq. (2), from the present input u1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 12 -->
-    <ScalarVariable name="tau2" valueReference="11" description="Deadzone output tau2 of eq. (2), from the present input u2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 13 -->
-    <ScalarVariable name="T1" valueReference="12" description="Backlash output T1 of eq. (3): the torque that drives motor 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 14 -->
-    <ScalarVariable name="T2" valueReference="13" description="Backlash output T2 of eq. (3): the torque that drives motor 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 15 -->
-    <ScalarVariable name="f21" valueReference="14" description="True f21 of eq. (1), -M^-1[V x2 + F1 + B1(x2-x4) + K1 x1], row 1 (Fig. 3e)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
-    </ScalarVariable>
-    <!-- index 16 -->
-    <ScalarVariable name="f22" valueReference="15" description="True f22 of eq. (1), row 2 (Fig. 3f)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
-    </ScalarVariable>
-    <!-- index 17 -->
-    <ScalarVariable name="payload_scale" valueReference="16" description="Present factor on M and V: 1, or payload_factor inside a payload window" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 18 -->
-    <ScalarVariable name="deadzone_enabled" valueReference="17" description="Actuator deadzone (2) between u and tau; false: tau = u" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 19 -->
-    <ScalarVariable name="backlash_enabled" valueReference="18" description="Actuator backlash (3) between tau and T; false: T = tau" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 20 -->
-    <ScalarVariable name="disturbance_enabled" valueReference="19" description="Additive disturbances d_a1..d_a4 of eq. (1) (Section IV), white noise included" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 21 -->
-    <ScalarVariable name="payload_enabled" valueReference="20" description="Payload changes of Section IV: M and V times payload_factor in the payload windows" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 22 -->
-    <ScalarVariable name="M11_const" valueReference="21" description="Constant part of M11 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="0.201"/>
-    </ScalarVariable>
-    <!-- index 23 -->
-    <ScalarVariable name="M11_cos" valueReference="22" description="Coefficient of cos(theta2) in M11 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.06"/>
-    </ScalarVariable>
-    <!-- index 24 -->
-    <ScalarVariable name="M12_const" valueReference="23" description="Constant part of M12 = M21 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.0266"/>
-    </ScalarVariable>
-    <!-- index 25 -->
-    <ScalarVariable name="M12_cos" valueReference="24" description="Coefficient of cos(theta2) in M12 = M21 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.03"/>
-    </ScalarVariable>
-    <!-- index 26 -->
-    <ScalarVariable name="M22" valueReference="25" description="M22 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="0.0266"/>
-    </ScalarVariable>
-    <!-- index 27 -->
-    <ScalarVariable name="V_coeff" valueReference="26" description="Coefficient l1(m2 a2 + mp l2) of the Coriolis/centrifugal matrix V (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.03"/>
-    </ScalarVariable>
-    <!-- index 28 -->
-    <ScalarVariable name="K1_1" valueReference="27" description="Joint 1 spring stiffness k5, link side K1 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="0" start="0.4"/>
-    </ScalarVariable>
-    <!-- index 29 -->
-    <ScalarVariable name="K1_2" valueReference="28" description="Joint 2 spring stiffness k6, link side K1 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="0" start="0.4"/>
-    </ScalarVariable>
-    <!-- index 30 -->
-    <ScalarVariable name="K2_1" valueReference="29" description="Joint 1 spring stiffness on the motor side, K2 = K1/r (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="0" start="0.075"/>
-    </ScalarVariable>
-    <!-- index 31 -->
-    <ScalarVariable name="K2_2" valueReference="30" description="Joint 2 spring stiffness on the motor side, K2 = K1/r (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="0" start="0.075"/>
-    </ScalarVariable>
-    <!-- index 32 -->
-    <ScalarVariable name="J_1" valueReference="31" description="Motor/sprocket 1 inertia J11 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="0.017"/>
-    </ScalarVariable>
-    <!-- index 33 -->
-    <ScalarVariable name="J_2" valueReference="32" description="Motor/sprocket 2 inertia J22 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="0.014"/>
-    </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="B1_1" valueReference="33" description="Spring internal damping c5, link side B1 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" start="0.016"/>
-    </ScalarVariable>
-    <!-- index 35 -->
-    <ScalarVariable name="B1_2" valueReference="34" description="Spring internal damping c6, link side B1 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" start="0.016"/>
-    </ScalarVariable>
-    <!-- index 36 -->
-    <ScalarVariable name="B2_1" valueReference="35" description="Spring internal damping c5/r, motor side B2 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" start="0.003"/>
-    </ScalarVariable>
-    <!-- index 37 -->
-    <ScalarVariable name="B2_2" valueReference="36" description="Spring internal damping c6/r, motor side B2 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" start="0.003"/>
-    </ScalarVariable>
-    <!-- index 38 -->
-    <ScalarVariable name="F1_1" valueReference="37" description="Link 1 viscous friction c1 of F1 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" start="0.02"/>
-    </ScalarVariable>
-    <!-- index 39 -->
-    <ScalarVariable name="F1_2" valueReference="38" description="Link 2 viscous friction c2 of F1 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" start="0.02"/>
-    </ScalarVariable>
-    <!-- index 40 -->
-    <ScalarVariable name="F2_1" valueReference="39" description="Motor 1 viscous friction r c3 of F2 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" start="0.056"/>
-    </ScalarVariable>
-    <!-- index 41 -->
-    <ScalarVariable name="F2_2" valueReference="40" description="Motor 2 viscous friction r c4 of F2 (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" start="0.056"/>
-    </ScalarVariable>
-    <!-- index 42 -->
-    <ScalarVariable name="deadzone_d_minus" valueReference="41" description="Deadzone (2) left break point d- (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" max="0" start="-0.1"/>
-    </ScalarVariable>
-    <!-- index 43 -->
-    <ScalarVariable name="deadzone_d_plus" valueReference="42" description="Deadzone (2) right break point d+ (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0" start="0.1"/>
-    </ScalarVariable>
-    <!-- index 44 -->
-    <ScalarVariable name="deadzone_m_minus" valueReference="43" description="Deadzone (2) left slope m- (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="1"/>
-    </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="deadzone_m_plus" valueReference="44" description="Deadzone (2) right slope m+ (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="1"/>
-    </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable name="backlash_d_minus" valueReference="45" description="Backlash (3) left gap d- (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" max="0" start="-0.1"/>
-    </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable name="backlash_d_plus" valueReference="46" description="Backlash (3) right gap d+ (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0" start="0.1"/>
-    </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable name="backlash_m" valueReference="47" description="Backlash (3) slope m (Section IV)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="1"/>
-    </ScalarVariable>
-    <!-- index 49 -->
-    <ScalarVariable name="disturbance_sin_gain" valueReference="48" description="Gain of sin(theta1 dtheta1) in d_a1 and d_a4 (Section IV: 0.01)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.01"/>
-    </ScalarVariable>
-    <!-- index 50 -->
-    <ScalarVariable name="disturbance_atan_gain" valueReference="49" description="Gain of arctan(theta1 dtheta2) in d_a1 and d_a4: 1 as printed, 0.01 for the other reading" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
-    </ScalarVariable>
-    <!-- index 51 -->
-    <ScalarVariable name="noise_std" valueReference="50" description="Standard deviation of the white noise d_a2 (rad) and d_a3 (rad/s) (Section IV: 0.001)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="0.001"/>
-    </ScalarVariable>
-    <!-- index 52 -->
-    <ScalarVariable name="noise_sample_period" valueReference="51" description="The white noise is drawn once per this period and held (zero-order hold)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-9" start="0.001"/>
-    </ScalarVariable>
-    <!-- index 53 -->
-    <ScalarVariable name="payload_factor" valueReference="52" description="Factor on M and V inside a payload window (Section IV: 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="3"/>
-    </ScalarVariable>
-    <!-- index 54 -->
-    <ScalarVariable name="payload_first_on" valueReference="53" description="Start of the first payload window (Section IV: 5 s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="5"/>
-    </ScalarVariable>
-    <!-- index 55 -->
-    <ScalarVariable name="payload_duration" valueReference="54" description="Length of each payload window (Section IV: 4 s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="4"/>
-    </ScalarVariable>
-    <!-- index 56 -->
-    <ScalarVariable name="payload_period" valueReference="55" description="Time between the starts of two payload windows (Section IV: 10 s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="10"/>
-    </ScalarVariable>
-    <!-- index 57 -->
-    <ScalarVariable name="payload_count" valueReference="56" description="Number of payload windows (Section IV: 4, on 5-9, 15-19, 25-29, 35-39 s)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" start="4"/>
-    </ScalarVariable>
-    <!-- index 58 -->
-    <ScalarVariable name="noise_seed" valueReference="57" description="Seed of the white-noise generator: same seed, same noise" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
-    </ScalarVariable>
-    <!-- index 59 -->
-    <ScalarVariable name="theta1_start" valueReference="58" description="Initial link 1 angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
-    </ScalarVariable>
-    <!-- index 60 -->
-    <ScalarVariable name="theta2_start" valueReference="59" description="Initial link 2 angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
-    </ScalarVariable>
-    <!-- index 61 -->
-    <ScalarVariable name="dtheta1_start" valueReference="60" description="Initial link 1 angular velocity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 62 -->
-    <ScalarVariable name="dtheta2_start" valueReference="61" description="Initial link 2 angular velocity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 63 -->
-    <ScalarVariable name="theta5_start" valueReference="62" description="Initial motor 1 angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
-    </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="theta6_start" valueReference="63" description="Initial motor 2 angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
-    </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="dtheta5_start" valueReference="64" description="Initial motor 1 angular velocity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="dtheta6_start" valueReference="65" description="Initial motor 2 angular velocity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="T1_start" valueReference="66" description="Initial backlash output T1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="0"/>
-    </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="T2_start" valueReference="67" description="Initial backlash output T2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="0"/>
-    </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="max_substep" valueReference="68" description="Longest internal RK4 step; each communication step is cut into equal substeps no longer than this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-9" start="0.001"/>
-    </ScalarVariable>
-  </ModelVariables>
-  <ModelStructure>
-    <Outputs>
-      <Unknown index="3" dependencies=""/>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies="1"/>
-      <Unknown index="12" dependencies="2"/>
-      <Unknown index="13" dependencies="1"/>
-      <Unknown index="14" dependencies="2"/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-    </Outputs>
-    <InitialUnknowns>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-    </InitialUnknowns>
-  </ModelStructure>
-</fmiModelDescription>
+<!-- The one declaration of every variable of the FlexibleJointPlant FMU. build.rs writes from
+     it the FMI 2.0 modelDescription.xml, the value references, the variable table and the
+     get/set binding of fmus/plant; the plant crate's build.rs writes PlantParams::paper() from
+     the start values. Vocabulary and an example: docs/architecture.md. -->
+<Model name="FlexibleJointPlant"
+       description="Two-link flexible-joint manipulator of Chatlatanagulchai and Meckl, eq. (1) with the Section IV numbers, actuator deadzone (2), backlash (3), additive disturbances and payload changes"
+       stopTime="40" stepSize="0.001">
+  <LogCategory name="logEvents" description="Initialization, payload switches and other events"/>
+  <LogCategory name="logStatusWarning" description="Warnings"/>
+  <LogCategory name="logStatusDiscard" description="Steps that could not be completed (fmi2Discard)"/>
+  <LogCategory name="logStatusError" description="Errors: refused calls and bad arguments (always logged)"/>
+  <LogCategory name="logStatusFatal" description="Fatal errors (always logged)"/>
+
+  <Inputs>
+    <Real name="u{I}" size="2" unit="N.m" start="0" set="self.plant.input[{i}]"
+          description="Commanded torque u{I} of motor {I}, before deadzone (2) and backlash (3)"/>
+  </Inputs>
+
+  <Outputs dependsOn="">
+    <Real name="{label}" size="8" labels="theta1 theta2 dtheta1 dtheta2 theta5 theta6 dtheta5 dtheta6"
+          unit="rad rad rad/s rad/s rad rad rad/s rad/s" get="self.plant.state()[{i}]"
+          description="State {label} of eq. (1): x{K} of [theta1, theta2, dtheta1, dtheta2, theta5, theta6, dtheta5, dtheta6] (link angles, link rates, motor angles, motor rates; theta2 relative to link 1)"/>
+    <Real name="tau{I}" size="2" unit="N.m" get="self.plant.deadzone_output()[{i}]" dependsOn="u{I}"
+          description="Deadzone output tau{I} of eq. (2), from the present input u{I}"/>
+    <Real name="T{I}" size="2" unit="N.m" get="self.plant.backlash_output()[{i}]" dependsOn="u{I}"
+          description="Backlash output T{I} of eq. (3): the torque that drives motor {I}"/>
+    <Real name="f2{I}" size="2" unit="rad/s2" get="self.plant.f2()[{i}]"
+          description="True f2{I} of eq. (1), row {I} of -M^-1[V x2 + F1 + B1(x2-x4) + K1 x1] (Fig. 3e, 3f)"/>
+    <Real name="payload_scale" get="self.plant.payload_scale()"
+          description="Present factor on M and V: 1, or payload.factor inside a payload window"/>
+  </Outputs>
+
+  <Parameters type="PlantParams" at="self.plant.params" changed="self.parameters_changed()">
+    <!-- M(x1) = [[m11_const + m11_cos cos theta2, m12_const + m12_cos cos theta2], [same, m22]] -->
+    <Real name="M.m11_const" field="m11_const" unit="kg.m2" start="0.201" min="0" description="Constant part of M11 (Section IV: 0.201)"/>
+    <Real name="M.m11_cos" field="m11_cos" unit="kg.m2" start="0.06" description="Coefficient of cos(theta2) in M11 (Section IV: 0.06)"/>
+    <Real name="M.m12_const" field="m12_const" unit="kg.m2" start="0.0266" description="Constant part of M12 = M21 (Section IV: 0.0266)"/>
+    <Real name="M.m12_cos" field="m12_cos" unit="kg.m2" start="0.03" description="Coefficient of cos(theta2) in M12 = M21 (Section IV: 0.03)"/>
+    <Real name="M.m22" field="m22" unit="kg.m2" start="0.0266" min="0" description="M22 (Section IV: 0.0266)"/>
+    <Real name="V.coefficient" field="v_coeff" unit="kg.m2" start="0.03"
+          unitNote="V(x1, x2) x2 = v [-(2 dtheta1 + dtheta2) dtheta2, dtheta1^2] sin(theta2) is a torque (N.m) built from two rates (rad/s), so v is kg.m2 (the radian is dimensionless in a torque)"
+          description="Coefficient v = l1(m2 a2 + mp l2) of the Coriolis/centrifugal matrix V (Section IV: 0.03)"/>
+    <!-- The diagonal matrices of eq. (1), one entry per joint. -->
+    <Real name="K1" size="2" field="k1" unit="N.m/rad" start="0.4" min="0" description="Joint {I} spring stiffness on the link side, diag(K1) entry {I} (k{label}; Section IV: 0.4)" labels="5 6"/>
+    <Real name="K2" size="2" field="k2" unit="N.m/rad" start="0.075" min="0" description="Joint {I} spring stiffness on the motor side, diag(K2) entry {I} = K1/r (Section IV: 0.075)"/>
+    <Real name="J" size="2" field="j" unit="kg.m2" start="0.017 0.014" min="0" description="Motor/sprocket {I} inertia, diag(J) entry {I} (Section IV: {paper})"/>
+    <Real name="B1" size="2" field="b1" unit="N.m.s/rad" start="0.016" min="0" description="Spring internal damping of joint {I}, link side, diag(B1) entry {I} (Section IV: 0.016)"/>
+    <Real name="B2" size="2" field="b2" unit="N.m.s/rad" start="0.003" min="0" description="Spring internal damping of joint {I}, motor side, diag(B2) entry {I} = B1/r (Section IV: 0.003)"/>
+    <Real name="F1" size="2" field="f1" unit="N.m.s/rad" start="0.02" min="0" description="Link {I} viscous friction, F1(x2) = diag(F1) x2, entry {I} (Section IV: 0.02)"/>
+    <Real name="F2" size="2" field="f2" unit="N.m.s/rad" start="0.056" min="0" description="Motor {I} viscous friction, F2(x4) = diag(F2) x4, entry {I} (Section IV: 0.056; the dtheta3 of Section II read as dtheta5)"/>
+    <Struct field="deadzone" type="Deadzone">
+      <Boolean name="deadzone.enabled" start="true" description="Actuator deadzone (2) between u and tau; false: tau = u"/>
+      <Real name="deadzone.d_minus" unit="N.m" start="-0.1" max="0" description="Deadzone (2) left break point d- (Section IV: -0.1)"/>
+      <Real name="deadzone.d_plus" unit="N.m" start="0.1" min="0" description="Deadzone (2) right break point d+ (Section IV: 0.1)"/>
+      <Real name="deadzone.m_minus" unit="1" start="1" min="0" description="Deadzone (2) left slope m- (Section IV: 1)"/>
+      <Real name="deadzone.m_plus" unit="1" start="1" min="0" description="Deadzone (2) right slope m+ (Section IV: 1)"/>
+    </Struct>
+    <Struct field="backlash" type="Backlash">
+      <Boolean name="backlash.enabled" start="true" description="Actuator backlash (3) between tau and T; false: T = tau"/>
+      <Real name="backlash.d_minus" unit="N.m" start="-0.1" max="0" description="Backlash (3) left gap d- (Section IV: -0.1)"/>
+      <Real name="backlash.d_plus" unit="N.m" start="0.1" min="0" description="Backlash (3) right gap d+ (Section IV: 0.1)"/>
+      <Real name="backlash.m" unit="1" start="1" min="0" description="Backlash (3) slope m (Section IV: 1)"/>
+    </Struct>
+    <Struct field="disturbance" type="Disturbance">
+      <Boolean name="disturbance.enabled" start="true" description="Additive disturbances d_a1..d_a4 of eq. (1) (Section IV), white noise included"/>
+      <Real name="disturbance.sin_gain" unit="1" start="0.01"
+            unitNote="the same number multiplies sin(theta1 dtheta1) in d_a1 (rad/s, on dx1) and in d_a4 (N.m, on T), as printed: no single unit fits both"
+            description="Gain of sin(theta1 dtheta1) in d_a1 and d_a4 (Section IV: 0.01)"/>
+      <Real name="disturbance.atan_gain" unit="1" start="1"
+            unitNote="as disturbance.sin_gain: d_a1 in rad/s, d_a4 in N.m"
+            description="Gain of arctan(theta1 dtheta2) in d_a1 and d_a4: 1 as printed, 0.01 for the other reading (docs/paper-notes.md, P3)"/>
+    </Struct>
+    <Struct field="noise" type="NoiseParams">
+      <Real name="noise.std" unit="1" start="0.001" min="0"
+            unitNote="the same number scales the white noise d_a2 (rad, added to x3 in g2(x3 + d_a2)) and d_a3 (rad/s, added to dx3), as printed"
+            description="Standard deviation of the white noise d_a2 (rad) and d_a3 (rad/s) (Section IV: 0.001)"/>
+      <Real name="noise.sample_period" unit="s" start="0.001" min="1e-9" description="The white noise is drawn once per this period and held (zero-order hold)"/>
+      <Integer name="noise.seed" start="1" description="Seed of the white-noise generator: same seed, same noise"/>
+    </Struct>
+    <Struct field="payload" type="PayloadSchedule">
+      <Boolean name="payload.enabled" start="true" description="Payload changes of Section IV: M and V times payload.factor in the payload windows"/>
+      <Real name="payload.factor" unit="1" start="3" min="0" description="Factor on M and V inside a payload window (Section IV: 3)"/>
+      <Real name="payload.first_on" unit="s" start="5" description="Start of the first payload window (Section IV: 5 s)"/>
+      <Real name="payload.duration" unit="s" start="4" min="0" description="Length of each payload window (Section IV: 4 s)"/>
+      <Real name="payload.period" unit="s" start="10" min="0" description="Time between the starts of two payload windows (Section IV: 10 s)"/>
+      <Integer name="payload.count" start="4" min="0" description="Number of payload windows (Section IV: 4, on 5-9, 15-19, 25-29, 35-39 s)"/>
+    </Struct>
+    <Real name="initial.{label}" size="8" field="initial_state"
+          labels="theta1 theta2 dtheta1 dtheta2 theta5 theta6 dtheta5 dtheta6"
+          unit="rad rad rad/s rad/s rad rad rad/s rad/s" start="0"
+          description="Initial value of the state {label} (Section IV: all initial values zero)"/>
+    <Real name="initial.T{I}" size="2" field="initial_backlash_output" unit="N.m" start="0"
+          description="Initial backlash output T{I}, the memory of eq. (3)"/>
+    <Real name="solver.max_substep" field="max_substep" unit="s" start="0.001" min="1e-9"
+          description="Longest internal RK4 step; each communication step is cut into equal substeps no longer than this"/>
+  </Parameters>
+</Model>

@@ -91,17 +91,37 @@ def metrics(run: Run, settle=2.0, u_max=15.0):
     return out
 
 
-def load_parameter_sets(paths):
-    """Merges parameter files (parameters/*.json) into (plant, controller) start values."""
-    import json
+SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
+COMPONENTS = ("plant", "controller")
 
-    plant, controller = {}, {}
+
+def read_parameter_set(path):
+    """The values of an SSP 1.0 parameter set of one FMU (parameters/<component>/*.ssv):
+    (component, {name: value}), the component from the folder (`plant` or `controller`), each
+    value typed."""
+    import xml.etree.ElementTree as ET
+    from pathlib import Path
+
+    path = Path(path)
+    component = path.parent.name
+    if component not in COMPONENTS:
+        raise ValueError(f"{path}: a parameter set lives in parameters/plant/ or parameters/controller/")
+    root = ET.parse(path).getroot()
+    if root.tag != f"{SSV}ParameterSet":
+        raise ValueError(f"{path}: not an SSP 1.0 ssv:ParameterSet")
+    values = {}
+    for p in root.iter(f"{SSV}Parameter"):
+        (typed,) = list(p)
+        kind, text = typed.tag[len(SSV):], typed.get("value")
+        values[p.get("name")] = {"Real": float, "Integer": int, "Boolean": lambda t: t == "true"}[kind](text)
+    return component, values
+
+
+def load_parameter_sets(paths):
+    """Merges parameter sets (parameters/*/*.ssv) into (plant, controller) start values; later
+    files win."""
+    sets = {c: {} for c in COMPONENTS}
     for path in paths:
-        with open(path) as f:
-            data = json.load(f)
-        unknown = set(data) - {"description", "plant", "controller"}
-        if unknown:
-            raise ValueError(f"{path}: unknown keys {sorted(unknown)}")
-        plant.update(data.get("plant", {}))
-        controller.update(data.get("controller", {}))
-    return plant, controller
+        component, values = read_parameter_set(path)
+        sets[component].update(values)
+    return sets["plant"], sets["controller"]

@@ -11,7 +11,7 @@ from fmusim import Slave, fmu_path
 
 
 def test_the_loop_runs_finite_and_quiet_for_five_seconds():
-    run = simulate(stop=5.0, plant_params={"disturbance_atan_gain": 0.01})
+    run = simulate(stop=5.0, plant_params={"disturbance.atan_gain": 0.01})
     assert run.status == "finished"
     assert np.all(np.isfinite(run.data))
     assert [m for m in run.messages if m[0] >= 2] == []
@@ -33,7 +33,7 @@ def test_u_is_computed_from_the_present_measurement():
         u_zero = c.get("u1")[0]
         c.set(y1=-1.0)
         u_neg = c.get("u1")[0]
-        kp1 = c.fmu.getReal([c.vr["pd_kp1"]])[0]
+        kp1 = c.fmu.getReal([c.vr["pd.kp[1]"]])[0]
         assert u_neg - u_zero == pytest.approx(kp1 * 1.0, rel=1e-9)
     finally:
         c.free()
@@ -41,13 +41,13 @@ def test_u_is_computed_from_the_present_measurement():
 
 def test_the_tracking_alarm_is_a_warning_with_the_time():
     run = simulate(stop=3.0, controller_params={"error_threshold": 0.05, "control_law": 1},
-                   plant_params={"disturbance_atan_gain": 0.01})
+                   plant_params={"disturbance.atan_gain": 0.01})
     warnings = [m for m in run.messages if m[0] == 1]
     assert len(warnings) == 1 and "error_threshold = 0.05" in warnings[0][2] and "t = " in warnings[0][2]
 
 
 def test_external_command_through_the_unit_gain_prefilter():
-    run = simulate(stop=2.0, controller_params={"reference_source": 1},
+    run = simulate(stop=2.0, controller_params={"reference.source": 1},
                    command=lambda t: (0.5, -0.25))
     assert run["theta_d1"][-1] == pytest.approx(0.5 * (1 - math.exp(-4) * (1 + 4 + 8)), rel=1e-6)
     assert run["theta_d2"][-1] == pytest.approx(-0.25 * (1 - math.exp(-4) * 13), rel=1e-6)

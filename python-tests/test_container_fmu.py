@@ -35,7 +35,7 @@ def test_the_container_is_valid_with_the_declared_interface(container):
 def test_simulate_fmu_runs_the_container_like_the_two_fmus(container):
     res = simulate_fmu(str(container), stop_time=5.0, output_interval=0.001,
                        output=["theta1", "theta2", "theta_d1", "theta_d2"])
-    master = simulate(stop=5.0, plant_params={"disturbance_atan_gain": 0.01})
+    master = simulate(stop=5.0, plant_params={"disturbance.atan_gain": 0.01})
     t = res["time"]
     for j in (1, 2):
         assert np.abs((res[f"theta{j}"] - res[f"theta_d{j}"])[t >= 2.0]).max() < 0.05

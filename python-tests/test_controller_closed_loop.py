@@ -3,12 +3,10 @@ co-simulated with fmpy FMU2Slave at 1 ms for 40 s in the Fig. 3 scenario (deadzo
 noise, payload x3 windows); error = theta_i - theta_di of the plant's link angles. The bars are
 those of issue 3."""
 
-import json
-
 import numpy as np
 import pytest
 
-from closed_loop import metrics, simulate
+from closed_loop import load_parameter_sets, metrics, simulate
 from fmusim import REPO
 
 BARS = {"rms": 0.02, "max_after_settle": 0.10, "saturated": 0.05, "mean_du": 0.05}
@@ -22,7 +20,7 @@ def check_bars(m, factor=1.0):
 
 
 def test_headline_reading_meets_every_bar():
-    run = simulate(stop=40.0, plant_params={"disturbance_atan_gain": 0.01})
+    run = simulate(stop=40.0, plant_params={"disturbance.atan_gain": 0.01})
     m = metrics(run)
     print(m)
     check_bars(m)
@@ -30,7 +28,7 @@ def test_headline_reading_meets_every_bar():
 
 
 def test_disturbance_as_printed_holds_the_arm():
-    run = simulate(stop=40.0, plant_params={"disturbance_atan_gain": 1.0})
+    run = simulate(stop=40.0, plant_params={"disturbance.atan_gain": 1.0})
     m = metrics(run)
     print(m)
     assert not m["diverged"] and np.all(np.isfinite(run.data))
@@ -38,12 +36,12 @@ def test_disturbance_as_printed_holds_the_arm():
 
 
 @pytest.mark.parametrize("name,plant,controller", [
-    ("payload factor 4", {"payload_factor": 4.0}, {}),
-    ("reference amplitude 6, period 16 s", {}, {"reference_amplitude": 6.0, "reference_period": 16.0}),
-    ("noise seed 7", {"noise_seed": 7}, {}),
+    ("payload factor 4", {"payload.factor": 4.0}, {}),
+    ("reference amplitude 6, period 16 s", {}, {"reference.amplitude": 6.0, "reference.period": 16.0}),
+    ("noise seed 7", {"noise.seed": 7}, {}),
 ])
 def test_other_scenarios_stay_within_twice_the_headline_bars(name, plant, controller):
-    run = simulate(stop=40.0, plant_params=dict({"disturbance_atan_gain": 0.01}, **plant),
+    run = simulate(stop=40.0, plant_params=dict({"disturbance.atan_gain": 0.01}, **plant),
                    controller_params=controller)
     m = metrics(run)
     print(name, m)
@@ -51,8 +49,8 @@ def test_other_scenarios_stay_within_twice_the_headline_bars(name, plant, contro
 
 
 def test_paper_literal_stops_at_once_naming_the_singular_matrix():
-    literal = json.loads((REPO / "parameters" / "paper-literal.json").read_text())["controller"]
-    run = simulate(stop=1.0, plant_params={"disturbance_atan_gain": 0.01}, controller_params=literal)
+    _, literal = load_parameter_sets([REPO / "parameters" / "controller" / "paper-literal.ssv"])
+    run = simulate(stop=1.0, plant_params={"disturbance.atan_gain": 0.01}, controller_params=literal)
     assert run.status.startswith("stopped at t = 0.000")
     discards = [msg for msg in run.messages if msg[0] == 2]
     assert len(discards) == 1 and "g^1 is singular" in discards[0][2] and "t = 0" in discards[0][2]
@@ -60,8 +58,8 @@ def test_paper_literal_stops_at_once_naming_the_singular_matrix():
 
 
 def test_paper_literal_with_identity_g1_blows_up_within_a_tenth_of_a_second():
-    variant = json.loads((REPO / "parameters" / "paper-literal-g-identity.json").read_text())["controller"]
-    run = simulate(stop=1.0, plant_params={"disturbance_atan_gain": 0.01}, controller_params=variant)
+    _, variant = load_parameter_sets([REPO / "parameters" / "controller" / f for f in ("paper-literal.ssv", "g-identity.ssv")])
+    run = simulate(stop=1.0, plant_params={"disturbance.atan_gain": 0.01}, controller_params=variant)
     t_stop = run["time"][-1]
     assert 0.01 < t_stop < 0.1, run.status
     discards = [msg for msg in run.messages if msg[0] == 2]
@@ -86,7 +84,7 @@ def test_the_closed_loop_runs_under_libcosim(capfd):
     assert plant >= 0 and ctrl >= 0
     pv = {v.name.decode(): v.reference for v in ex.slave_variables(slave_index=plant)}
     cv = {v.name.decode(): v.reference for v in ex.slave_variables(slave_index=ctrl)}
-    ex.real_initial_value(slave_index=plant, variable_reference=pv["disturbance_atan_gain"], value=0.01)
+    ex.real_initial_value(slave_index=plant, variable_reference=pv["disturbance.atan_gain"], value=0.01)
     for j in (1, 2):
         assert ex.connect_real_variables(plant, pv[f"theta{j}"], ctrl, cv[f"y{j}"]) == 0  # C status: 0 = ok
         assert ex.connect_real_variables(ctrl, cv[f"u{j}"], plant, pv[f"u{j}"]) == 0

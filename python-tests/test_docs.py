@@ -14,7 +14,7 @@ def test_readme_variable_table_matches_the_model_description(model):
     section = text.split(f"## {model} variables", 1)[1].split("\n## ", 1)[0]
     rows = {}
     for line in section.splitlines():
-        m = re.match(r"\| `(\w+)` \| (\w+) \| (\w+) \| ([^|]*) \| ([^|]*) \| (.*) \|$", line)
+        m = re.match(r"\| `([^`]+)` \| (\w+) \| (\w+) \| ([^|]*) \| ([^|]*) \| (.*) \|$", line)
         if m:
             rows[m.group(1)] = [g.strip() for g in m.groups()[1:]]
     md = read_model_description(str(fmu_path(model)))

@@ -22,7 +22,7 @@ class Loop:
     def __init__(self):
         self.plant = Slave(fmu_path("FlexibleJointPlant"), instance_name="plant")
         self.ctrl = Slave(fmu_path("FlexibleJointController"), instance_name="controller")
-        self.plant.initialize(disturbance_atan_gain=0.01)
+        self.plant.initialize(**{"disturbance.atan_gain": 0.01})
         self.ctrl.initialize()
         self.t = 0.0
 

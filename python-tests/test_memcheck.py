@@ -19,7 +19,7 @@ def test_closed_loop_under_memcheck():
     r = subprocess.run([valgrind, "--error-exitcode=99", "--leak-check=full",
                         "--show-leak-kinds=definite,indirect", "--errors-for-leak-kinds=definite,indirect",
                         str(COSIM), "--dist", str(DIST), "--stop", "0.3",
-                        "--set", "plant.disturbance_atan_gain=0.01"], capture_output=True, text=True)
+                        "--set", "plant.disturbance.atan_gain=0.01"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-3000:]
     assert re.search(r"ERROR SUMMARY: 0 errors", r.stderr), r.stderr[-3000:]
     assert "definitely lost: 0 bytes" in r.stderr and "indirectly lost: 0 bytes" in r.stderr

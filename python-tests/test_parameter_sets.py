@@ -1,39 +1,53 @@
-"""Every parameter file names real FMU variables, of causality parameter, with legal values."""
-
-import json
-from pathlib import Path
+"""Every parameter set names real FMU variables, of causality parameter, with legal values."""
 
 import pytest
 from fmpy import read_model_description
 
-from closed_loop import load_parameter_sets
+from closed_loop import load_parameter_sets, read_parameter_set
 from fmusim import REPO, fmu_path
 
-FILES = sorted((REPO / "parameters").glob("*.json"))
+FILES = sorted((REPO / "parameters").glob("*/*.ssv"))
+MODELS = {"plant": "FlexibleJointPlant", "controller": "FlexibleJointController"}
+
+
+def test_the_sets_of_the_readme_are_there():
+    assert {f"{f.parent.name}/{f.name}" for f in FILES} == {
+        "plant/headline.ssv", "plant/printed-disturbance.ssv", "controller/paper-literal.ssv",
+        "controller/g-identity.ssv", "controller/pd-baseline.ssv"}
 
 
 @pytest.mark.parametrize("path", FILES, ids=lambda p: p.name)
-def test_parameter_file_matches_the_model_descriptions(path):
-    data = json.loads(path.read_text())
-    assert data.get("description")
-    for section, model in (("plant", "FlexibleJointPlant"), ("controller", "FlexibleJointController")):
-        variables = {v.name: v for v in read_model_description(str(fmu_path(model))).modelVariables}
-        for name, value in data.get(section, {}).items():
-            assert name in variables, f"{path.name}: {model} has no variable {name}"
-            v = variables[name]
-            assert v.causality == "parameter", name
-            if v.min is not None:
-                assert value >= float(v.min), name
-            if v.max is not None:
-                assert value <= float(v.max), name
+def test_parameter_set_matches_the_model_descriptions(path):
+    component, values = read_parameter_set(path)
+    assert values, path.name
+    variables = {c: {v.name: v for v in read_model_description(str(fmu_path(m))).modelVariables}
+                 for c, m in MODELS.items()}
+    for name, value in values.items():
+        assert name in variables[component], f"{path.name}: {MODELS[component]} has no variable {name}"
+        v = variables[component][name]
+        assert v.causality == "parameter", name
+        assert {"Real": float, "Integer": int, "Boolean": bool}[v.type] is type(value), name
+        if v.min is not None:
+            assert value >= float(v.min), name
+        if v.max is not None:
+            assert value <= float(v.max), name
 
 
-def test_files_merge_in_order(tmp_path):
-    a = tmp_path / "a.json"
-    b = tmp_path / "b.json"
-    a.write_text('{"description": "a", "plant": {"noise_seed": 1}, "controller": {"u_max": 10}}')
-    b.write_text('{"description": "b", "plant": {"noise_seed": 2}}')
-    assert load_parameter_sets([a, b]) == ({"noise_seed": 2}, {"u_max": 10})
-    (tmp_path / "c.json").write_text('{"description": "c", "plnt": {}}')
+def write_set(path, *parameters):
+    rows = "".join(f'<ssv:Parameter name="{n}"><ssv:{t} value="{v}"/></ssv:Parameter>' for n, t, v in parameters)
+    path.write_text('<ssv:ParameterSet version="1.0" name="t" '
+                    'xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">'
+                    f"<ssv:Parameters>{rows}</ssv:Parameters></ssv:ParameterSet>")
+    return path
+
+
+def test_sets_merge_in_order(tmp_path):
+    for c in ("plant", "controller", "plnt"):
+        (tmp_path / c).mkdir()
+    a = write_set(tmp_path / "plant" / "a.ssv", ("noise.seed", "Integer", 1))
+    b = write_set(tmp_path / "plant" / "b.ssv", ("noise.seed", "Integer", 2))
+    c = write_set(tmp_path / "controller" / "c.ssv", ("u_max", "Real", 10),
+                  ("backstepping.vsc_enabled", "Boolean", "false"))
+    assert load_parameter_sets([a, c, b]) == ({"noise.seed": 2}, {"u_max": 10.0, "backstepping.vsc_enabled": False})
     with pytest.raises(ValueError):
-        load_parameter_sets([tmp_path / "c.json"])
+        load_parameter_sets([write_set(tmp_path / "plnt" / "d.ssv", ("noise.seed", "Integer", 1))])

@@ -35,8 +35,8 @@ def run_fmu(inputs, **parameters):
 
 def test_agrees_to_1e_6_rad_without_actuator_nonlinearities_and_disturbances():
     inputs = torque_profile(3000)
-    fmu = run_fmu(inputs, deadzone_enabled=False, backlash_enabled=False,
-                  disturbance_enabled=False, payload_enabled=False)
+    fmu = run_fmu(inputs, **{"deadzone.enabled": False, "backlash.enabled": False,
+                             "disturbance.enabled": False, "payload.enabled": False})
     _, reference = ref.simulate(inputs, H, deadzone_on=False, backlash_on=False,
                                 disturbance=False, payload_on=False)
     assert np.abs(reference[:, :2]).max() > 0.3, "the arm must actually move"
@@ -49,8 +49,8 @@ def test_agrees_to_1e_6_rad_without_actuator_nonlinearities_and_disturbances():
 def test_agrees_to_1e_4_rad_with_deadzone_backlash_disturbances_and_payload():
     inputs = torque_profile(3000)
     p = dict(ref.PAPER, payload=(3.0, 1.0, 0.5, 1.0, 2))
-    fmu = run_fmu(inputs, payload_first_on=1.0, payload_duration=0.5, payload_period=1.0,
-                  payload_count=2)
+    fmu = run_fmu(inputs, **{"payload.first_on": 1.0, "payload.duration": 0.5, "payload.period": 1.0,
+                             "payload.count": 2})
     _, reference = ref.simulate(inputs, H, p=p)
     # The disturbances matter: without them the reference goes elsewhere.
     _, undisturbed = ref.simulate(inputs, H, p=p, disturbance=False)
@@ -68,7 +68,7 @@ def test_reference_noise_generator_is_standard_normal():
 @pytest.mark.parametrize("seed", [1, 2])
 def test_noise_seed_parameter_reaches_the_plant(seed):
     inputs = [(0.0, 0.0)] * 200
-    a = run_fmu(inputs, noise_seed=seed, deadzone_enabled=False)
-    b = run_fmu(inputs, noise_seed=seed + 10, deadzone_enabled=False)
-    assert np.array_equal(a, run_fmu(inputs, noise_seed=seed, deadzone_enabled=False))
+    a = run_fmu(inputs, **{"noise.seed": seed, "deadzone.enabled": False})
+    b = run_fmu(inputs, **{"noise.seed": seed + 10, "deadzone.enabled": False})
+    assert np.array_equal(a, run_fmu(inputs, **{"noise.seed": seed, "deadzone.enabled": False}))
     assert not np.array_equal(a, b)

@@ -67,9 +67,9 @@ def test_model_description_is_complete():
     names = {v.name for v in md.modelVariables}
     for n in ["u1", "u2", "theta1", "theta2", "dtheta1", "dtheta2", "theta5", "theta6", "dtheta5",
               "dtheta6", "tau1", "tau2", "T1", "T2", "f21", "f22", "payload_scale",
-              "deadzone_enabled", "backlash_enabled", "disturbance_enabled", "disturbance_atan_gain",
-              "noise_std", "noise_seed", "payload_enabled", "payload_factor", "payload_first_on",
-              "payload_duration", "payload_period", "payload_count", "theta1_start", "K1_1", "J_2"]:
+              "deadzone.enabled", "backlash.enabled", "disturbance.enabled", "disturbance.atan_gain",
+              "noise.std", "noise.seed", "payload.enabled", "payload.factor", "payload.first_on",
+              "payload.duration", "payload.period", "payload.count", "initial.theta1", "K1[1]", "J[2]"]:
         assert n in names, n
     for v in md.modelVariables:
         assert v.description, v.name
@@ -105,7 +105,7 @@ def test_simulate_fmu_with_an_input_signal():
     messages = []
     res = simulate_fmu(str(fmu_path(PLANT)), stop_time=2.0, output_interval=0.001, input=signal,
                        output=["theta1", "theta2", "tau1", "T1"],
-                       logger=lambda *a: messages.append(a), start_values={"disturbance_enabled": False})
+                       logger=lambda *a: messages.append(a), start_values={"disturbance.enabled": False})
     assert [m for m in messages if m[2] >= 1] == []
     t, th1 = res["time"], res["theta1"]
     assert abs(t[-1] - 2.0) < 1e-9
@@ -122,7 +122,7 @@ def test_hand_written_loop_two_instances_identical_and_independent():
     try:
         for s in (a, b):
             s.initialize(stop_time=1.0)
-        c.initialize(stop_time=1.0, noise_seed=99)
+        c.initialize(stop_time=1.0, **{"noise.seed": 99})
         for k in range(1000):
             u = (0.5 * math.sin(0.01 * k), 0.3)
             for s in (a, b, c):
@@ -141,7 +141,7 @@ def test_hand_written_loop_two_instances_identical_and_independent():
 def test_variable_communication_steps_match_fixed_steps():
     def run(steps):
         s = Slave(fmu_path(PLANT))
-        s.initialize(disturbance_enabled=False)
+        s.initialize(**{"disturbance.enabled": False})
         s.set(u1=0.7, u2=-0.5)
         for h in steps:
             s.step(h)
@@ -185,7 +185,7 @@ def test_libcosimpy_runs_it(capfd):
 
 
 def test_reset_returns_to_start_values(plant):
-    plant.initialize(theta1_start=0.2)
+    plant.initialize(**{"initial.theta1": 0.2})
     plant.set(u1=1.0)
     for _ in range(100):
         plant.step(0.001)
@@ -226,9 +226,9 @@ def test_non_finite_input_is_refused_and_not_applied(plant, bad):
 
 
 def test_out_of_range_parameter(plant):
-    expect(ERROR, plant.fmu.setReal, [plant.vr["noise_std"]], [-1.0])
-    assert "'noise_std'" in last_error(plant) and "-1" in last_error(plant)
-    expect(ERROR, plant.fmu.setInteger, [plant.vr["payload_count"]], [-3])
+    expect(ERROR, plant.fmu.setReal, [plant.vr["noise.std"]], [-1.0])
+    assert "'noise.std'" in last_error(plant) and "-1" in last_error(plant)
+    expect(ERROR, plant.fmu.setInteger, [plant.vr["payload.count"]], [-3])
     plant.initialize()
 
 
@@ -236,8 +236,8 @@ def test_outputs_and_fixed_parameters_cannot_be_set_in_step_mode(plant):
     plant.initialize()
     expect(ERROR, plant.fmu.setReal, [plant.vr["theta1"]], [1.0])
     assert "output" in last_error(plant)
-    expect(ERROR, plant.fmu.setReal, [plant.vr["K1_1"]], [1.0])
-    assert "fixed parameter" in last_error(plant) and "'K1_1'" in last_error(plant)
+    expect(ERROR, plant.fmu.setReal, [plant.vr["K1[1]"]], [1.0])
+    assert "fixed parameter" in last_error(plant) and "'K1[1]'" in last_error(plant)
     plant.step(0.001)
 
 
@@ -317,7 +317,7 @@ def test_null_pointers_are_refused(plant):
 
 
 def test_divergence_is_a_discard_never_nan(plant):
-    plant.initialize(deadzone_enabled=False, backlash_enabled=False)
+    plant.initialize(**{"deadzone.enabled": False, "backlash.enabled": False})
     plant.step(0.001)
     before = plant.get("theta1", "dtheta5")
     plant.set(u1=1e307)
@@ -339,7 +339,7 @@ def test_simulate_fmu_stops_cleanly_on_a_failed_step():
                       dtype=[("time", np.float64), ("u1", np.float64), ("u2", np.float64)])
     res = simulate_fmu(str(fmu_path(PLANT)), stop_time=1.0, output_interval=0.001, input=signal,
                        output=["theta1"], logger=lambda *a: messages.append(a),
-                       start_values={"deadzone_enabled": False, "backlash_enabled": False})
+                       start_values={"deadzone.enabled": False, "backlash.enabled": False})
     assert np.all(np.isfinite(res["theta1"]))
     assert any(m[2] == DISCARD for m in messages)
 

@@ -16,7 +16,7 @@ def check(out, runs):
     with open(out / "robustness.csv") as f:
         rows = list(csv.DictReader(f))
     assert len(rows) == runs
-    assert {"run", "payload_factor", "noise_seed", "reference_amplitude", "rms1", "rms2",
+    assert {"run", "payload.factor", "noise.seed", "reference.amplitude", "rms1", "rms2",
             "max_after_settle1", "diverged", "within_2x_bars"} <= set(rows[0])
     assert sorted(int(r["run"]) for r in rows) == list(range(runs))
     assert all(float(r["rms1"]) < 0.1 for r in rows)

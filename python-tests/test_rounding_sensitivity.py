@@ -15,7 +15,7 @@ import rounding_spread  # noqa: E402
 
 def largest_difference(extra, stop=8.0):
     base = rounding_spread.run(extra, stop)
-    nudged = rounding_spread.run(extra + ["plant.theta1_start=1e-12"], stop)
+    nudged = rounding_spread.run(extra + ["plant.initial.theta1=1e-12"], stop)
     return float(np.abs(base[:, 1:3] - nudged[:, 1:3]).max())
 
 

@@ -41,7 +41,7 @@ def fmpy_ssp_run():
 
 @pytest.fixture(scope="module")
 def master_run():
-    return simulate(stop=STOP, plant_params={"disturbance_atan_gain": 0.01})
+    return simulate(stop=STOP, plant_params={"disturbance.atan_gain": 0.01})
 
 
 def test_the_ssd_is_valid_and_complete():
@@ -49,7 +49,7 @@ def test_the_ssd_is_valid_and_complete():
     assert ssd.version == "1.0"
     assert [c.name for c in ssd.system.elements] == ["plant", "controller"]
     assert len(ssd.system.connections) == 4
-    assert [(p.name, float(p.value)) for p in ps.parameters] == [("plant.disturbance_atan_gain", 0.01)]
+    assert [(p.name, float(p.value)) for p in ps.parameters] == [("plant.disturbance.atan_gain", 0.01)]
 
 
 def test_fmpy_simulates_the_ssp_and_agrees_with_the_master(fmpy_ssp_run, master_run):
@@ -80,7 +80,7 @@ def test_libcosim_loads_and_simulates_the_ssp(master_run, capfd):
         assert ex.step(step_count=100)
         theta.append(obs.last_real_values(slave_index=plant, variable_references=[pv["theta1"], pv["theta2"]]))
     # The SSD's parameter set reached the plant.
-    assert obs.last_real_values(slave_index=plant, variable_references=[pv["disturbance_atan_gain"]]) == [0.01]
+    assert obs.last_real_values(slave_index=plant, variable_references=[pv["disturbance.atan_gain"]]) == [0.01]
     theta = np.array(theta)
     times = np.arange(1, len(theta) + 1) * 0.1
     for j in (1, 2):

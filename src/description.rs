@@ -69,6 +69,9 @@ pub struct ModelDescription {
     pub xml: &'static str,
     pub variables: &'static [Variable],
     pub log_categories: &'static [&'static str],
+    /// The Rust field path of every parameter below the model's parameter struct, with the
+    /// parameter's name (a model's validation names the field it refuses).
+    pub parameter_fields: &'static [(&'static str, &'static str)],
     pub default_stop_time: f64,
     /// A number derived from the GUID that marks this model's live instances and FMU states,
     /// so that a pointer of another model's library is refused.
@@ -82,5 +85,17 @@ impl ModelDescription {
 
     pub fn by_name(&self, name: &str) -> Option<&'static Variable> {
         self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The name of the parameter bound to the Rust field `path` (`hodnn.backstepping.c[0]`
+    /// → `backstepping.c[1]`); the path itself if no parameter is bound to it.
+    pub fn parameter_name<'a>(&self, path: &'a str) -> &'a str
+    where
+        'static: 'a,
+    {
+        self.parameter_fields
+            .iter()
+            .find(|(field, _)| *field == path)
+            .map_or(path, |(_, name)| name)
     }
 }

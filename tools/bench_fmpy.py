@@ -41,7 +41,7 @@ def run(kind, stop, h):
     if kind == "project":
         a = Slave(fmu_path("FlexibleJointPlant"), instance_name="plant")
         b = Slave(fmu_path("FlexibleJointController"), instance_name="controller")
-        a.initialize(disturbance_atan_gain=0.01)
+        a.initialize(**{"disturbance.atan_gain": 0.01})
         b.initialize()
         ports = (["theta1", "theta2"], ["y1", "y2"], ["u1", "u2"], ["u1", "u2"])
     else:

@@ -5,7 +5,7 @@ Writes out/closed_loop.csv and out/closed_loop_fig3.png (the twelve panels of Fi
 the figures of merit (error = theta_i - theta_di of the plant's link angles).
 
     .venv/bin/python tools/closed_loop.py [--atan-gain 0.01|1] [--stop 40] [--seed 1] [--out out]
-                                          [--parameters parameters/FILE.json ...]
+                                          [--parameters parameters/COMPONENT/FILE.ssv ...]
 """
 
 import argparse
@@ -69,17 +69,17 @@ def fig3(run, path, title):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--atan-gain", type=float, default=0.01,
-                    help="plant disturbance_atan_gain: 0.01 (headline reading) or 1 (as printed)")
+                    help="plant disturbance.atan_gain: 0.01 (headline reading) or 1 (as printed)")
     ap.add_argument("--stop", type=float, default=40.0)
     ap.add_argument("--step", type=float, default=0.001)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--out", type=Path, default=REPO / "out")
     ap.add_argument("--parameters", type=Path, action="append", default=[],
-                    help="a parameter file (parameters/*.json), applied after the options above; repeatable")
+                    help="a parameter file (parameters/*/*.ssv), applied after the options above; repeatable")
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
 
-    plant_params = {"disturbance_atan_gain": args.atan_gain, "noise_seed": args.seed}
+    plant_params = {"disturbance.atan_gain": args.atan_gain, "noise.seed": args.seed}
     extra_plant, controller_params = load_parameter_sets(args.parameters)
     plant_params.update(extra_plant)
     run = simulate(stop=args.stop, step=args.step, plant_params=plant_params,
@@ -91,8 +91,8 @@ def main():
         w.writerow(run.columns)
         w.writerows(run.data.tolist())
     png_path = args.out / "closed_loop_fig3.png"
-    fig3(run, png_path, f"Fig. 3 scenario, closed loop (disturbance_atan_gain = "
-                        f"{plant_params['disturbance_atan_gain']}, noise_seed = {plant_params['noise_seed']}"
+    fig3(run, png_path, f"Fig. 3 scenario, closed loop (disturbance.atan_gain = "
+                        f"{plant_params['disturbance.atan_gain']}, noise.seed = {plant_params['noise.seed']}"
                         f"{', ' + ', '.join(p.name for p in args.parameters) if args.parameters else ''}): {run.status}")
     print(json.dumps(m, indent=2))
     warnings = [msg for msg in run.messages if msg[0] >= 1]

@@ -1,10 +1,10 @@
 """Side-by-side figures of merit of controller configurations on both disturbance readings, as a
 Markdown table (the README's comparison table is written by this script).
 
-Each configuration is a parameter file (parameters/*.json) applied on top of the Fig. 3
+Each configuration is a list of parameter sets (parameters/*.ssv) applied on top of the Fig. 3
 scenario; each runs with the arctan term of d_a1, d_a4 as printed (x1) and as x0.01.
 
-    .venv/bin/python tools/compare.py [--stop 40] [--config NAME=parameters/FILE.json ...]
+    .venv/bin/python tools/compare.py [--stop 40] [--config NAME=parameters/DIR/A.ssv[+DIR/B.ssv] ...]
 """
 
 import argparse
@@ -17,9 +17,11 @@ from closed_loop import load_parameter_sets, metrics, simulate  # noqa: E402
 from fmusim import REPO  # noqa: E402
 
 DEFAULT_CONFIGS = [
-    ("default (FMU start values)", REPO / "parameters" / "default.json"),
-    ("paper-literal", REPO / "parameters" / "paper-literal.json"),
-    ("link-angle PD baseline", REPO / "parameters" / "pd-baseline.json"),
+    ("default (FMU start values)", []),
+    ("paper-literal", [REPO / "parameters" / "controller" / "paper-literal.ssv"]),
+    ("paper-literal with g^1(0) = g^3(0) = I",
+     [REPO / "parameters" / "controller" / "paper-literal.ssv", REPO / "parameters" / "controller" / "g-identity.ssv"]),
+    ("link-angle PD baseline", [REPO / "parameters" / "controller" / "pd-baseline.ssv"]),
 ]
 
 
@@ -40,16 +42,18 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--stop", type=float, default=40.0)
     ap.add_argument("--config", action="append", default=[],
-                    help="NAME=parameters/FILE.json; repeatable (default: default, paper-literal, PD baseline)")
+                    help="NAME=parameters/DIR/A.ssv[+DIR/B.ssv]; repeatable (default: default, paper-literal, "
+                         "paper-literal with g = I, PD baseline)")
     args = ap.parse_args()
-    configs = [tuple(c.split("=", 1)) for c in args.config] or DEFAULT_CONFIGS
+    configs = [(name, paths.split("+")) for name, paths in (c.split("=", 1) for c in args.config)]
+    configs = configs or DEFAULT_CONFIGS
     print("| controller | arctan term | 40 s without divergence | RMS error (rad) j1 / j2 | "
           "max error after 2 s (rad) | samples at ±u_max | mean abs(u_k − u_(k−1)) (N·m) |")
     print("|---|---|---|---|---|---|---|")
-    for name, path in configs:
-        plant, controller = load_parameter_sets([path])
+    for name, paths in configs:
+        plant, controller = load_parameter_sets(paths)
         for reading, gain in (("×0.01", 0.01), ("as printed", 1.0)):
-            p = dict(plant, disturbance_atan_gain=gain)
+            p = dict(plant, **{"disturbance.atan_gain": gain})
             run = simulate(stop=args.stop, plant_params=p, controller_params=controller)
             print(row(name, reading, metrics(run)), flush=True)
 

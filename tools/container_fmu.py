@@ -32,7 +32,7 @@ OUTPUT;{CTRL};theta_d1;;theta_d1
 OUTPUT;{CTRL};theta_d2;;theta_d2
 OUTPUT;{CTRL};u1;;u1
 OUTPUT;{CTRL};u2;;u2
-START;{PLANT};disturbance_atan_gain;0.01;
+START;{PLANT};disturbance.atan_gain;0.01;
 """
 
 

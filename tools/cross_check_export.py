@@ -36,7 +36,7 @@ MODELS = {
     "FlexibleJointPlant": {
         "inputs": {"u1": "u1", "u2": "u2"},
         "outputs": ["theta1", "theta2", "T1", "T2"],
-        "start": {"disturbance_atan_gain": 0.01},
+        "start": {"disturbance.atan_gain": 0.01},
         "about": "the two-link flexible-joint manipulator of eq. (1) with deadzone, backlash, "
                  "disturbances (white noise, seed 1) and payload changes",
     },
@@ -63,7 +63,7 @@ def main():
     ap.add_argument("--out", type=Path, default=DIST / "cross-check")
     ap.add_argument("--model", action="append", choices=list(MODELS), help="only these models")
     args = ap.parse_args()
-    loop = simulate(stop=args.stop, plant_params={"disturbance_atan_gain": 0.01})
+    loop = simulate(stop=args.stop, plant_params={"disturbance.atan_gain": 0.01})
     every = int(round(OUTPUT_INTERVAL / STEP))
     t_in = loop["time"][::every]
     for model, spec in MODELS.items():

@@ -31,7 +31,7 @@ def simulate(stop):
                                                           instance_name="controller"))
     pv = {v.name.decode(): v.reference for v in ex.slave_variables(slave_index=plant)}
     cv = {v.name.decode(): v.reference for v in ex.slave_variables(slave_index=ctrl)}
-    ex.real_initial_value(slave_index=plant, variable_reference=pv["disturbance_atan_gain"], value=0.01)
+    ex.real_initial_value(slave_index=plant, variable_reference=pv["disturbance.atan_gain"], value=0.01)
     for j in (1, 2):
         ex.connect_real_variables(plant, pv[f"theta{j}"], ctrl, cv[f"y{j}"])
         ex.connect_real_variables(ctrl, cv[f"u{j}"], plant, pv[f"u{j}"])

@@ -3,7 +3,7 @@
 # scenario (plant FMU + controller FMU, fmpy, 1 ms, 40 s), writing out/closed_loop.csv and
 # out/closed_loop_fig3.png and printing the figures of merit. Options go to tools/closed_loop.py:
 #   --atan-gain 1   the disturbance as printed (default: 0.01, the headline reading)
-#   --parameters parameters/paper-literal.json, --stop, --seed, --out
+#   --parameters parameters/controller/paper-literal.ssv, --stop, --seed, --out
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup-venv.sh

@@ -37,14 +37,14 @@ def main():
     ap.add_argument("--stop", type=float, default=40.0)
     ap.add_argument("--step", type=float, default=0.001)
     ap.add_argument("--atan-gain", type=float, default=0.01,
-                    help="disturbance_atan_gain: 1 as printed, 0.01 for the other reading")
+                    help="disturbance.atan_gain: 1 as printed, 0.01 for the other reading")
     ap.add_argument("--out", type=Path, default=REPO / "out")
-    ap.add_argument("--seed", type=int, default=1, help="noise_seed of the plant")
+    ap.add_argument("--seed", type=int, default=1, help="noise.seed of the plant")
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
 
     plant = Slave(fmu_path("FlexibleJointPlant"), instance_name="plant")
-    plant.initialize(stop_time=args.stop, disturbance_atan_gain=args.atan_gain, noise_seed=args.seed)
+    plant.initialize(stop_time=args.stop, **{"disturbance.atan_gain": args.atan_gain, "noise.seed": args.seed})
     outputs = COLUMNS[1:]
     rows = []
     n = int(round(args.stop / args.step))
@@ -87,7 +87,7 @@ def main():
         a.grid(True, alpha=0.3)
         a.legend(loc="best", fontsize=8)
     fig.suptitle(f"FlexibleJointPlant.fmu, open loop, Section IV scenario "
-                 f"(disturbance_atan_gain = {args.atan_gain})")
+                 f"(disturbance.atan_gain = {args.atan_gain})")
     fig.tight_layout()
     png_path = args.out / "plant_open_loop.png"
     fig.savefig(png_path, dpi=90)

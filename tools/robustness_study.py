@@ -32,17 +32,17 @@ def draw_cases(n, seed):
         cases.append({
             "run": k,
             "plant": {
-                "payload_factor": float(rng.uniform(1.0, 4.0)),
-                "payload_first_on": float(rng.uniform(2.0, 8.0)),
-                "payload_duration": float(rng.uniform(2.0, 0.6 * period)),
-                "payload_period": float(period),
-                "disturbance_sin_gain": float(rng.uniform(0.0, 0.02)),
-                "disturbance_atan_gain": float(10 ** rng.uniform(-3.0, -1.3)),
-                "noise_seed": int(rng.integers(1, 2**31 - 1)),
+                "payload.factor": float(rng.uniform(1.0, 4.0)),
+                "payload.first_on": float(rng.uniform(2.0, 8.0)),
+                "payload.duration": float(rng.uniform(2.0, 0.6 * period)),
+                "payload.period": float(period),
+                "disturbance.sin_gain": float(rng.uniform(0.0, 0.02)),
+                "disturbance.atan_gain": float(10 ** rng.uniform(-3.0, -1.3)),
+                "noise.seed": int(rng.integers(1, 2**31 - 1)),
             },
             "controller": {
-                "reference_amplitude": float(rng.uniform(4.0, 12.0)),
-                "reference_period": float(rng.uniform(10.0, 30.0)),
+                "reference.amplitude": float(rng.uniform(4.0, 12.0)),
+                "reference.period": float(rng.uniform(10.0, 30.0)),
             },
         })
     return cases
@@ -147,9 +147,9 @@ def main():
         print(f"RMS error median {np.median(rms, axis=0)} rad, 95th percentile "
               f"{np.percentile(rms, 95, axis=0)} rad, worst {rms.max(axis=0)} rad")
     for r in failures:
-        print(f"  run {r['run']}: {r['status']}; payload x{r['payload_factor']:.2f}, "
-              f"atan gain {r['disturbance_atan_gain']:.4f}, amplitude {r['reference_amplitude']:.1f}, "
-              f"period {r['reference_period']:.1f} s; RMS {r['rms1']:.4f}/{r['rms2']:.4f}, "
+        print(f"  run {r['run']}: {r['status']}; payload x{r['payload.factor']:.2f}, "
+              f"atan gain {r['disturbance.atan_gain']:.4f}, amplitude {r['reference.amplitude']:.1f}, "
+              f"period {r['reference.period']:.1f} s; RMS {r['rms1']:.4f}/{r['rms2']:.4f}, "
               f"max {r['max_after_settle1']:.3f}/{r['max_after_settle2']:.3f}, "
               f"mean du {r['mean_du1']:.3f}/{r['mean_du2']:.3f}")
     print(f"wrote {csv_path}")

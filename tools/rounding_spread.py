@@ -31,17 +31,17 @@ from closed_loop import Run, metrics  # noqa: E402
 COLUMNS = ["time", "theta1", "theta2", "u1", "u2", "theta_d1", "theta_d2"]  # fmu-cosim --csv
 COSIM = REPO / "target" / "release" / "fmu-cosim"
 DIST = REPO / "dist"
-HEADLINE = ["plant.disturbance_atan_gain=0.01"]
-BACKLASH_OFF = ["plant.backlash_enabled=false"]
+HEADLINE = ["plant.disturbance.atan_gain=0.01"]
+BACKLASH_OFF = ["plant.backlash.enabled=false"]
 VARIANTS = [
     ("default (analytic Jacobian)", []),
-    ("jacobian_step 5e-7", ["controller.jacobian_step=5e-7"]),
-    ("jacobian_step 1e-6", ["controller.jacobian_step=1e-6"]),
-    ("jacobian_step 2e-6", ["controller.jacobian_step=2e-6"]),
-    ("jacobian_step 1e-5", ["controller.jacobian_step=1e-5"]),
-    ("theta1(0) = 1e-12 rad", ["plant.theta1_start=1e-12"]),
-    ("theta2(0) = 1e-12 rad", ["plant.theta2_start=1e-12"]),
-    ("T2(0) = 1e-12 N.m", ["plant.T2_start=1e-12"]),
+    ("observer.jacobian_step 5e-7", ["controller.observer.jacobian_step=5e-7"]),
+    ("observer.jacobian_step 1e-6", ["controller.observer.jacobian_step=1e-6"]),
+    ("observer.jacobian_step 2e-6", ["controller.observer.jacobian_step=2e-6"]),
+    ("observer.jacobian_step 1e-5", ["controller.observer.jacobian_step=1e-5"]),
+    ("theta1(0) = 1e-12 rad", ["plant.initial.theta1=1e-12"]),
+    ("theta2(0) = 1e-12 rad", ["plant.initial.theta2=1e-12"]),
+    ("T2(0) = 1e-12 N.m", ["plant.initial.T2=1e-12"]),
 ]
 
 

@@ -2,7 +2,7 @@
 headline bars of issue 3 (RMS 0.02 rad, max 0.10 rad after 2 s, 5 % of samples at the limit,
 mean |du| 0.05 N.m per sample). Prints a Markdown table.
 
-    .venv/bin/python tools/scenarios.py [--parameters parameters/FILE.json] [--stop 40]
+    .venv/bin/python tools/scenarios.py [--parameters parameters/COMPONENT/FILE.ssv] [--stop 40]
 """
 
 import argparse
@@ -18,10 +18,10 @@ BARS = {"rms": 0.02, "max_after_settle": 0.10, "saturated": 0.05, "mean_du": 0.0
 
 SCENARIOS = [
     ("Fig. 3, arctan x0.01 (headline)", {}, {}, None, 0.001),
-    ("reference amplitude 6, period 16 s", {}, {"reference_amplitude": 6.0, "reference_period": 16.0}, None, 0.001),
-    ("payload factor 4", {"payload_factor": 4.0}, {}, None, 0.001),
-    ("noise seed 7", {"noise_seed": 7}, {}, None, 0.001),
-    ("external command 0.8 sin(0.5 t), -0.6 sin(0.3 t)", {}, {"reference_source": 1},
+    ("reference amplitude 6, period 16 s", {}, {"reference.amplitude": 6.0, "reference.period": 16.0}, None, 0.001),
+    ("payload factor 4", {"payload.factor": 4.0}, {}, None, 0.001),
+    ("noise seed 7", {"noise.seed": 7}, {}, None, 0.001),
+    ("external command 0.8 sin(0.5 t), -0.6 sin(0.3 t)", {}, {"reference.source": 1},
      lambda t: (0.8 * math.sin(0.5 * t), -0.6 * math.sin(0.3 * t)), 0.001),
     ("communication step 2 ms, sample_period 2 ms", {}, {"sample_period": 0.002}, None, 0.002),
     ("communication step 0.5 ms (controller samples at 1 ms)", {}, {}, None, 0.0005),
@@ -35,7 +35,7 @@ def main():
     ap.add_argument("--stop", type=float, default=40.0)
     args = ap.parse_args()
     base_plant, base_controller = load_parameter_sets(args.parameters)
-    base_plant = dict({"disturbance_atan_gain": 0.01}, **base_plant)
+    base_plant = dict({"disturbance.atan_gain": 0.01}, **base_plant)
     print("| scenario | RMS (rad) j1 / j2 | max after 2 s (rad) | at ±u_max | mean abs(du) (N·m) | within 2× the headline bars |")
     print("|---|---|---|---|---|---|")
     for name, plant, controller, command, step in SCENARIOS:

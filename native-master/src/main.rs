@@ -7,7 +7,8 @@
 //!
 //! ```text
 //! cargo run --release -p fmu-cosim -- [--dist DIR] [--stop 40] [--step 0.001]
-//!     [--set plant.NAME=VALUE ...] [--set controller.NAME=VALUE ...] [--csv FILE] [--repeat N]
+//!     [--parameters parameters/plant/headline.ssv ...] [--set plant.NAME=VALUE ...]
+//!     [--set controller.NAME=VALUE ...] [--csv FILE] [--repeat N]
 //! ```
 
 use flexible_joint_fmu::fmi2::abi::*;
@@ -336,13 +337,16 @@ fn rss_kib() -> u64 {
 const USAGE: &str = "\
 fmu-cosim: co-simulate FlexibleJointPlant.fmu and FlexibleJointController.fmu natively
 
-Usage: fmu-cosim [--dist DIR] [--stop SECONDS] [--step SECONDS] [--set plant.NAME=VALUE]...
-                 [--set controller.NAME=VALUE]... [--csv FILE] [--repeat N] [--profile]
+Usage: fmu-cosim [--dist DIR] [--stop SECONDS] [--step SECONDS] [--parameters FILE.ssv]...
+                 [--set plant.NAME=VALUE]... [--set controller.NAME=VALUE]... [--csv FILE]
+                 [--repeat N] [--profile]
 
   --dist DIR     where the .fmu files are (default: dist)
   --stop         simulated time (default 40)
   --step         communication step (default 0.001)
-  --set          a start value of the plant or the controller, e.g. plant.disturbance_atan_gain=0.01
+  --parameters   an SSP parameter set of one FMU, parameters/plant/*.ssv or parameters/controller/*.ssv
+  --set          a start value of the plant or the controller, e.g. plant.disturbance.atan_gain=0.01
+                 (start values are set in the order given: later ones win)
   --csv FILE     write time, theta1, theta2, u1, u2, theta_d1, theta_d2 at every communication point
   --repeat N     run N times and report the fastest (for timing)
   --profile      print the cost per step and the resident set size at every tenth of the run";
@@ -368,6 +372,10 @@ fn parse() -> Result<Option<Options>, String> {
             "--repeat" => o.repeat = value()?.parse().map_err(|e| format!("--repeat: {e}"))?,
             "--csv" => o.csv = Some(PathBuf::from(value()?)),
             "--profile" => o.profile = true,
+            "--parameters" => {
+                let path = PathBuf::from(value()?);
+                o.sets.extend(parameter_set(&path)?);
+            }
             "--set" => {
                 let v = value()?;
                 let (target, assignment) = v
@@ -385,6 +393,28 @@ fn parse() -> Result<Option<Options>, String> {
         }
     }
     Ok(Some(o))
+}
+
+/// The values of a parameter set of one FMU (parameters/plant/*.ssv or
+/// parameters/controller/*.ssv: the folder names the FMU), as `--set` would give them.
+fn parameter_set(path: &Path) -> Result<Vec<(String, String, String)>, String> {
+    let component = path
+        .parent()
+        .and_then(|p| p.file_name())
+        .map(|n| n.to_string_lossy().into_owned())
+        .filter(|c| c == "plant" || c == "controller")
+        .ok_or(format!(
+            "--parameters {}: a parameter set lives in a folder named plant or controller",
+            path.display()
+        ))?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("--parameters {}: {e}", path.display()))?;
+    let values = fmu_declaration::ssv::read(&text)
+        .map_err(|e| format!("--parameters {}: {e}", path.display()))?;
+    Ok(values
+        .into_iter()
+        .map(|v| (component.clone(), v.name, v.value))
+        .collect())
 }
 
 /// One closed-loop run; returns its wall time. `rows` receives every communication point

@@ -49,7 +49,7 @@ pub fn fit(
     // As in the study that chose these numbers: the deterministic sin term of d_a1, d_a4 is in
     // the fitted plant, the arctan term and the white noise are not.
     let mut nominal = plant.clone();
-    nominal.disturbance_atan_gain = 0.0;
+    nominal.disturbance.atan_gain = 0.0;
     let model = Plant::new(nominal);
     let mut rng = SplitMix64::new(seed);
     let mut xs = Vec::with_capacity(n);
@@ -130,7 +130,7 @@ mod tests {
         // weights move with the sample set (a21 by up to a third), but every fit is a working
         // controller: the Fig. 3 headline within the bars of docs/paper-notes.md.
         let mut headline = PlantParams::paper();
-        headline.disturbance_atan_gain = 0.01;
+        headline.disturbance.atan_gain = 0.01;
         for seed in [7, 1, 2] {
             let mut p = ControllerParams::default_configuration();
             let report = fit(&mut p.hodnn, &PlantParams::paper(), 4000, seed, 1.3, false);

@@ -1,7 +1,10 @@
 //! The comparison baseline: a PD law on the measured link angles, with a filtered
 //! ("dirty") derivative, u = Kp(θd − y) + Kd(θ̇d − ẏ_f). Not from the paper.
 
-/// Gains of the link-angle PD law.
+/// Gains of the link-angle PD law. The declared start values are the best gains of the grid
+/// of `cargo run --release --example pd_sweep` on the Fig. 3 scenario with the arctan term
+/// ×0.01: RMS 0.59 / 0.73 rad. Every gain set with Kp1 ≥ 5 N·m/rad diverged (non-collocated
+/// feedback through the joint spring); none tracks.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PdGains {
     /// Kp per joint (N·m/rad).
@@ -10,17 +13,6 @@ pub struct PdGains {
     pub kd: [f64; 2],
     /// Time constant of the first-order filter on the differenced link angle (s).
     pub derivative_time_constant: f64,
-}
-
-impl PdGains {
-    /// The best gains of the grid of `cargo run --release --example pd_sweep` on the Fig. 3
-    /// scenario with the arctan term ×0.01: RMS 0.59 / 0.73 rad. Every gain set with
-    /// Kp1 ≥ 5 N·m/rad diverged (non-collocated feedback through the joint spring); none tracks.
-    pub const DEFAULT: PdGains = PdGains {
-        kp: [0.1, 0.2],
-        kd: [0.3, 0.06],
-        derivative_time_constant: 0.01,
-    };
 }
 
 /// The PD law's memory: the last measurement and the filtered velocity.

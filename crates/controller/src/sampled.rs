@@ -40,7 +40,8 @@ pub struct ControllerParams {
 }
 
 impl ControllerParams {
-    /// The values are usable (the FMI layer refuses non-finite numbers).
+    /// The values are usable (the FMI layer refuses non-finite numbers); an error names the
+    /// field of `ControllerParams` it refuses (`reference.pole`).
     pub fn validate(&self) -> Result<(), (&'static str, f64, &'static str)> {
         if self.sample_period <= 0.0 {
             return Err(("sample_period", self.sample_period, "must be positive"));
@@ -50,14 +51,14 @@ impl ControllerParams {
         }
         let r = &self.reference;
         if r.pole <= 0.0 {
-            return Err(("reference_pole", r.pole, "must be positive"));
+            return Err(("reference.pole", r.pole, "must be positive"));
         }
         if r.source == ReferenceSource::SquareWave && r.period <= 0.0 {
-            return Err(("reference_period", r.period, "must be positive"));
+            return Err(("reference.period", r.period, "must be positive"));
         }
         if self.pd.derivative_time_constant < 0.0 {
             return Err((
-                "pd_derivative_time_constant",
+                "pd.derivative_time_constant",
                 self.pd.derivative_time_constant,
                 "must not be negative",
             ));

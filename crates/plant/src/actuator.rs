@@ -3,6 +3,8 @@
 /// Deadzone of eq. (2): τ = m⁻(u − d⁻) for u ≤ d⁻, 0 inside (d⁻, d⁺), m⁺(u − d⁺) for u ≥ d⁺.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Deadzone {
+    /// Whether the deadzone acts (false: τ = u).
+    pub enabled: bool,
     /// d⁻ < 0, the left break point (Section IV: −0.1 N·m).
     pub d_minus: f64,
     /// d⁺ > 0, the right break point (Section IV: 0.1 N·m).
@@ -14,17 +16,11 @@ pub struct Deadzone {
 }
 
 impl Deadzone {
-    /// The Section IV deadzone: d⁻ = −0.1, d⁺ = 0.1, m⁻ = m⁺ = 1.
-    pub const PAPER: Deadzone = Deadzone {
-        d_minus: -0.1,
-        d_plus: 0.1,
-        m_minus: 1.0,
-        m_plus: 1.0,
-    };
-
-    /// τ of eq. (2) for the commanded torque `u`.
+    /// τ of eq. (2) for the commanded torque `u` (u itself when the deadzone is off).
     pub fn output(&self, u: f64) -> f64 {
-        if u <= self.d_minus {
+        if !self.enabled {
+            u
+        } else if u <= self.d_minus {
             self.m_minus * (u - self.d_minus)
         } else if u >= self.d_plus {
             self.m_plus * (u - self.d_plus)
@@ -42,6 +38,8 @@ impl Deadzone {
 /// T ← clamp(T, m(τ − d⁺), m(τ − d⁻)), applied whenever τ changes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Backlash {
+    /// Whether the backlash acts (false: T = τ).
+    pub enabled: bool,
     /// d⁻ < 0 (Section IV: −0.1 N·m).
     pub d_minus: f64,
     /// d⁺ > 0 (Section IV: 0.1 N·m).
@@ -51,15 +49,12 @@ pub struct Backlash {
 }
 
 impl Backlash {
-    /// The Section IV backlash: d⁻ = −0.1, d⁺ = 0.1, m = 1.
-    pub const PAPER: Backlash = Backlash {
-        d_minus: -0.1,
-        d_plus: 0.1,
-        m: 1.0,
-    };
-
-    /// The output T after the input has moved to `tau`, starting from the output `previous`.
+    /// The output T after the input has moved to `tau`, starting from the output `previous`
+    /// (`tau` itself when the backlash is off).
     pub fn output(&self, previous: f64, tau: f64) -> f64 {
+        if !self.enabled {
+            return tau;
+        }
         let lower = self.m * (tau - self.d_plus);
         let upper = self.m * (tau - self.d_minus);
         previous.max(lower).min(upper)
@@ -67,12 +62,18 @@ impl Backlash {
 }
 
 flexible_joint_common::impl_codec!(Deadzone {
+    enabled,
     d_minus,
     d_plus,
     m_minus,
     m_plus
 });
-flexible_joint_common::impl_codec!(Backlash { d_minus, d_plus, m });
+flexible_joint_common::impl_codec!(Backlash {
+    enabled,
+    d_minus,
+    d_plus,
+    m
+});
 
 #[cfg(test)]
 mod tests {
@@ -81,6 +82,7 @@ mod tests {
     #[test]
     fn deadzone_follows_eq_2() {
         let dz = Deadzone {
+            enabled: true,
             d_minus: -0.2,
             d_plus: 0.1,
             m_minus: 2.0,
@@ -93,6 +95,14 @@ mod tests {
         assert_eq!(dz.output(-0.2), 0.0);
         assert!((dz.output(1.1) - 0.5).abs() < 1e-15);
         assert!((dz.output(-1.2) + 2.0).abs() < 1e-15);
+        assert_eq!(
+            Deadzone {
+                enabled: false,
+                ..dz
+            }
+            .output(0.05),
+            0.05
+        );
         // Continuous at the break points, monotone.
         let mut last = f64::NEG_INFINITY;
         for k in -300..=300 {
@@ -105,7 +115,7 @@ mod tests {
 
     #[test]
     fn backlash_is_the_play_operator_of_eq_3() {
-        let b = Backlash::PAPER;
+        let b = crate::PlantParams::paper().backlash;
         // Inside the gap the output holds.
         let mut t = 0.0;
         for tau in [0.05, -0.05, 0.099, -0.099] {
@@ -128,13 +138,19 @@ mod tests {
         let b2 = Backlash { m: 2.0, ..b };
         assert!((b2.output(0.0, 1.0) - 1.8).abs() < 1e-15);
         assert!((b2.output(0.0, -1.0) + 1.8).abs() < 1e-15);
+        // Off, it passes the input through.
+        let off = Backlash {
+            enabled: false,
+            ..b
+        };
+        assert_eq!(off.output(0.3, -0.7), -0.7);
     }
 
     #[test]
     fn backlash_traces_a_hysteresis_loop_on_a_sine() {
         // For τ = sin(φ), after the first quarter the output peaks at 1 − d⁺ = 0.9, and it crosses
         // τ = 0 at T = −0.1 on the way up and at T = +0.1 on the way down: the loop is d⁺ − d⁻ wide.
-        let b = Backlash::PAPER;
+        let b = crate::PlantParams::paper().backlash;
         let n = 4000; // samples per half period
         let mut t = 0.0;
         let mut max_t = f64::MIN;

@@ -61,7 +61,7 @@ pub struct Plant {
     /// The backlash output T at the end of the last step (the memory of eq. 3).
     backlash_memory: [f64; 2],
     /// The commanded torque u, held until changed.
-    input: [f64; 2],
+    pub input: [f64; 2],
     time: f64,
     start_time: f64,
     noise: WhiteNoise,
@@ -70,12 +70,12 @@ pub struct Plant {
 impl Plant {
     pub fn new(params: PlantParams) -> Self {
         let mut plant = Plant {
-            state: params.initial_state,
+            state: State::from(params.initial_state),
             backlash_memory: params.initial_backlash_output,
             input: [0.0; 2],
             time: 0.0,
             start_time: 0.0,
-            noise: WhiteNoise::new(params.noise_seed),
+            noise: WhiteNoise::new(params.noise.seed),
             params,
         };
         plant.initialize(0.0);
@@ -84,9 +84,9 @@ impl Plant {
 
     /// Sets the state to the initial values of the parameters, at `start_time`.
     pub fn initialize(&mut self, start_time: f64) {
-        self.state = self.params.initial_state;
+        self.state = State::from(self.params.initial_state);
         self.backlash_memory = self.params.initial_backlash_output;
-        self.noise = WhiteNoise::new(self.params.noise_seed);
+        self.noise = WhiteNoise::new(self.params.noise.seed);
         self.time = start_time;
         self.start_time = start_time;
     }
@@ -111,21 +111,12 @@ impl Plant {
     /// τ of eq. (2) for the present input.
     pub fn deadzone_output(&self) -> [f64; 2] {
         let p = &self.params;
-        self.input.map(|u| {
-            if p.deadzone_enabled {
-                p.deadzone.output(u)
-            } else {
-                u
-            }
-        })
+        self.input.map(|u| p.deadzone.output(u))
     }
 
     /// T of eq. (3) for the present input: the play operator applied to the memory.
     pub fn backlash_output(&self) -> [f64; 2] {
         let tau = self.deadzone_output();
-        if !self.params.backlash_enabled {
-            return tau;
-        }
         [0, 1].map(|i| self.params.backlash.output(self.backlash_memory[i], tau[i]))
     }
 
@@ -153,12 +144,12 @@ impl Plant {
     /// The deterministic part of d_a1 = d_a4 = [sin_gain·sin(θ1θ̇1), atan_gain·arctan(θ1θ̇2)].
     fn smooth_disturbance(&self, x: &State) -> Vector2<f64> {
         let p = &self.params;
-        if !p.disturbance_enabled {
+        if !p.disturbance.enabled {
             return Vector2::zeros();
         }
         Vector2::new(
-            p.disturbance_sin_gain * (x[0] * x[2]).sin(),
-            p.disturbance_atan_gain * (x[0] * x[3]).atan(),
+            p.disturbance.sin_gain * (x[0] * x[2]).sin(),
+            p.disturbance.atan_gain * (x[0] * x[3]).atan(),
         )
     }
 
@@ -216,7 +207,7 @@ impl Plant {
     }
 
     /// ẋ of eq. (1) at state `x` for the driving torque `torque`, payload factor `scale`, with
-    /// no white noise (the deterministic disturbances follow `disturbance_enabled`). For
+    /// no white noise (the deterministic disturbances follow `disturbance.enabled`). For
     /// offline fits of models to the plant.
     pub fn derivative_at(&self, x: &State, torque: [f64; 2], scale: f64) -> State {
         let held = Held {
@@ -231,14 +222,14 @@ impl Plant {
     /// The white noise (d_a2, d_a3) held over the noise sample that contains `t`.
     fn noise_at(&self, t: f64) -> (Vector2<f64>, Vector2<f64>) {
         let p = &self.params;
-        if !p.disturbance_enabled || p.noise_std == 0.0 {
+        if !p.disturbance.enabled || p.noise.std == 0.0 {
             return (Vector2::zeros(), Vector2::zeros());
         }
         // The sample index, robust to t = k·period − 1e-15.
-        let k = ((t - self.start_time) / p.noise_sample_period + 1e-6).floor();
+        let k = ((t - self.start_time) / p.noise.sample_period + 1e-6).floor();
         let k = if k > 0.0 { k as u64 } else { 0 };
         let n = self.noise.sample(k);
-        let s = p.noise_std;
+        let s = p.noise.std;
         (
             Vector2::new(s * n[0], s * n[1]),
             Vector2::new(s * n[2], s * n[3]),
@@ -358,9 +349,9 @@ mod tests {
     #[test]
     fn energy_is_conserved_without_friction_damping_and_disturbances() {
         let mut p = PlantParams::conservative();
-        p.deadzone_enabled = false;
-        p.backlash_enabled = false;
-        p.initial_state = State::from_column_slice(&[0.3, -0.5, 0.8, -1.2, 0.1, 0.2, 0.5, 0.7]);
+        p.deadzone.enabled = false;
+        p.backlash.enabled = false;
+        p.initial_state = [0.3, -0.5, 0.8, -1.2, 0.1, 0.2, 0.5, 0.7];
         let mut plant = Plant::new(p);
         let e0 = plant.energy();
         assert!(e0 > 0.05);
@@ -380,9 +371,9 @@ mod tests {
         // Guards the derivation: dropping r from the motor kinetic energy breaks conservation,
         // so the test above measures something.
         let mut p = PlantParams::conservative();
-        p.deadzone_enabled = false;
-        p.backlash_enabled = false;
-        p.initial_state = State::from_column_slice(&[0.3, -0.5, 0.8, -1.2, 0.1, 0.2, 0.5, 0.7]);
+        p.deadzone.enabled = false;
+        p.backlash.enabled = false;
+        p.initial_state = [0.3, -0.5, 0.8, -1.2, 0.1, 0.2, 0.5, 0.7];
         let mut plant = Plant::new(p.clone());
         let wrong = |pl: &Plant| {
             let r = p.k1[0] / p.k2[0];
@@ -400,7 +391,7 @@ mod tests {
         // all accelerations vanish: link 1: F1ω + K1(θ1 − θ5) = 0; motor 1:
         // −F2ω + K2(θ1 − θ5) + T = 0, so ω = T/(F2 + F1·K2/K1) and θ5 − θ1 = F1ω/K1.
         let mut p = PlantParams::paper();
-        p.disturbance_enabled = false;
+        p.disturbance.enabled = false;
         p.payload.enabled = false;
         let mut plant = Plant::new(p.clone());
         plant.set_input([0.5, 0.0]);
@@ -429,7 +420,7 @@ mod tests {
     #[test]
     fn inside_the_deadzone_nothing_moves() {
         let mut p = PlantParams::paper();
-        p.disturbance_enabled = false;
+        p.disturbance.enabled = false;
         let mut plant = Plant::new(p);
         plant.set_input([0.09, -0.2]);
         run(&mut plant, 1.0, 0.001);
@@ -440,9 +431,9 @@ mod tests {
     #[test]
     fn payload_makes_the_links_heavier() {
         let mut p = PlantParams::paper();
-        p.disturbance_enabled = false;
-        p.deadzone_enabled = false;
-        p.backlash_enabled = false;
+        p.disturbance.enabled = false;
+        p.deadzone.enabled = false;
+        p.backlash.enabled = false;
         p.payload.first_on = 0.0;
         let mut heavy = Plant::new(p.clone());
         p.payload.enabled = false;
@@ -458,10 +449,10 @@ mod tests {
     #[test]
     fn noise_repeats_by_seed_and_changes_with_it() {
         let mut p = PlantParams::paper();
-        p.noise_std = 0.01;
+        p.noise.std = 0.01;
         let run_with = |seed: i64| {
             let mut q = p.clone();
-            q.noise_seed = seed;
+            q.noise.seed = seed;
             let mut plant = Plant::new(q);
             run(&mut plant, 0.5, 0.001);
             *plant.state()
@@ -473,8 +464,8 @@ mod tests {
     #[test]
     fn noise_does_not_depend_on_the_communication_step() {
         let mut p = PlantParams::paper();
-        p.noise_std = 0.01;
-        p.deadzone_enabled = false;
+        p.noise.std = 0.01;
+        p.deadzone.enabled = false;
         let mut a = Plant::new(p.clone());
         let mut b = Plant::new(p);
         a.set_input([0.3, -0.2]);
@@ -488,11 +479,11 @@ mod tests {
     #[test]
     fn rk4_converges_at_fourth_order() {
         let mut p = PlantParams::paper();
-        p.disturbance_enabled = false;
-        p.deadzone_enabled = false;
-        p.backlash_enabled = false;
+        p.disturbance.enabled = false;
+        p.deadzone.enabled = false;
+        p.backlash.enabled = false;
         p.payload.enabled = false;
-        p.initial_state = State::from_column_slice(&[0.2, 0.4, 1.0, -1.0, 0.0, 0.0, 0.0, 0.0]);
+        p.initial_state = [0.2, 0.4, 1.0, -1.0, 0.0, 0.0, 0.0, 0.0];
         let final_state = |h: f64| {
             let mut q = p.clone();
             q.max_substep = h;
@@ -512,7 +503,7 @@ mod tests {
     #[test]
     fn a_non_finite_step_keeps_the_state() {
         let mut p = PlantParams::paper();
-        p.disturbance_enabled = false;
+        p.disturbance.enabled = false;
         let mut plant = Plant::new(p);
         plant.set_input([f64::MAX, 0.0]);
         let before = *plant.state();
@@ -527,7 +518,7 @@ mod tests {
         // θ2 = 0, θ̇ = 0, x4 = 0, x1 = [0.1, 0]: f2 = −M⁻¹ K1 x1 with M = [[0.261, 0.0566],
         // [0.0566, 0.0266]].
         let mut p = PlantParams::paper();
-        p.initial_state = State::from_column_slice(&[0.1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        p.initial_state = [0.1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
         p.payload.enabled = false;
         let plant = Plant::new(p);
         let det = 0.261 * 0.0266 - 0.0566 * 0.0566;

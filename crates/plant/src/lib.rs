@@ -10,7 +10,7 @@ pub mod params;
 pub mod payload;
 
 pub use dynamics::{Plant, StepFailure, STATE_NAMES};
-pub use params::{ParamError, PlantParams};
+pub use params::{Disturbance, ParamError, PlantParams};
 pub use payload::PayloadSchedule;
 
 /// The plant state x̄4 as one vector: [θ1, θ2, θ̇1, θ̇2, θ5, θ6, θ̇5, θ̇6].

@@ -7,6 +7,16 @@
 
 use flexible_joint_common::rng::{splitmix64, unit_open_closed};
 
+/// The white noise d_a2 = d_a3 = std·randn(2, 1) of Section IV, drawn once per sample period.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NoiseParams {
+    /// Section IV: 0.001.
+    pub std: f64,
+    /// The noise is drawn once per period and held (the paper's 1 ms sampling period).
+    pub sample_period: f64,
+    pub seed: i64,
+}
+
 /// Standard normal draws, four per sample index (two channels of d_a2, two of d_a3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct WhiteNoise {
@@ -41,6 +51,11 @@ impl WhiteNoise {
 }
 
 flexible_joint_common::impl_codec!(WhiteNoise { key });
+flexible_joint_common::impl_codec!(NoiseParams {
+    std,
+    sample_period,
+    seed
+});
 
 #[cfg(test)]
 mod tests {

@@ -1,10 +1,22 @@
 //! Every number of eq. (1), the deadzone (2), the backlash (3) and Section IV.
 
 use crate::actuator::{Backlash, Deadzone};
+use crate::noise::NoiseParams;
 use crate::payload::PayloadSchedule;
-use crate::State;
 
-/// Every number of eq. (1), (2), (3) and Section IV; `paper()` gives the paper's values.
+/// The disturbances d_a1..d_a4 of Section IV: d_a1 = d_a4 = [sin_gain·sin(θ1θ̇1),
+/// atan_gain·arctan(θ1θ̇2)] and the white noise d_a2, d_a3 of [`NoiseParams`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Disturbance {
+    /// Gates all of d_a1..d_a4.
+    pub enabled: bool,
+    /// Section IV: 0.01 and 1.
+    pub sin_gain: f64,
+    pub atan_gain: f64,
+}
+
+/// Every number of eq. (1), (2), (3) and Section IV; [`PlantParams::paper`] (written from the
+/// declaration's start values) gives the paper's values.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlantParams {
     /// M11 = m11_const + m11_cos·cos θ2 (Section IV: 0.201 + 0.06 cos θ2), kg·m².
@@ -31,23 +43,13 @@ pub struct PlantParams {
     pub f1: [f64; 2],
     /// F2(x4) = diag(f2)·x4 (Section IV: 0.056; the θ̇3 of Section II is read as θ̇5).
     pub f2: [f64; 2],
-    pub deadzone_enabled: bool,
     pub deadzone: Deadzone,
-    pub backlash_enabled: bool,
     pub backlash: Backlash,
-    /// Gates all of d_a1..d_a4.
-    pub disturbance_enabled: bool,
-    /// d_a1 = d_a4 = [sin_gain·sin(θ1θ̇1), atan_gain·arctan(θ1θ̇2)] (Section IV: 0.01 and 1).
-    pub disturbance_sin_gain: f64,
-    pub disturbance_atan_gain: f64,
-    /// d_a2 = d_a3 = noise_std·randn(2, 1) (Section IV: 0.001).
-    pub noise_std: f64,
-    /// The noise is drawn once per period and held (the paper's 1 ms sampling period).
-    pub noise_sample_period: f64,
-    pub noise_seed: i64,
+    pub disturbance: Disturbance,
+    pub noise: NoiseParams,
     pub payload: PayloadSchedule,
-    /// x̄4(0).
-    pub initial_state: State,
+    /// x̄4(0): [θ1, θ2, θ̇1, θ̇2, θ5, θ6, θ̇5, θ̇6].
+    pub initial_state: [f64; 8],
     /// T(0), the backlash output at the start.
     pub initial_backlash_output: [f64; 2],
     /// The longest internal RK4 step.
@@ -55,53 +57,22 @@ pub struct PlantParams {
 }
 
 impl PlantParams {
-    /// Section IV exactly.
+    /// Section IV exactly: the start values of modelDescription/FlexibleJointPlant.xml.
+    #[allow(clippy::unnecessary_fallible_conversions, clippy::useless_conversion)]
     pub fn paper() -> Self {
-        PlantParams {
-            m11_const: 0.201,
-            m11_cos: 0.06,
-            m12_const: 0.0266,
-            m12_cos: 0.03,
-            m22: 0.0266,
-            v_coeff: 0.03,
-            k1: [0.4, 0.4],
-            k2: [0.075, 0.075],
-            j: [0.017, 0.014],
-            b1: [0.016, 0.016],
-            b2: [0.003, 0.003],
-            f1: [0.02, 0.02],
-            f2: [0.056, 0.056],
-            deadzone_enabled: true,
-            deadzone: Deadzone::PAPER,
-            backlash_enabled: true,
-            backlash: Backlash::PAPER,
-            disturbance_enabled: true,
-            disturbance_sin_gain: 0.01,
-            disturbance_atan_gain: 1.0,
-            noise_std: 0.001,
-            noise_sample_period: 0.001,
-            noise_seed: 1,
-            payload: PayloadSchedule::PAPER,
-            initial_state: State::zeros(),
-            initial_backlash_output: [0.0, 0.0],
-            max_substep: 0.001,
-        }
+        include!(concat!(env!("OUT_DIR"), "/paper.rs"))
     }
 
     /// The conservative plant: no friction, no damping, no disturbances, no payload changes.
     pub fn conservative() -> Self {
-        PlantParams {
-            b1: [0.0; 2],
-            b2: [0.0; 2],
-            f1: [0.0; 2],
-            f2: [0.0; 2],
-            disturbance_enabled: false,
-            payload: PayloadSchedule {
-                enabled: false,
-                ..PayloadSchedule::PAPER
-            },
-            ..Self::paper()
-        }
+        let mut p = Self::paper();
+        p.b1 = [0.0; 2];
+        p.b2 = [0.0; 2];
+        p.f1 = [0.0; 2];
+        p.f2 = [0.0; 2];
+        p.disturbance.enabled = false;
+        p.payload.enabled = false;
+        p
     }
 
     /// Checks what eq. (1) needs to be well posed: M(θ2) positive definite for every θ2, J > 0,
@@ -116,7 +87,7 @@ impl PlantParams {
         };
         if self.m22 <= 0.0 {
             return err(
-                "M22",
+                "m22",
                 self.m22,
                 "M22 must be positive (M must be positive definite)",
             );
@@ -127,13 +98,13 @@ impl PlantParams {
             let m12 = self.m12_const + self.m12_cos * c;
             if m11 <= 0.0 || m11 * self.m22 - m12 * m12 <= 0.0 {
                 return err(
-                    "M11_const",
+                    "m11_const",
                     self.m11_const,
                     "M(theta2) is not positive definite for every theta2",
                 );
             }
         }
-        for (name, v) in [("J_1", self.j[0]), ("J_2", self.j[1])] {
+        for (name, v) in [("j[0]", self.j[0]), ("j[1]", self.j[1])] {
             if v <= 0.0 {
                 return err(name, v, "motor inertia must be positive");
             }
@@ -141,22 +112,22 @@ impl PlantParams {
         if self.max_substep <= 0.0 {
             return err("max_substep", self.max_substep, "must be positive");
         }
-        if self.noise_sample_period <= 0.0 {
+        if self.noise.sample_period <= 0.0 {
             return err(
-                "noise_sample_period",
-                self.noise_sample_period,
+                "noise.sample_period",
+                self.noise.sample_period,
                 "must be positive",
             );
         }
         if self.payload.count > 1 && self.payload.period <= 0.0 {
             return err(
-                "payload_period",
+                "payload.period",
                 self.payload.period,
-                "must be positive when payload_count > 1",
+                "must be positive when there is more than one payload window",
             );
         }
         if self.payload.factor <= 0.0 {
-            return err("payload_factor", self.payload.factor, "must be positive");
+            return err("payload.factor", self.payload.factor, "must be positive");
         }
         Ok(())
     }
@@ -165,12 +136,17 @@ impl PlantParams {
 /// A parameter set that eq. (1) cannot run with.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamError {
-    /// The FMU variable name of the offending parameter.
+    /// The offending field of [`PlantParams`] (`j[0]`, `noise.sample_period`).
     pub parameter: &'static str,
     pub value: f64,
     pub reason: &'static str,
 }
 
+flexible_joint_common::impl_codec!(Disturbance {
+    enabled,
+    sin_gain,
+    atan_gain
+});
 flexible_joint_common::impl_codec!(PlantParams {
     m11_const,
     m11_cos,
@@ -185,16 +161,10 @@ flexible_joint_common::impl_codec!(PlantParams {
     b2,
     f1,
     f2,
-    deadzone_enabled,
     deadzone,
-    backlash_enabled,
     backlash,
-    disturbance_enabled,
-    disturbance_sin_gain,
-    disturbance_atan_gain,
-    noise_std,
-    noise_sample_period,
-    noise_seed,
+    disturbance,
+    noise,
     payload,
     initial_state,
     initial_backlash_output,
@@ -210,9 +180,9 @@ mod tests {
         let mut p = PlantParams::paper();
         assert!(p.validate().is_ok());
         p.m12_cos = 0.2;
-        assert_eq!(p.validate().unwrap_err().parameter, "M11_const");
+        assert_eq!(p.validate().unwrap_err().parameter, "m11_const");
         let mut p = PlantParams::paper();
         p.j[1] = 0.0;
-        assert_eq!(p.validate().unwrap_err().parameter, "J_2");
+        assert_eq!(p.validate().unwrap_err().parameter, "j[1]");
     }
 }

@@ -23,15 +23,6 @@ impl PayloadSchedule {
     /// point) counts as inside the window that starts at 5 s.
     const EDGE: f64 = 1e-9;
 
-    pub const PAPER: PayloadSchedule = PayloadSchedule {
-        enabled: true,
-        factor: 3.0,
-        first_on: 5.0,
-        duration: 4.0,
-        period: 10.0,
-        count: 4,
-    };
-
     /// The factor on M and V at time `t`: 1, or `factor` inside a window.
     pub fn scale(&self, t: f64) -> f64 {
         if !self.enabled || self.count <= 0 {
@@ -68,7 +59,7 @@ mod tests {
 
     #[test]
     fn payload_schedule_switches_where_section_iv_says() {
-        let s = PayloadSchedule::PAPER;
+        let s = crate::PlantParams::paper().payload;
         let on = [5.0, 5.5, 8.999, 15.0, 18.99, 25.0, 35.0, 38.999];
         let off = [
             0.0, 4.999, 9.0, 9.5, 14.999, 19.0, 29.0, 34.99, 39.0, 45.0, 55.0,
