@@ -14,7 +14,7 @@ mod timing;
 
 use api::md::vr;
 use api::*;
-use flexible_joint_controller::{ControllerParams, Measurement, SampledController};
+use flexible_joint_controller::{ControllerParams, SampledController};
 use std::time::Instant;
 use timing::{report, BATCHES, PER_BATCH};
 
@@ -33,14 +33,7 @@ fn main() {
         unsafe {
             let mut y = [0.0; 2];
             fmi2GetReal(p, [vr::THETA1, vr::THETA2].as_ptr(), 2, y.as_mut_ptr());
-            let m = Measurement {
-                y,
-                command: [0.0; 2],
-            };
-            controller
-                .advance(t, 0.001, &m, false)
-                .expect("the loop runs");
-            let u = controller.state.output;
+            let u = common::control(&mut controller, t, y);
             fmi2SetReal(p, [vr::U1, vr::U2].as_ptr(), 2, u.as_ptr());
             let start = Instant::now();
             fmi2DoStep(p, t, 0.001, 1);

@@ -75,7 +75,9 @@ def test_cbindgen_header_matches_the_standard_signatures(tmp_path):
 def test_a_signature_drift_would_fail_the_check(tmp_path):
     """Negative control: one parameter of the wrong type in the header must not compile."""
     text = HEADER.read_text()
-    drifted = text.replace("fmi2Real communication_step_size", "fmi2Integer communication_step_size")
+    signature = "(*Fmi2DoStepFn)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean)"
+    assert signature in text
+    drifted = text.replace(signature, "(*Fmi2DoStepFn)(fmi2Component, fmi2Real, fmi2Integer, fmi2Boolean)")
     assert drifted != text
     (tmp_path / "include").mkdir()
     (tmp_path / "include" / "flexible_joint_fmi2.h").write_text(drifted)

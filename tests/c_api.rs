@@ -175,7 +175,7 @@ fn reset_works_from_every_state_it_is_allowed_in() {
 /// The Fig. 3 closed loop for 2 s with noise seed `seed`, the plant through its C API, the
 /// default controller in plain Rust: the link angles and the torques at every step.
 fn closed_run(seed: i32) -> Vec<f64> {
-    use flexible_joint_controller::{ControllerParams, Measurement, SampledController};
+    use flexible_joint_controller::{ControllerParams, SampledController};
     let log: Log = Mutex::new(Vec::new());
     let p = instantiate(&log);
     let mut controller = SampledController::new(ControllerParams::default_configuration());
@@ -193,12 +193,7 @@ fn closed_run(seed: i32) -> Vec<f64> {
                 fmi2GetReal(p, [vr::THETA1, vr::THETA2].as_ptr(), 2, y.as_mut_ptr()),
                 Fmi2Status::Ok
             );
-            let m = Measurement {
-                y,
-                command: [0.0; 2],
-            };
-            controller.advance(t, 0.001, &m, false).unwrap();
-            let u = controller.state.output;
+            let u = common::control(&mut controller, t, y);
             fmi2SetReal(p, [vr::U1, vr::U2].as_ptr(), 2, u.as_ptr());
             assert_eq!(fmi2DoStep(p, t, 0.001, 1), Fmi2Status::Ok);
             t += 0.001;
@@ -279,19 +274,7 @@ fn the_compiled_guid_is_the_one_in_the_packed_model_description() {
     assert!(!api::md::MODEL_DESCRIPTION_XML.contains("@GUID@"));
     let log: Log = Mutex::new(Vec::new());
     let other = flexible_joint_fmu::md::flexible_joint_controller::GUID;
-    let cb = common::callbacks(&log);
-    let guid = std::ffi::CString::new(other).unwrap();
-    let c = unsafe {
-        fmi2Instantiate(
-            c"test".as_ptr(),
-            FMI2_CO_SIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            FMI2_FALSE,
-            FMI2_FALSE,
-        )
-    };
+    let c = common::try_instantiate(other, &log);
     assert!(
         c.is_null(),
         "the controller's GUID does not instantiate the plant"

@@ -12,7 +12,7 @@ mod common;
 use alloc_counter::{allocations_of, SERIAL};
 use api::md::vr;
 use api::*;
-use flexible_joint_controller::{ControllerParams, Measurement, SampledController};
+use flexible_joint_controller::{ControllerParams, SampledController};
 use flexible_joint_fmu::fmi2::*;
 
 fn instantiate() -> Fmi2Component {
@@ -45,12 +45,7 @@ fn do_step_get_real_and_set_real_do_not_allocate() {
                 fmi2GetReal(p, [vr::THETA1, vr::THETA2].as_ptr(), 2, y.as_mut_ptr()),
                 Fmi2Status::Ok
             );
-            let m = Measurement {
-                y,
-                command: [0.0; 2],
-            };
-            controller.advance(t, 0.001, &m, false).unwrap();
-            let u = controller.state.output;
+            let u = common::control(&mut controller, t, y);
             assert_eq!(
                 fmi2SetReal(p, [vr::U1, vr::U2].as_ptr(), 2, u.as_ptr()),
                 Fmi2Status::Ok

@@ -63,11 +63,9 @@ macro_rules! export_fmi2 {
             ) -> Fmi2Status {
                 x::setup_experiment::<M>(
                     c,
-                    tolerance_defined,
-                    tolerance,
+                    (tolerance_defined != FMI2_FALSE).then_some(tolerance),
                     start_time,
-                    stop_time_defined,
-                    stop_time,
+                    (stop_time_defined != FMI2_FALSE).then_some(stop_time),
                 )
             }
             #[no_mangle]

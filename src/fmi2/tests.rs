@@ -92,9 +92,8 @@ fn test_logger() -> Logger {
     Logger::new(callback, std::ptr::null_mut(), "test", false)
 }
 
-#[test]
-fn the_error_state_allows_what_the_standard_allows_and_nothing_else() {
-    type M = Failing;
+/// A component of `M`, initialized (in stepComplete at t = 0).
+fn initialized<M: FmuModel>() -> Fmi2Component {
     let c = Box::into_raw(Box::new(Component {
         magic: component_magic::<M>(),
         instance: Instance::<M>::new(test_logger()),
@@ -102,6 +101,15 @@ fn the_error_state_allows_what_the_standard_allows_and_nothing_else() {
     unsafe {
         assert_eq!(enter_initialization_mode::<M>(c), Fmi2Status::Ok);
         assert_eq!(exit_initialization_mode::<M>(c), Fmi2Status::Ok);
+    }
+    c
+}
+
+#[test]
+fn the_error_state_allows_what_the_standard_allows_and_nothing_else() {
+    type M = Failing;
+    let c = initialized::<M>();
+    unsafe {
         let mut state: Fmi2FmuState = std::ptr::null_mut();
         assert_eq!(get_fmu_state::<M>(c, &mut state), Fmi2Status::Ok);
         assert_eq!(do_step::<M>(c, 0.0, 0.001), Fmi2Status::Error);
@@ -156,13 +164,8 @@ fn the_error_state_allows_what_the_standard_allows_and_nothing_else() {
 #[test]
 fn a_panic_is_caught_logged_and_answered_with_fatal() {
     type M = Panicky;
-    let c = Box::into_raw(Box::new(Component {
-        magic: component_magic::<M>(),
-        instance: Instance::<M>::new(test_logger()),
-    })) as Fmi2Component;
+    let c = initialized::<M>();
     unsafe {
-        assert_eq!(enter_initialization_mode::<M>(c), Fmi2Status::Ok);
-        assert_eq!(exit_initialization_mode::<M>(c), Fmi2Status::Ok);
         assert_eq!(do_step::<M>(c, 0.0, 0.001), Fmi2Status::Fatal);
         assert_eq!(component::<M>(c).unwrap().instance.state(), State::Fatal);
         // Poisoned: nothing but fmi2FreeInstance is accepted.

@@ -63,9 +63,16 @@ pub fn instantiate(log: &Log) -> Fmi2Component {
 
 /// [`instantiate`] with the GUID `guid`.
 pub fn instantiate_with_guid(guid: &str, log: &Log) -> Fmi2Component {
+    let c = try_instantiate(guid, log);
+    assert!(!c.is_null());
+    c
+}
+
+/// fmi2Instantiate with the GUID `guid`: NULL if it refuses.
+pub fn try_instantiate(guid: &str, log: &Log) -> Fmi2Component {
     let cb = callbacks(log);
     let guid = CString::new(guid).unwrap();
-    let c = unsafe {
+    unsafe {
         fmi2Instantiate(
             c"test".as_ptr(),
             FMI2_CO_SIMULATION,
@@ -75,9 +82,24 @@ pub fn instantiate_with_guid(guid: &str, log: &Log) -> Fmi2Component {
             FMI2_FALSE,
             FMI2_FALSE,
         )
+    }
+}
+
+/// One sample of a controller in plain Rust (the other side of a loop whose plant is the FMU
+/// under test) at `t` with the link angles `y`: its u.
+pub fn control(
+    controller: &mut flexible_joint_controller::SampledController,
+    t: f64,
+    y: [f64; 2],
+) -> [f64; 2] {
+    let m = flexible_joint_controller::Measurement {
+        y,
+        command: [0.0; 2],
     };
-    assert!(!c.is_null());
-    c
+    controller
+        .advance(t, 0.001, &m, false)
+        .expect("the loop runs");
+    controller.state.output
 }
 
 /// Sets `parameters` (Real value references and values), then sets up the experiment at t = 0

@@ -2,8 +2,10 @@
 //! little-endian numbers, no pointers, no padding, every field written in a fixed order, so that
 //! bytes written by one process are read by another.
 //!
-//! Structs implement [`Codec`] with [`crate::impl_codec!`], which lists their fields once;
-//! enums with fixed integer values are defined with [`crate::int_enum!`].
+//! A struct defined inside [`crate::codec_struct!`] gets its [`Codec`] from its own field list
+//! (a field added to the struct is encoded with nothing else to edit); [`crate::impl_codec!`]
+//! implements it for a struct defined elsewhere by listing its fields; enums with fixed integer
+//! values are defined with [`crate::int_enum!`].
 
 /// Why bytes could not be decoded.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -129,6 +131,35 @@ impl<const R: usize, const C: usize> Codec for nalgebra::SMatrix<f64, R, C> {
         }
         Ok(m)
     }
+}
+
+/// Defines a struct with named fields and implements [`Codec`] for it from the same field list:
+///
+/// ```
+/// flexible_joint_common::codec_struct! {
+///     /// Doc comments and derives pass through.
+///     #[derive(Debug, Clone, PartialEq)]
+///     pub struct Gains {
+///         /// Proportional gain.
+///         pub kp: [f64; 2],
+///         pub enabled: bool,
+///     }
+/// }
+/// ```
+#[macro_export]
+macro_rules! codec_struct {
+    (
+        $(#[$meta:meta])*
+        $vis:vis struct $name:ident {
+            $( $(#[$fmeta:meta])* $fvis:vis $field:ident : $ty:ty ),* $(,)?
+        }
+    ) => {
+        $(#[$meta])*
+        $vis struct $name {
+            $( $(#[$fmeta])* $fvis $field: $ty ),*
+        }
+        $crate::impl_codec!($name { $($field),* });
+    };
 }
 
 /// Implements [`Codec`] for a struct by listing its fields: `impl_codec!(Name { a, b, c });`.

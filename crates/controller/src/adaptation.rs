@@ -4,42 +4,39 @@
 
 #![allow(clippy::needless_range_loop)] // the index loops mirror the paper's subscripts i, o, p, k
 
-use crate::backstepping::Chain;
+use crate::backstepping::{vsc_regressor, Chain};
 use crate::hodnn::HodnnController;
 use crate::identifier::Identifier;
 use nalgebra::Vector2;
 
-/// The parameters of the adaptation laws (9).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct AdaptationParams {
-    /// Γk, σk of the VSC gains K (Section IV: 10, 1).
-    pub gamma_k: f64,
-    pub sigma_k: f64,
-    /// Γh, σh of θ_h (Section IV: 10, 1).
-    pub gamma_h: f64,
-    pub sigma_h: f64,
-    /// Γg, σg of θ_g (Section IV: 0.01, 0).
-    pub gamma_g: f64,
-    pub sigma_g: f64,
-    /// Leakage σ(θ − θ(0)) instead of σθ (Section IV: σθ).
-    pub leak_to_initial: bool,
-    /// Adapt θ_h1, θ_h3, θ_g1, θ_g3 (Section IV: yes, all weights adapt).
-    pub kinematic_rows: bool,
-    /// Upper bound on every adaptive VSC gain K; 0 = unbounded (Section IV: unbounded).
-    pub vsc_k_max: f64,
-    /// Projection of the ĝ2, ĝ4 weights (not in the paper): each entry within
-    /// ±fraction·|θ(0)| of θ(0) (entries with θ(0) = 0 within ±fraction·max|θ(0)|), and
-    /// det ≥ det_ratio·det(θ(0)).
-    pub g_projection: bool,
-    pub g_projection_fraction: f64,
-    pub g_projection_det_ratio: f64,
-    /// Adaptation paused while max|e1| < this (rad); 0 = never paused (Section IV).
-    pub deadband: f64,
-}
-
-#[inline]
-fn atan_sat(v: f64) -> f64 {
-    std::f64::consts::FRAC_2_PI * v.atan()
+flexible_joint_common::codec_struct! {
+    /// The parameters of the adaptation laws (9).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct AdaptationParams {
+        /// Γk, σk of the VSC gains K (Section IV: 10, 1).
+        pub gamma_k: f64,
+        pub sigma_k: f64,
+        /// Γh, σh of θ_h (Section IV: 10, 1).
+        pub gamma_h: f64,
+        pub sigma_h: f64,
+        /// Γg, σg of θ_g (Section IV: 0.01, 0).
+        pub gamma_g: f64,
+        pub sigma_g: f64,
+        /// Leakage σ(θ − θ(0)) instead of σθ (Section IV: σθ).
+        pub leak_to_initial: bool,
+        /// Adapt θ_h1, θ_h3, θ_g1, θ_g3 (Section IV: yes, all weights adapt).
+        pub kinematic_rows: bool,
+        /// Upper bound on every adaptive VSC gain K; 0 = unbounded (Section IV: unbounded).
+        pub vsc_k_max: f64,
+        /// Projection of the ĝ2, ĝ4 weights (not in the paper): each entry within
+        /// ±fraction·|θ(0)| of θ(0) (entries with θ(0) = 0 within ±fraction·max|θ(0)|), and
+        /// det ≥ det_ratio·det(θ(0)).
+        pub g_projection: bool,
+        pub g_projection_fraction: f64,
+        pub g_projection_det_ratio: f64,
+        /// Adaptation paused while max|e1| < this (rad); 0 = never paused (Section IV).
+        pub deadband: f64,
+    }
 }
 
 impl HodnnController {
@@ -154,17 +151,9 @@ impl HodnnController {
                 for i in 0..4 {
                     for o in 0..2 {
                         let mu = self.params.backstepping.mu[i];
-                        let aa = id.a[i][o].abs();
-                        let x1 = self.xd_prev[i][0].abs();
-                        let x2 = self.xd_prev[i][1].abs();
+                        let xd = [self.xd_prev[i][0], self.xd_prev[i][1]];
                         let ei = e[i][o];
-                        let phi = [
-                            atan_sat(ei / mu),
-                            aa * atan_sat(ei * aa / mu),
-                            atan_sat(ei / mu),
-                            x1 * atan_sat(ei * x1 / mu),
-                            x2 * atan_sat(ei * x2 / mu),
-                        ];
+                        let phi = vsc_regressor(ei, id.a[i][o], xd, mu);
                         for mm in 0..5 {
                             let k = &mut self.k_vsc[i][o][mm];
                             *k += dt * p.gamma_k * (phi[mm] * ei - p.sigma_k * *k);
@@ -179,22 +168,6 @@ impl HodnnController {
         self.xd_prev = xd;
     }
 }
-
-flexible_joint_common::impl_codec!(AdaptationParams {
-    gamma_k,
-    sigma_k,
-    gamma_h,
-    sigma_h,
-    gamma_g,
-    sigma_g,
-    leak_to_initial,
-    kinematic_rows,
-    vsc_k_max,
-    g_projection,
-    g_projection_fraction,
-    g_projection_det_ratio,
-    deadband
-});
 
 #[cfg(test)]
 mod tests {

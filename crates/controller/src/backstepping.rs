@@ -35,23 +35,25 @@ flexible_joint_common::int_enum! {
     }
 }
 
-/// The parameters of the backstepping law (8).
-#[derive(Clone, Debug, PartialEq)]
-pub struct BacksteppingParams {
-    /// Gains c_i (Section IV: 50 each).
-    pub c: [f64; 4],
-    /// Widths μ_i of the smooth VSC (Section IV: 0.1).
-    pub mu: [f64; 4],
-    /// The bounds g_1U, g_2U, g_3U of the cross terms (Section IV: I, \[\[4,8\],\[8,30\]\], I).
-    pub g_upper: [[[f64; 2]; 2]; 3],
-    pub cross_term: CrossTerm,
-    pub derivative_mode: DerivativeMode,
-    /// The smooth VSC terms K_ioᵀ φ̄_io and their adaptation (9) (Section IV: on).
-    pub vsc_enabled: bool,
-    /// Time constant τj (s) of a critically damped 2nd-order filter applied to the reference
-    /// jerk θ⃛d (and hence snap) used in the x4d and u feed-forward; θd, θ̇d, θ̈d stay exact.
-    /// 0 = exact jets (the square-wave edges then demand an impulsive motor velocity).
-    pub reference_jerk_tau: f64,
+flexible_joint_common::codec_struct! {
+    /// The parameters of the backstepping law (8).
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct BacksteppingParams {
+        /// Gains c_i (Section IV: 50 each).
+        pub c: [f64; 4],
+        /// Widths μ_i of the smooth VSC (Section IV: 0.1).
+        pub mu: [f64; 4],
+        /// The bounds g_1U, g_2U, g_3U of the cross terms (Section IV: I, \[\[4,8\],\[8,30\]\], I).
+        pub g_upper: [[[f64; 2]; 2]; 3],
+        pub cross_term: CrossTerm,
+        pub derivative_mode: DerivativeMode,
+        /// The smooth VSC terms K_ioᵀ φ̄_io and their adaptation (9) (Section IV: on).
+        pub vsc_enabled: bool,
+        /// Time constant τj (s) of a critically damped 2nd-order filter applied to the reference
+        /// jerk θ⃛d (and hence snap) used in the x4d and u feed-forward; θd, θ̇d, θ̈d stay exact.
+        /// 0 = exact jets (the square-wave edges then demand an impulsive motor velocity).
+        pub reference_jerk_tau: f64,
+    }
 }
 
 /// Backstepping of (8) at one sample: virtual controls x2d, x3d, x4d, u (`xd[0..4]`) and
@@ -63,6 +65,32 @@ pub(crate) struct Chain {
     /// ∂x4d/∂u_flow: how x4d moves with the u held in the model flow (see
     /// [`HodnnController::chain_at`]).
     pub(crate) x4d_du: Matrix2<f64>,
+}
+
+/// A number the smooth VSC regressor can be formed on: f64 (the adaptation (9)) or a jet (the
+/// backstepping (8), which differentiates it in time).
+pub(crate) trait Smooth: Copy + std::ops::Mul<f64, Output = Self> {
+    fn atan(self) -> Self;
+}
+
+impl Smooth for f64 {
+    fn atan(self) -> f64 {
+        f64::atan(self)
+    }
+}
+
+impl<const N: usize> Smooth for JetN<N> {
+    fn atan(self) -> Self {
+        JetN::atan(self)
+    }
+}
+
+/// The regressor φ̄_io of the smooth VSC term u_(i+1)dvsc,o = K_ioᵀ φ̄_io of (8), with
+/// s(v) = (2/π) atan v and the scales [1, |a_io|, 1, |x_(i+1)d,1|, |x_(i+1)d,2|]:
+/// φ̄_m = scale_m · s(e_io scale_m / μ_i).
+pub(crate) fn vsc_regressor<T: Smooth>(e: T, a: f64, xd: [f64; 2], mu: f64) -> [T; 5] {
+    let scales = [1.0, a.abs(), 1.0, xd[0].abs(), xd[1].abs()];
+    scales.map(|s| (e * (s / mu)).atan() * (std::f64::consts::FRAC_2_PI * s))
 }
 
 impl HodnnController {
@@ -107,16 +135,12 @@ impl HodnnController {
         }
         for o in 0..2 {
             let mu = self.params.backstepping.mu[i];
-            let a = self.identifier.a[i][o].abs();
             let xd = self.xd_prev[i];
-            let scales = [1.0, a, 1.0, xd[0].abs(), xd[1].abs()];
-            let amp = [1.0, a, 1.0, xd[0].abs(), xd[1].abs()];
+            let phi = vsc_regressor(e[o], self.identifier.a[i][o], [xd[0], xd[1]], mu);
             for m in 0..5 {
                 let k = self.k_vsc[i][o][m];
                 if k != 0.0 {
-                    let phi =
-                        (e[o] * (scales[m] / mu)).atan() * (std::f64::consts::FRAC_2_PI * amp[m]);
-                    v[o] = v[o] + phi * k;
+                    v[o] = v[o] + phi[m] * k;
                 }
             }
         }
@@ -271,16 +295,6 @@ impl HodnnController {
         (u, chain, u0)
     }
 }
-
-flexible_joint_common::impl_codec!(BacksteppingParams {
-    c,
-    mu,
-    g_upper,
-    cross_term,
-    derivative_mode,
-    vsc_enabled,
-    reference_jerk_tau
-});
 
 #[cfg(test)]
 mod tests {

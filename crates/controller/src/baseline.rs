@@ -1,26 +1,30 @@
 //! The comparison baseline: a PD law on the measured link angles, with a filtered
 //! ("dirty") derivative, u = Kp(θd − y) + Kd(θ̇d − ẏ_f). Not from the paper.
 
-/// Gains of the link-angle PD law. The declared start values are the best gains of the grid
-/// of `cargo run --release --example pd_sweep` on the Fig. 3 scenario with the arctan term
-/// ×0.01: RMS 0.59 / 0.73 rad. Every gain set with Kp1 ≥ 5 N·m/rad diverged (non-collocated
-/// feedback through the joint spring); none tracks.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PdGains {
-    /// Kp per joint (N·m/rad).
-    pub kp: [f64; 2],
-    /// Kd per joint (N·m·s/rad).
-    pub kd: [f64; 2],
-    /// Time constant of the first-order filter on the differenced link angle (s).
-    pub derivative_time_constant: f64,
+flexible_joint_common::codec_struct! {
+    /// Gains of the link-angle PD law. The declared start values are the best gains of the grid
+    /// of `cargo run --release --example pd_sweep` on the Fig. 3 scenario with the arctan term
+    /// ×0.01: RMS 0.59 / 0.73 rad. Every gain set with Kp1 ≥ 5 N·m/rad diverged (non-collocated
+    /// feedback through the joint spring); none tracks.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct PdGains {
+        /// Kp per joint (N·m/rad).
+        pub kp: [f64; 2],
+        /// Kd per joint (N·m·s/rad).
+        pub kd: [f64; 2],
+        /// Time constant of the first-order filter on the differenced link angle (s).
+        pub derivative_time_constant: f64,
+    }
 }
 
-/// The PD law's memory: the last measurement and the filtered velocity.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct PdState {
-    previous: [f64; 2],
-    velocity: [f64; 2],
-    started: bool,
+flexible_joint_common::codec_struct! {
+    /// The PD law's memory: the last measurement and the filtered velocity.
+    #[derive(Debug, Clone, Copy, PartialEq, Default)]
+    pub struct PdState {
+        previous: [f64; 2],
+        velocity: [f64; 2],
+        started: bool,
+    }
 }
 
 impl PdState {
@@ -49,17 +53,6 @@ impl PdState {
         u
     }
 }
-
-flexible_joint_common::impl_codec!(PdGains {
-    kp,
-    kd,
-    derivative_time_constant
-});
-flexible_joint_common::impl_codec!(PdState {
-    previous,
-    velocity,
-    started
-});
 
 #[cfg(test)]
 mod tests {

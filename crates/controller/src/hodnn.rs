@@ -33,74 +33,80 @@ use nalgebra::{SMatrix, SVector, Vector2, Vector4};
 pub type Vec8 = SVector<f64, 8>;
 pub type Mat8 = SMatrix<f64, 8, 8>;
 
-/// Every tunable of the HODNN law, by the part of the paper it belongs to.
-#[derive(Clone, Debug, PartialEq)]
-pub struct HodnnParams {
-    /// The identifier (5): constants, initial weights, regressors.
-    pub identifier: Identifier,
-    /// The observer (7).
-    pub observer: ObserverParams,
-    /// The backstepping law (8).
-    pub backstepping: BacksteppingParams,
-    /// The adaptation laws (9).
-    pub adaptation: AdaptationParams,
-    /// Time constant (s) of a first-order low-pass on the saturated u; 0 = off (Section IV).
-    pub u_filter_tau: f64,
+flexible_joint_common::codec_struct! {
+    /// Every tunable of the HODNN law, by the part of the paper it belongs to.
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct HodnnParams {
+        /// The identifier (5): constants, initial weights, regressors.
+        pub identifier: Identifier,
+        /// The observer (7).
+        pub observer: ObserverParams,
+        /// The backstepping law (8).
+        pub backstepping: BacksteppingParams,
+        /// The adaptation laws (9).
+        pub adaptation: AdaptationParams,
+        /// Time constant (s) of a first-order low-pass on the saturated u; 0 = off (Section IV).
+        pub u_filter_tau: f64,
+    }
 }
 
-/// Diagnostics of the last sample (for studies; not needed by a caller).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Diagnostics {
-    /// e_i = x̂_i − x_id, i = 1..4.
-    pub e: [[f64; 2]; 4],
-    /// x2d, x3d, x4d, u (unsaturated).
-    pub virtual_controls: [[f64; 2]; 4],
-    pub det_g2: f64,
-    pub det_g4: f64,
-    pub k_max_entry: f64,
-    pub f2_hat: [f64; 2],
-    /// The predicted x̂ at which the correction of (7) had no solution ([∂Ĥ/∂x̂] singular),
-    /// if it had none at this sample (x̂ is then NaN).
-    pub singular_jacobian_at: Option<[f64; 8]>,
+flexible_joint_common::codec_struct! {
+    /// Diagnostics of the last sample (for studies; not needed by a caller).
+    #[derive(Clone, Copy, Debug, Default, PartialEq)]
+    pub struct Diagnostics {
+        /// e_i = x̂_i − x_id, i = 1..4.
+        pub e: [[f64; 2]; 4],
+        /// x2d, x3d, x4d, u (unsaturated).
+        pub virtual_controls: [[f64; 2]; 4],
+        pub det_g2: f64,
+        pub det_g4: f64,
+        pub k_max_entry: f64,
+        pub f2_hat: [f64; 2],
+        /// The predicted x̂ at which the correction of (7) had no solution ([∂Ĥ/∂x̂] singular),
+        /// if it had none at this sample (x̂ is then NaN).
+        pub singular_jacobian_at: Option<[f64; 8]>,
+    }
 }
 
-/// The controller: call [`HodnnController::sample`] once per sample.
-#[derive(Clone, Debug, PartialEq)]
-pub struct HodnnController {
-    pub params: HodnnParams,
-    /// The sample period (s) and the saturation limit ±u_max (N·m), from the caller.
-    pub(crate) dt: f64,
-    pub(crate) u_max: f64,
-    /// The adapted identifier weights, and the initial ones (the leakage target).
-    pub identifier: Identifier,
-    pub(crate) identifier0: Identifier,
-    /// Adaptive VSC gains K_io (5 entries each), i = 1..4.
-    pub(crate) k_vsc: [[[f64; 5]; 2]; 4],
-    /// Observer state x̂.
-    pub x_hat: Vec8,
-    /// The identifier's own state ξ of (4)–(5), integrated open loop with the applied u from
-    /// ξ(0) = 0; its output is ζ = ξ1. Re-synchronized to x̂ if it ever becomes non-finite.
-    pub xi: Vec8,
-    /// How many times ξ was re-synchronized to x̂.
-    pub xi_resets: u64,
-    /// The Jacobian ∂Ĥ/∂x̂ of the last refresh and the samples since (see `jacobian_period`).
-    pub(crate) jacobian: Mat8,
-    pub(crate) jacobian_age: u64,
-    /// Per joint, [θd, θ̇d, θ̈d, θd⁽³⁾, θd⁽⁴⁾] at the present sample (from the caller).
-    pub(crate) reference: [[f64; 5]; 2],
-    /// Per joint, the smoothed reference jerk and its derivative (see `reference_jerk_tau`).
-    pub(crate) jerk_filter: [[f64; 2]; 2],
-    /// Per-joint sampled-observer gain K (ζ coordinates).
-    pub(crate) observer_gain: Vector4<f64>,
-    /// u applied over the last sample (after saturation and optional filter).
-    pub u_applied: Vector2<f64>,
-    /// Virtual controls of the previous sample (for the |x_(i+1)d| entries of φ̄).
-    pub(crate) xd_prev: [Vector2<f64>; 4],
-    pub(crate) y_prev: Vector2<f64>,
-    pub(crate) last_t: f64,
-    pub started: bool,
-    pub diag: Diagnostics,
-    pub(crate) logistic_cache: LogisticCache,
+flexible_joint_common::codec_struct! {
+    /// The controller: call [`HodnnController::sample`] once per sample.
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct HodnnController {
+        pub params: HodnnParams,
+        /// The sample period (s) and the saturation limit ±u_max (N·m), from the caller.
+        pub(crate) dt: f64,
+        pub(crate) u_max: f64,
+        /// The adapted identifier weights, and the initial ones (the leakage target).
+        pub identifier: Identifier,
+        pub(crate) identifier0: Identifier,
+        /// Adaptive VSC gains K_io (5 entries each), i = 1..4.
+        pub(crate) k_vsc: [[[f64; 5]; 2]; 4],
+        /// Observer state x̂.
+        pub x_hat: Vec8,
+        /// The identifier's own state ξ of (4)–(5), integrated open loop with the applied u from
+        /// ξ(0) = 0; its output is ζ = ξ1. Re-synchronized to x̂ if it ever becomes non-finite.
+        pub xi: Vec8,
+        /// How many times ξ was re-synchronized to x̂.
+        pub xi_resets: u64,
+        /// The Jacobian ∂Ĥ/∂x̂ of the last refresh and the samples since (see `jacobian_period`).
+        pub(crate) jacobian: Mat8,
+        pub(crate) jacobian_age: u64,
+        /// Per joint, [θd, θ̇d, θ̈d, θd⁽³⁾, θd⁽⁴⁾] at the present sample (from the caller).
+        pub(crate) reference: [[f64; 5]; 2],
+        /// Per joint, the smoothed reference jerk and its derivative (see `reference_jerk_tau`).
+        pub(crate) jerk_filter: [[f64; 2]; 2],
+        /// Per-joint sampled-observer gain K (ζ coordinates).
+        pub(crate) observer_gain: Vector4<f64>,
+        /// u applied over the last sample (after saturation and optional filter).
+        pub u_applied: Vector2<f64>,
+        /// Virtual controls of the previous sample (for the |x_(i+1)d| entries of φ̄).
+        pub(crate) xd_prev: [Vector2<f64>; 4],
+        pub(crate) y_prev: Vector2<f64>,
+        pub(crate) last_t: f64,
+        pub started: bool,
+        pub diag: Diagnostics,
+        pub(crate) logistic_cache: LogisticCache,
+    }
 }
 
 impl HodnnController {
@@ -270,46 +276,6 @@ impl HodnnController {
             .fold(0.0f64, |m, k| m.max(*k))
     }
 }
-
-flexible_joint_common::impl_codec!(HodnnParams {
-    identifier,
-    observer,
-    backstepping,
-    adaptation,
-    u_filter_tau
-});
-flexible_joint_common::impl_codec!(Diagnostics {
-    e,
-    virtual_controls,
-    det_g2,
-    det_g4,
-    k_max_entry,
-    f2_hat,
-    singular_jacobian_at
-});
-flexible_joint_common::impl_codec!(HodnnController {
-    params,
-    dt,
-    u_max,
-    identifier,
-    identifier0,
-    k_vsc,
-    x_hat,
-    xi,
-    xi_resets,
-    jacobian,
-    jacobian_age,
-    reference,
-    jerk_filter,
-    observer_gain,
-    u_applied,
-    xd_prev,
-    y_prev,
-    last_t,
-    started,
-    diag,
-    logistic_cache
-});
 
 #[cfg(test)]
 pub(crate) mod test_support {

@@ -11,31 +11,33 @@ use crate::jet::JetN;
 use flexible_joint_common::rk4::rk4_step;
 use nalgebra::{Matrix2, Vector2};
 
-/// The HODNN identifier (5): its constants a_io, κ_i, its weights θ_h, θ_g (the initial ones
-/// as parameters, the adapted ones in the controller's state) and its regressor structure.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Identifier {
-    /// a_io of (5), rows i = 1..4 (Section IV: 15 for all).
-    pub a: [[f64; 2]; 4],
-    /// Input scale κ_i of the logistic regressors z = s(ξ_io/κ_i), per subvector i (Section IV:
-    /// 1, i.e. none).
-    pub kappa: [f64; 4],
-    /// θ_h1o, θ_h3o (regressor 1) (Section IV: 0).
-    pub theta_h1: [f64; 2],
-    /// θ_h2o, regressor z_h2o = \[z1,z2,z3,z4,z3z4,z3²,z4²,z7,z8\] (Section IV: 0).
-    pub theta_h2: [[f64; 9]; 2],
-    pub theta_h3: [f64; 2],
-    /// θ_h4o, regressors z_h41 = \[z1,z3,z5,z7\], z_h42 = \[z2,z4,z6,z8\] (Section IV
-    /// "θf4o(0) = 0.5").
-    pub theta_h4: [[f64; 4]; 2],
-    /// θ_g iop: ĝ1, ĝ3, ĝ4 constant (regressor 1), ĝ2 = θ_g2 · z2 (Section IV: θg1 = θg3 = 0,
-    /// θg2 = \[\[6,−5\],\[2,20\]\], θg4 = diag(60, 70)).
-    pub theta_g: [[[f64; 2]; 2]; 4],
-    /// Keep the motor-rate regressors z7, z8 in f̂2 (Section IV: yes). With `false` their
-    /// weights are not adapted (the fit sets them to 0): the model becomes a strict-feedback
-    /// chain (relative degree 4), u no longer enters x4d, and the plant's B1(x2 − x4) path is
-    /// left to the robustness margin.
-    pub f2_motor_rate_terms: bool,
+flexible_joint_common::codec_struct! {
+    /// The HODNN identifier (5): its constants a_io, κ_i, its weights θ_h, θ_g (the initial ones
+    /// as parameters, the adapted ones in the controller's state) and its regressor structure.
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct Identifier {
+        /// a_io of (5), rows i = 1..4 (Section IV: 15 for all).
+        pub a: [[f64; 2]; 4],
+        /// Input scale κ_i of the logistic regressors z = s(ξ_io/κ_i), per subvector i (Section IV:
+        /// 1, i.e. none).
+        pub kappa: [f64; 4],
+        /// θ_h1o, θ_h3o (regressor 1) (Section IV: 0).
+        pub theta_h1: [f64; 2],
+        /// θ_h2o, regressor z_h2o = \[z1,z2,z3,z4,z3z4,z3²,z4²,z7,z8\] (Section IV: 0).
+        pub theta_h2: [[f64; 9]; 2],
+        pub theta_h3: [f64; 2],
+        /// θ_h4o, regressors z_h41 = \[z1,z3,z5,z7\], z_h42 = \[z2,z4,z6,z8\] (Section IV
+        /// "θf4o(0) = 0.5").
+        pub theta_h4: [[f64; 4]; 2],
+        /// θ_g iop: ĝ1, ĝ3, ĝ4 constant (regressor 1), ĝ2 = θ_g2 · z2 (Section IV: θg1 = θg3 = 0,
+        /// θg2 = \[\[6,−5\],\[2,20\]\], θg4 = diag(60, 70)).
+        pub theta_g: [[[f64; 2]; 2]; 4],
+        /// Keep the motor-rate regressors z7, z8 in f̂2 (Section IV: yes). With `false` their
+        /// weights are not adapted (the fit sets them to 0): the model becomes a strict-feedback
+        /// chain (relative degree 4), u no longer enters x4d, and the plant's B1(x2 − x4) path is
+        /// left to the robustness margin.
+        pub f2_motor_rate_terms: bool,
+    }
 }
 
 /// f̂_i and ĝ_i evaluated at one state, plus the logistic inputs z.
@@ -289,17 +291,6 @@ impl HodnnController {
         }
     }
 }
-
-flexible_joint_common::impl_codec!(Identifier {
-    a,
-    kappa,
-    theta_h1,
-    theta_h2,
-    theta_h3,
-    theta_h4,
-    theta_g,
-    f2_motor_rate_terms
-});
 
 #[cfg(test)]
 mod tests {

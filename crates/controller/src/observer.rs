@@ -25,25 +25,27 @@ flexible_joint_common::int_enum! {
     }
 }
 
-/// The parameters of the observer (7).
-#[derive(Clone, Debug, PartialEq)]
-pub struct ObserverParams {
-    /// Discretisation (Section IV: continuous, as printed).
-    pub mode: ObserverMode,
-    /// l1..l4 and η of eq. (7) (Section IV: 113, 3332, 9220, 6000 and 0.1), continuous mode.
-    pub l: [f64; 4],
-    pub eta: f64,
-    /// Continuous poles (1/s) of the per-joint output-derivative chain, sampled mode.
-    pub poles: [f64; 4],
-    /// Step of central differences for the Jacobian of Ĥ (in each state's unit); 0 = the
-    /// analytic Jacobian (default).
-    pub jacobian_step: f64,
-    /// Recompute the Jacobian ∂Ĥ/∂x̂ every this many samples (1 = every sample, as eq. (7)
-    /// says; larger values trade accuracy of the correction for speed).
-    pub jacobian_period: u64,
-    /// Start the observer and the identifier at x̂1(0) = ξ1(0) = y(0), the first measurement
-    /// (Section IV: all initial values zero, x̂(0) = 0; identical when the arm starts at θ = 0).
-    pub init_from_y: bool,
+flexible_joint_common::codec_struct! {
+    /// The parameters of the observer (7).
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct ObserverParams {
+        /// Discretisation (Section IV: continuous, as printed).
+        pub mode: ObserverMode,
+        /// l1..l4 and η of eq. (7) (Section IV: 113, 3332, 9220, 6000 and 0.1), continuous mode.
+        pub l: [f64; 4],
+        pub eta: f64,
+        /// Continuous poles (1/s) of the per-joint output-derivative chain, sampled mode.
+        pub poles: [f64; 4],
+        /// Step of central differences for the Jacobian of Ĥ (in each state's unit); 0 = the
+        /// analytic Jacobian (default).
+        pub jacobian_step: f64,
+        /// Recompute the Jacobian ∂Ĥ/∂x̂ every this many samples (1 = every sample, as eq. (7)
+        /// says; larger values trade accuracy of the correction for speed).
+        pub jacobian_period: u64,
+        /// Start the observer and the identifier at x̂1(0) = ξ1(0) = y(0), the first measurement
+        /// (Section IV: all initial values zero, x̂(0) = 0; identical when the arm starts at θ = 0).
+        pub init_from_y: bool,
+    }
 }
 
 /// The logistic inputs z = s(x̂/κ) at the corrected x̂ of the last sample, which the next
@@ -180,16 +182,6 @@ impl HodnnController {
         }
     }
 }
-
-flexible_joint_common::impl_codec!(ObserverParams {
-    mode,
-    l,
-    eta,
-    poles,
-    jacobian_step,
-    jacobian_period,
-    init_from_y
-});
 
 #[cfg(test)]
 mod tests {

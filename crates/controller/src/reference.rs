@@ -15,17 +15,19 @@ flexible_joint_common::int_enum! {
     }
 }
 
-/// The reference of Section IV: the square wave's amplitude and period, the prefilter's pole,
-/// or an external command through the same prefilter.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ReferenceParams {
-    pub source: ReferenceSource,
-    /// Square-wave amplitude (Section IV: 10, giving θd = ±1.25 rad after the filter).
-    pub amplitude: f64,
-    /// Square-wave period (Section IV: 20 s).
-    pub period: f64,
-    /// p of the prefilter 1/(s + p)³ (Section IV: 2).
-    pub pole: f64,
+flexible_joint_common::codec_struct! {
+    /// The reference of Section IV: the square wave's amplitude and period, the prefilter's pole,
+    /// or an external command through the same prefilter.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct ReferenceParams {
+        pub source: ReferenceSource,
+        /// Square-wave amplitude (Section IV: 10, giving θd = ±1.25 rad after the filter).
+        pub amplitude: f64,
+        /// Square-wave period (Section IV: 20 s).
+        pub period: f64,
+        /// p of the prefilter 1/(s + p)³ (Section IV: 2).
+        pub pole: f64,
+    }
 }
 
 impl ReferenceParams {
@@ -64,16 +66,18 @@ impl SquareWave {
     }
 }
 
-/// The third-order prefilter 1/(s + p)³ (DC gain 1/p³) in companion form, z = [y, ẏ, ÿ],
-/// y⃛ = r − p³y − 3p²ẏ − 3pÿ, driven by a piecewise-constant input and discretized exactly: over
-/// a step h with input r held, z(t + h) = z_r + e^{Ah}(z(t) − z_r), z_r = [r/p³, 0, 0]. A has the triple eigenvalue −p, so
-/// e^{At} = e^{−pt}(I + Nt + N²t²/2) with the nilpotent N = A + pI.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Prefilter {
-    pole: f64,
-    state: Vector3<f64>,
-    /// The input held over the present step (for the third derivative).
-    input: f64,
+flexible_joint_common::codec_struct! {
+    /// The third-order prefilter 1/(s + p)³ (DC gain 1/p³) in companion form, z = [y, ẏ, ÿ],
+    /// y⃛ = r − p³y − 3p²ẏ − 3pÿ, driven by a piecewise-constant input and discretized exactly: over
+    /// a step h with input r held, z(t + h) = z_r + e^{Ah}(z(t) − z_r), z_r = [r/p³, 0, 0]. A has the triple eigenvalue −p, so
+    /// e^{At} = e^{−pt}(I + Nt + N²t²/2) with the nilpotent N = A + pI.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct Prefilter {
+        pole: f64,
+        state: Vector3<f64>,
+        /// The input held over the present step (for the third derivative).
+        input: f64,
+    }
 }
 
 impl Prefilter {
@@ -132,14 +136,6 @@ impl Prefilter {
         [y, dy, ddy, dddy]
     }
 }
-
-flexible_joint_common::impl_codec!(Prefilter { pole, state, input });
-flexible_joint_common::impl_codec!(ReferenceParams {
-    source,
-    amplitude,
-    period,
-    pole
-});
 
 #[cfg(test)]
 mod tests {

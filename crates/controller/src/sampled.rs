@@ -20,23 +20,25 @@ flexible_joint_common::int_enum! {
     }
 }
 
-/// Every parameter of the controller: the sample clock, the saturation, the reference and the
-/// control law's own.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ControllerParams {
-    pub law: ControlLaw,
-    /// T_s (Section IV: 1 ms).
-    pub sample_period: f64,
-    /// ±u_max (Section IV: 15 N·m).
-    pub u_max: f64,
-    /// |θi − θdi| above which the tracking alarm is raised (rad).
-    pub error_threshold: f64,
-    /// θd: the square wave of Section IV or an external command, through the prefilter.
-    pub reference: ReferenceParams,
-    /// The HODNN law's parameters.
-    pub hodnn: HodnnParams,
-    /// The link-angle PD law.
-    pub pd: PdGains,
+flexible_joint_common::codec_struct! {
+    /// Every parameter of the controller: the sample clock, the saturation, the reference and the
+    /// control law's own.
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct ControllerParams {
+        pub law: ControlLaw,
+        /// T_s (Section IV: 1 ms).
+        pub sample_period: f64,
+        /// ±u_max (Section IV: 15 N·m).
+        pub u_max: f64,
+        /// |θi − θdi| above which the tracking alarm is raised (rad).
+        pub error_threshold: f64,
+        /// θd: the square wave of Section IV or an external command, through the prefilter.
+        pub reference: ReferenceParams,
+        /// The HODNN law's parameters.
+        pub hodnn: HodnnParams,
+        /// The link-angle PD law.
+        pub pd: PdGains,
+    }
 }
 
 impl ControllerParams {
@@ -67,28 +69,30 @@ impl ControllerParams {
     }
 }
 
-/// Everything that changes from sample to sample (plain data, no heap: cloning is a copy).
-#[derive(Debug, Clone, PartialEq)]
-pub struct ControllerState {
-    /// The HODNN law (observer, identifier, weights).
-    pub hodnn: HodnnController,
-    /// Index of the next sample instant.
-    pub next_sample: u64,
-    pub reference: [Prefilter; 2],
-    pub pd: PdState,
-    /// u_k, held between samples (saturated).
-    pub output: [f64; 2],
-    /// θd at the last sample.
-    pub theta_d: [f64; 2],
-    /// y − θd at the last sample.
-    pub tracking_error: [f64; 2],
-    pub saturated: bool,
-    /// Samples so far, and how many of them had |u| at the limit.
-    pub samples: u64,
-    pub saturated_samples: u64,
-    pub alarm: bool,
-    /// The time at which the alarm was first raised (for the warning).
-    pub alarm_time: Option<f64>,
+flexible_joint_common::codec_struct! {
+    /// Everything that changes from sample to sample (plain data, no heap: cloning is a copy).
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct ControllerState {
+        /// The HODNN law (observer, identifier, weights).
+        pub hodnn: HodnnController,
+        /// Index of the next sample instant.
+        pub next_sample: u64,
+        pub reference: [Prefilter; 2],
+        pub pd: PdState,
+        /// u_k, held between samples (saturated).
+        pub output: [f64; 2],
+        /// θd at the last sample.
+        pub theta_d: [f64; 2],
+        /// y − θd at the last sample.
+        pub tracking_error: [f64; 2],
+        pub saturated: bool,
+        /// Samples so far, and how many of them had |u| at the limit.
+        pub samples: u64,
+        pub saturated_samples: u64,
+        pub alarm: bool,
+        /// The time at which the alarm was first raised (for the warning).
+        pub alarm_time: Option<f64>,
+    }
 }
 
 /// A sample whose control u is not finite.
@@ -111,13 +115,15 @@ impl ControllerState {
     }
 }
 
-/// The measured inputs of one sample.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Measurement {
-    /// y = θ1, θ2 (rad).
-    pub y: [f64; 2],
-    /// The external command (rad), used when the reference source is external.
-    pub command: [f64; 2],
+flexible_joint_common::codec_struct! {
+    /// The measured inputs of one sample.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct Measurement {
+        /// y = θ1, θ2 (rad).
+        pub y: [f64; 2],
+        /// The external command (rad), used when the reference source is external.
+        pub command: [f64; 2],
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -322,30 +328,6 @@ impl SampledController {
     }
 }
 
-flexible_joint_common::impl_codec!(ControllerParams {
-    law,
-    sample_period,
-    u_max,
-    error_threshold,
-    reference,
-    hodnn,
-    pd
-});
-flexible_joint_common::impl_codec!(ControllerState {
-    hodnn,
-    next_sample,
-    reference,
-    pd,
-    output,
-    theta_d,
-    tracking_error,
-    saturated,
-    samples,
-    saturated_samples,
-    alarm,
-    alarm_time
-});
-flexible_joint_common::impl_codec!(Measurement { y, command });
 /// The committed state only: a tentative one is the caller's to keep
 /// ([`SampledController::prepared`], [`SampledController::restore_prepared`]).
 impl flexible_joint_common::codec::Codec for SampledController {

@@ -1,18 +1,20 @@
 //! Actuator nonlinearities of Section II-B: deadzone (2) and backlash (3).
 
-/// Deadzone of eq. (2): τ = m⁻(u − d⁻) for u ≤ d⁻, 0 inside (d⁻, d⁺), m⁺(u − d⁺) for u ≥ d⁺.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Deadzone {
-    /// Whether the deadzone acts (false: τ = u).
-    pub enabled: bool,
-    /// d⁻ < 0, the left break point (Section IV: −0.1 N·m).
-    pub d_minus: f64,
-    /// d⁺ > 0, the right break point (Section IV: 0.1 N·m).
-    pub d_plus: f64,
-    /// m⁻ > 0, the left slope (Section IV: 1).
-    pub m_minus: f64,
-    /// m⁺ > 0, the right slope (Section IV: 1).
-    pub m_plus: f64,
+flexible_joint_common::codec_struct! {
+    /// Deadzone of eq. (2): τ = m⁻(u − d⁻) for u ≤ d⁻, 0 inside (d⁻, d⁺), m⁺(u − d⁺) for u ≥ d⁺.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct Deadzone {
+        /// Whether the deadzone acts (false: τ = u).
+        pub enabled: bool,
+        /// d⁻ < 0, the left break point (Section IV: −0.1 N·m).
+        pub d_minus: f64,
+        /// d⁺ > 0, the right break point (Section IV: 0.1 N·m).
+        pub d_plus: f64,
+        /// m⁻ > 0, the left slope (Section IV: 1).
+        pub m_minus: f64,
+        /// m⁺ > 0, the right slope (Section IV: 1).
+        pub m_plus: f64,
+    }
 }
 
 impl Deadzone {
@@ -30,22 +32,24 @@ impl Deadzone {
     }
 }
 
-/// Backlash of eq. (3) between the deadzone output τ and the driving torque T.
-///
-/// Eq. (3) moves T with m·τ̇ only while T sits on one of the lines T = m(τ − d⁺) (pushing up) or
-/// T = m(τ − d⁻) (pushing down), and holds T otherwise. For a piecewise-constant τ (the input is
-/// held over each communication step) this is exactly the play operator
-/// T ← clamp(T, m(τ − d⁺), m(τ − d⁻)), applied whenever τ changes.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Backlash {
-    /// Whether the backlash acts (false: T = τ).
-    pub enabled: bool,
-    /// d⁻ < 0 (Section IV: −0.1 N·m).
-    pub d_minus: f64,
-    /// d⁺ > 0 (Section IV: 0.1 N·m).
-    pub d_plus: f64,
-    /// m > 0 (Section IV: 1).
-    pub m: f64,
+flexible_joint_common::codec_struct! {
+    /// Backlash of eq. (3) between the deadzone output τ and the driving torque T.
+    ///
+    /// Eq. (3) moves T with m·τ̇ only while T sits on one of the lines T = m(τ − d⁺) (pushing up) or
+    /// T = m(τ − d⁻) (pushing down), and holds T otherwise. For a piecewise-constant τ (the input is
+    /// held over each communication step) this is exactly the play operator
+    /// T ← clamp(T, m(τ − d⁺), m(τ − d⁻)), applied whenever τ changes.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct Backlash {
+        /// Whether the backlash acts (false: T = τ).
+        pub enabled: bool,
+        /// d⁻ < 0 (Section IV: −0.1 N·m).
+        pub d_minus: f64,
+        /// d⁺ > 0 (Section IV: 0.1 N·m).
+        pub d_plus: f64,
+        /// m > 0 (Section IV: 1).
+        pub m: f64,
+    }
 }
 
 impl Backlash {
@@ -60,20 +64,6 @@ impl Backlash {
         previous.max(lower).min(upper)
     }
 }
-
-flexible_joint_common::impl_codec!(Deadzone {
-    enabled,
-    d_minus,
-    d_plus,
-    m_minus,
-    m_plus
-});
-flexible_joint_common::impl_codec!(Backlash {
-    enabled,
-    d_minus,
-    d_plus,
-    m
-});
 
 #[cfg(test)]
 mod tests {

@@ -53,18 +53,20 @@ struct Held {
     torque: Vector2<f64>,
 }
 
-/// The manipulator with its actuators: the state, the held input and the backlash memory.
-#[derive(Debug, Clone)]
-pub struct Plant {
-    pub params: PlantParams,
-    state: State,
-    /// The backlash output T at the end of the last step (the memory of eq. 3).
-    backlash_memory: [f64; 2],
-    /// The commanded torque u, held until changed.
-    pub input: [f64; 2],
-    time: f64,
-    start_time: f64,
-    noise: WhiteNoise,
+flexible_joint_common::codec_struct! {
+    /// The manipulator with its actuators: the state, the held input and the backlash memory.
+    #[derive(Debug, Clone)]
+    pub struct Plant {
+        pub params: PlantParams,
+        state: State,
+        /// The backlash output T at the end of the last step (the memory of eq. 3).
+        backlash_memory: [f64; 2],
+        /// The commanded torque u, held until changed.
+        pub input: [f64; 2],
+        time: f64,
+        start_time: f64,
+        noise: WhiteNoise,
+    }
 }
 
 impl Plant {
@@ -324,16 +326,6 @@ fn solve2(a: &Matrix2<f64>, b: &Vector2<f64>) -> Vector2<f64> {
         (a[(0, 0)] * b[1] - a[(1, 0)] * b[0]) / det,
     )
 }
-
-flexible_joint_common::impl_codec!(Plant {
-    params,
-    state,
-    backlash_memory,
-    input,
-    time,
-    start_time,
-    noise
-});
 
 #[cfg(test)]
 mod tests {

@@ -7,20 +7,24 @@
 
 use flexible_joint_common::rng::{splitmix64, unit_open_closed};
 
-/// The white noise d_a2 = d_a3 = std·randn(2, 1) of Section IV, drawn once per sample period.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct NoiseParams {
-    /// Section IV: 0.001.
-    pub std: f64,
-    /// The noise is drawn once per period and held (the paper's 1 ms sampling period).
-    pub sample_period: f64,
-    pub seed: i64,
+flexible_joint_common::codec_struct! {
+    /// The white noise d_a2 = d_a3 = std·randn(2, 1) of Section IV, drawn once per sample period.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct NoiseParams {
+        /// Section IV: 0.001.
+        pub std: f64,
+        /// The noise is drawn once per period and held (the paper's 1 ms sampling period).
+        pub sample_period: f64,
+        pub seed: i64,
+    }
 }
 
-/// Standard normal draws, four per sample index (two channels of d_a2, two of d_a3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct WhiteNoise {
-    key: u64,
+flexible_joint_common::codec_struct! {
+    /// Standard normal draws, four per sample index (two channels of d_a2, two of d_a3).
+    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    pub struct WhiteNoise {
+        key: u64,
+    }
 }
 
 impl WhiteNoise {
@@ -49,13 +53,6 @@ impl WhiteNoise {
         out
     }
 }
-
-flexible_joint_common::impl_codec!(WhiteNoise { key });
-flexible_joint_common::impl_codec!(NoiseParams {
-    std,
-    sample_period,
-    seed
-});
 
 #[cfg(test)]
 mod tests {

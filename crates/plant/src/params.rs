@@ -4,56 +4,60 @@ use crate::actuator::{Backlash, Deadzone};
 use crate::noise::NoiseParams;
 use crate::payload::PayloadSchedule;
 
-/// The disturbances d_a1..d_a4 of Section IV: d_a1 = d_a4 = [sin_gain·sin(θ1θ̇1),
-/// atan_gain·arctan(θ1θ̇2)] and the white noise d_a2, d_a3 of [`NoiseParams`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Disturbance {
-    /// Gates all of d_a1..d_a4.
-    pub enabled: bool,
-    /// Section IV: 0.01 and 1.
-    pub sin_gain: f64,
-    pub atan_gain: f64,
+flexible_joint_common::codec_struct! {
+    /// The disturbances d_a1..d_a4 of Section IV: d_a1 = d_a4 = [sin_gain·sin(θ1θ̇1),
+    /// atan_gain·arctan(θ1θ̇2)] and the white noise d_a2, d_a3 of [`NoiseParams`].
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct Disturbance {
+        /// Gates all of d_a1..d_a4.
+        pub enabled: bool,
+        /// Section IV: 0.01 and 1.
+        pub sin_gain: f64,
+        pub atan_gain: f64,
+    }
 }
 
-/// Every number of eq. (1), (2), (3) and Section IV; [`PlantParams::paper`] (written from the
-/// declaration's start values) gives the paper's values.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PlantParams {
-    /// M11 = m11_const + m11_cos·cos θ2 (Section IV: 0.201 + 0.06 cos θ2), kg·m².
-    pub m11_const: f64,
-    pub m11_cos: f64,
-    /// M12 = M21 = m12_const + m12_cos·cos θ2 (Section IV: 0.0266 + 0.03 cos θ2).
-    pub m12_const: f64,
-    pub m12_cos: f64,
-    /// M22 (Section IV: 0.0266).
-    pub m22: f64,
-    /// V = v·[[0, −(2θ̇1 + θ̇2) sin θ2], [θ̇1 sin θ2, 0]] (Section IV: v = 0.03).
-    pub v_coeff: f64,
-    /// diag(K1) = [k5, k6] (Section IV: 0.4 I).
-    pub k1: [f64; 2],
-    /// diag(K2) = [k5/r, k6/r] (Section IV: 0.075 I).
-    pub k2: [f64; 2],
-    /// diag(J) (Section IV: diag(0.017, 0.014)).
-    pub j: [f64; 2],
-    /// diag(B1) = [c5, c6] (Section IV: 0.016 I).
-    pub b1: [f64; 2],
-    /// diag(B2) = [c5/r, c6/r] (Section IV: 0.003 I).
-    pub b2: [f64; 2],
-    /// F1(x2) = diag(f1)·x2 (Section IV: 0.02).
-    pub f1: [f64; 2],
-    /// F2(x4) = diag(f2)·x4 (Section IV: 0.056; the θ̇3 of Section II is read as θ̇5).
-    pub f2: [f64; 2],
-    pub deadzone: Deadzone,
-    pub backlash: Backlash,
-    pub disturbance: Disturbance,
-    pub noise: NoiseParams,
-    pub payload: PayloadSchedule,
-    /// x̄4(0): [θ1, θ2, θ̇1, θ̇2, θ5, θ6, θ̇5, θ̇6].
-    pub initial_state: [f64; 8],
-    /// T(0), the backlash output at the start.
-    pub initial_backlash_output: [f64; 2],
-    /// The longest internal RK4 step.
-    pub max_substep: f64,
+flexible_joint_common::codec_struct! {
+    /// Every number of eq. (1), (2), (3) and Section IV; [`PlantParams::paper`] (written from the
+    /// declaration's start values) gives the paper's values.
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct PlantParams {
+        /// M11 = m11_const + m11_cos·cos θ2 (Section IV: 0.201 + 0.06 cos θ2), kg·m².
+        pub m11_const: f64,
+        pub m11_cos: f64,
+        /// M12 = M21 = m12_const + m12_cos·cos θ2 (Section IV: 0.0266 + 0.03 cos θ2).
+        pub m12_const: f64,
+        pub m12_cos: f64,
+        /// M22 (Section IV: 0.0266).
+        pub m22: f64,
+        /// V = v·[[0, −(2θ̇1 + θ̇2) sin θ2], [θ̇1 sin θ2, 0]] (Section IV: v = 0.03).
+        pub v_coeff: f64,
+        /// diag(K1) = [k5, k6] (Section IV: 0.4 I).
+        pub k1: [f64; 2],
+        /// diag(K2) = [k5/r, k6/r] (Section IV: 0.075 I).
+        pub k2: [f64; 2],
+        /// diag(J) (Section IV: diag(0.017, 0.014)).
+        pub j: [f64; 2],
+        /// diag(B1) = [c5, c6] (Section IV: 0.016 I).
+        pub b1: [f64; 2],
+        /// diag(B2) = [c5/r, c6/r] (Section IV: 0.003 I).
+        pub b2: [f64; 2],
+        /// F1(x2) = diag(f1)·x2 (Section IV: 0.02).
+        pub f1: [f64; 2],
+        /// F2(x4) = diag(f2)·x4 (Section IV: 0.056; the θ̇3 of Section II is read as θ̇5).
+        pub f2: [f64; 2],
+        pub deadzone: Deadzone,
+        pub backlash: Backlash,
+        pub disturbance: Disturbance,
+        pub noise: NoiseParams,
+        pub payload: PayloadSchedule,
+        /// x̄4(0): [θ1, θ2, θ̇1, θ̇2, θ5, θ6, θ̇5, θ̇6].
+        pub initial_state: [f64; 8],
+        /// T(0), the backlash output at the start.
+        pub initial_backlash_output: [f64; 2],
+        /// The longest internal RK4 step.
+        pub max_substep: f64,
+    }
 }
 
 impl PlantParams {
@@ -141,35 +145,6 @@ pub struct ParamError {
     pub value: f64,
     pub reason: &'static str,
 }
-
-flexible_joint_common::impl_codec!(Disturbance {
-    enabled,
-    sin_gain,
-    atan_gain
-});
-flexible_joint_common::impl_codec!(PlantParams {
-    m11_const,
-    m11_cos,
-    m12_const,
-    m12_cos,
-    m22,
-    v_coeff,
-    k1,
-    k2,
-    j,
-    b1,
-    b2,
-    f1,
-    f2,
-    deadzone,
-    backlash,
-    disturbance,
-    noise,
-    payload,
-    initial_state,
-    initial_backlash_output,
-    max_substep
-});
 
 #[cfg(test)]
 mod tests {

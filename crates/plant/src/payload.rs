@@ -1,21 +1,23 @@
 //! The payload changes of Section IV: M(x1) and V(x1, x2) multiplied by a factor inside
 //! windows of time.
 
-/// The payload changes of Section IV: M and V are multiplied by `factor` inside `count`
-/// windows of length `duration`, the first starting at `first_on`, one every `period`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PayloadSchedule {
-    pub enabled: bool,
-    /// Section IV: 3.
-    pub factor: f64,
-    /// Section IV: 5 s.
-    pub first_on: f64,
-    /// Section IV: 4 s (5–9, 15–19, 25–29, 35–39 s).
-    pub duration: f64,
-    /// Section IV: 10 s.
-    pub period: f64,
-    /// Section IV: 4.
-    pub count: i32,
+flexible_joint_common::codec_struct! {
+    /// The payload changes of Section IV: M and V are multiplied by `factor` inside `count`
+    /// windows of length `duration`, the first starting at `first_on`, one every `period`.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct PayloadSchedule {
+        pub enabled: bool,
+        /// Section IV: 3.
+        pub factor: f64,
+        /// Section IV: 5 s.
+        pub first_on: f64,
+        /// Section IV: 4 s (5–9, 15–19, 25–29, 35–39 s).
+        pub duration: f64,
+        /// Section IV: 10 s.
+        pub period: f64,
+        /// Section IV: 4.
+        pub count: i32,
+    }
 }
 
 impl PayloadSchedule {
@@ -43,15 +45,6 @@ impl PayloadSchedule {
         }
     }
 }
-
-flexible_joint_common::impl_codec!(PayloadSchedule {
-    enabled,
-    factor,
-    first_on,
-    duration,
-    period,
-    count
-});
 
 #[cfg(test)]
 mod tests {

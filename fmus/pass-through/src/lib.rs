@@ -8,12 +8,12 @@ use flexible_joint_fmu::{FmuModel, ModelFailure};
 
 flexible_joint_fmu::export_fmi2!(PassThroughFmu);
 
-#[derive(Clone)]
-pub struct PassThroughFmu {
-    inputs: [f64; 2],
+flexible_joint_common::codec_struct! {
+    #[derive(Clone)]
+    pub struct PassThroughFmu {
+        inputs: [f64; 2],
+    }
 }
-
-flexible_joint_common::impl_codec!(PassThroughFmu { inputs });
 
 impl FmuModel for PassThroughFmu {
     fn description() -> &'static ModelDescription {

@@ -11,15 +11,15 @@ use flexible_joint_plant::{Plant, PlantParams};
 
 flexible_joint_fmu::export_fmi2!(PlantFmu);
 
-#[derive(Clone)]
-pub struct PlantFmu {
-    plant: Plant,
-    /// Set by fmi2ExitInitializationMode; before it, changing a parameter re-applies the
-    /// initial state so that the initial outputs are those of the new parameters.
-    initialized: bool,
+flexible_joint_common::codec_struct! {
+    #[derive(Clone)]
+    pub struct PlantFmu {
+        plant: Plant,
+        /// Set by fmi2ExitInitializationMode; before it, changing a parameter re-applies the
+        /// initial state so that the initial outputs are those of the new parameters.
+        initialized: bool,
+    }
 }
-
-flexible_joint_common::impl_codec!(PlantFmu { plant, initialized });
 
 impl PlantFmu {
     fn parameters_changed(&mut self) {
