@@ -264,6 +264,96 @@ pub fn sources() -> Result<Vec<(PathBuf, String)>, String> {
 mod tests {
     use super::*;
 
+    /// The backticked names in the parameter column of docs/paper-notes.md's tables: (row
+    /// label, names).
+    fn paper_notes_parameter_cells(notes: &str) -> Vec<(String, Vec<String>)> {
+        let mut rows = Vec::new();
+        for line in notes.lines() {
+            let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+            let Some(label) = cells.get(1).filter(|l| {
+                l.len() >= 2
+                    && matches!(&l[..1], "P" | "C" | "D")
+                    && l[1..].chars().all(|c| c.is_ascii_digit())
+            }) else {
+                continue;
+            };
+            // Readings (P, C): | # | paper | reading | parameter | why |;
+            // deviations (D): | # | parameter(s): default (paper) | eq. | why |.
+            let column = if label.starts_with('D') { 2 } else { 4 };
+            let names = cells[column]
+                .split('`')
+                .skip(1)
+                .step_by(2)
+                .map(str::to_string)
+                .collect();
+            rows.push((label.to_string(), names));
+        }
+        rows
+    }
+
+    /// `name` is the variable itself or the array it is an element of.
+    fn names_variable(name: &str, variable: &str) -> bool {
+        variable == name
+            || variable
+                .strip_prefix(name)
+                .is_some_and(|rest| rest.starts_with('['))
+    }
+
+    #[test]
+    fn paper_notes_name_declared_variables_and_every_deviation_its_variables() {
+        let notes = std::fs::read_to_string(workspace_root().join("docs/paper-notes.md")).unwrap();
+        let plant = declaration("FlexibleJointPlant").unwrap();
+        let controller = declaration("FlexibleJointController").unwrap();
+        let rows = paper_notes_parameter_cells(&notes);
+        assert!(rows.iter().filter(|(l, _)| l.starts_with('D')).count() >= 10);
+        for (label, names) in &rows {
+            let model = if label.starts_with('P') {
+                &plant
+            } else {
+                &controller
+            };
+            for name in names {
+                assert!(
+                    model
+                        .variables
+                        .iter()
+                        .any(|v| names_variable(name, &v.name)),
+                    "docs/paper-notes.md row {label} names `{name}`, which {} does not declare",
+                    model.name
+                );
+            }
+        }
+        for model in [&plant, &controller] {
+            for v in &model.variables {
+                let differs = match (v.paper.as_deref(), v.start.as_deref()) {
+                    (Some(p), Some(s)) => match (p.parse::<f64>(), s.parse::<f64>()) {
+                        (Ok(p), Ok(s)) => p != s,
+                        _ => p != s,
+                    },
+                    (Some(_), None) => true,
+                    _ => false,
+                };
+                if differs {
+                    assert!(
+                        v.deviation.is_some(),
+                        "{} `{}`: start {:?} is not the paper's {:?} and names no deviation",
+                        model.name,
+                        v.name,
+                        v.start,
+                        v.paper
+                    );
+                }
+                let Some(d) = &v.deviation else { continue };
+                let row = rows.iter().find(|(l, _)| l == d);
+                assert!(
+                    row.is_some_and(|(_, names)| names.iter().any(|n| names_variable(n, &v.name))),
+                    "`{}` is part of deviation {d}, whose row in docs/paper-notes.md does not name it",
+                    v.name
+                );
+            }
+        }
+    }
+
     #[test]
     fn generated_sources_are_current() {
         for (path, expected) in sources().unwrap() {
