@@ -1,14 +1,17 @@
 //! Build script: `modelDescription/*.xml` holds the one declaration of every FMU variable
 //! (crates/declaration reads it). For every model this
 //! 1. checks the declaration against the rules of FMI 2.0 that it could break;
-//! 2. writes the FMI 2.0 `modelDescription.xml`, derives the GUID as a SHA-256 fingerprint of
-//!    it, and stores the final XML (GUID filled in) in `OUT_DIR`;
-//! 3. writes the module `md::<model>` with the GUID, the XML, one value-reference constant per
-//!    variable, the variable table of the generic FMI layer, the Rust field of every parameter,
-//!    and the macro `<model>_binding!()` with the get/set methods of the FMU crate.
+//! 2. writes the FMI 2.0 and the FMI 3.0 `modelDescription.xml`, derives the GUID and the
+//!    instantiation token as SHA-256 fingerprints of them, and stores the final XMLs (GUID and
+//!    token filled in) in `OUT_DIR`;
+//! 3. writes the module `md::<model>` with the GUID, the token, the XMLs, one value-reference
+//!    constant per variable, the variable table of the generic FMI layer, the Rust field of
+//!    every parameter, and the macro `<model>_binding!()` with the get/set methods of the FMU
+//!    crate.
 //!
 //! A variable added to or removed from a declaration therefore changes all of them at once, and
-//! the GUID compiled into a library is always the one in its packed `modelDescription.xml`.
+//! the GUID or token compiled into a library is always the one in its packed
+//! `modelDescription.xml`.
 
 use sha2::{Digest, Sha256};
 use std::path::Path;
@@ -63,11 +66,21 @@ fn main() {
         let xml = template.replacen("@GUID@", &guid, 1);
         let file = format!("{}.modelDescription.xml", model.name);
         std::fs::write(Path::new(&out_dir).join(&file), xml).unwrap();
+        let template3 = fmu_declaration::fmi3::model_description(&model, "@TOKEN@", &version);
+        let token = guid_of(&template3);
+        let xml3 = template3.replacen("@TOKEN@", &token, 1);
+        let file3 = format!("{}.modelDescription3.xml", model.name);
+        std::fs::write(Path::new(&out_dir).join(&file3), xml3).unwrap();
+        let ids = fmu_declaration::rust::Identities {
+            guid: &guid,
+            xml_file: &file,
+            token: &token,
+            xml3_file: &file3,
+        };
         generated.push_str(&fmu_declaration::rust::description_module(
             &model,
-            &guid,
+            &ids,
             handle_tag(&guid),
-            &file,
         ));
         modules.push(fmu_declaration::rust::module_name(&model.name));
     }

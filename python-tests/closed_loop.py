@@ -1,9 +1,11 @@
 """The closed loop of FlexibleJointPlant.fmu and FlexibleJointController.fmu, co-simulated with
 fmpy FMU2Slave, and its figures of merit.
 
-Master order at each communication point t_k (Gauss-Seidel, the controller's direct
-feedthrough declared in its modelDescription): read y_k from the plant, set it on the
-controller, read u_k, set it on the plant, then step both from t_k to t_k + h.
+Master order at each communication point t_k, `order="gauss-seidel"` (the default): read y_k
+from the plant, set it on the controller, read u_k, set it on the plant, then step both from t_k
+to t_k + h. `order="jacobi"`: read y_k and u_k, then set both, then step both (what a parallel
+master such as libcosim does). The steps are fixed (`step`) or drawn anew for each step
+(`steps=(low, high, seed)`, the same draw as `fmu-cosim --step LOW:HIGH --step-seed SEED`).
 """
 
 from __future__ import annotations
@@ -31,34 +33,70 @@ class Run:
         return self.data[:, self.columns.index(name)]
 
 
-def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, command=None):
-    """Runs the loop; `command(t) -> (r1, r2)` feeds the controller's external command."""
-    plant = Slave(fmu_path("FlexibleJointPlant"), instance_name="plant")
-    ctrl = Slave(fmu_path("FlexibleJointController"), instance_name="controller")
+MASK64 = (1 << 64) - 1
+
+
+def _splitmix64(z):
+    z = (z + 0x9E3779B97F4A7C15) & MASK64
+    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & MASK64
+    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & MASK64
+    return z ^ (z >> 31)
+
+
+def schedule(stop, step=0.001, steps=None):
+    """The communication points and steps: [(t_0, h_0), ..., (t_(n-1), h_(n-1)), (t_n, None)],
+    t_n = stop. Fixed: t_k = k h. Random (`steps=(low, high, seed)`): each step uniform in
+    [low, high] from SplitMix64 (the project's generator, crates/common/src/rng.rs), the last one
+    cut to end at `stop`, t_(k+1) = t_k + h_k: the points of `fmu-cosim --step LOW:HIGH`."""
+    if steps is None:
+        n = int(round(stop / step))
+        return [(k * step, step) for k in range(n)] + [(n * step, None)]
+    low, high, seed = steps
+    state, t, out = seed, 0.0, []
+    while stop - t > 1e-12 * max(stop, 1.0):
+        bits = _splitmix64(state)
+        state = (state + 0x9E3779B97F4A7C15) & MASK64
+        h = min(low + (high - low) * (((bits >> 11) + 1) / 9007199254740992.0), stop - t)
+        out.append((t, h))
+        t = t + h
+    return out + [(t, None)]
+
+
+def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, command=None,
+             order="gauss-seidel", steps=None, fmus=None):
+    """Runs the loop; `command(t) -> (r1, r2)` feeds the controller's external command; `fmus`
+    = (plant .fmu, controller .fmu) paths instead of dist/."""
+    if order not in ("gauss-seidel", "jacobi"):
+        raise ValueError(f"order {order!r}: gauss-seidel or jacobi")
+    plant_fmu, ctrl_fmu = fmus or (fmu_path("FlexibleJointPlant"), fmu_path("FlexibleJointController"))
+    plant = Slave(plant_fmu, instance_name="plant")
+    ctrl = Slave(ctrl_fmu, instance_name="controller")
     extra = [n for n in OPTIONAL_CTRL_OUT if n in ctrl.vr]
     columns = ["time"] + PLANT_OUT + CTRL_OUT + extra
     rows = []
     status = "finished"
+    points = schedule(stop, step, steps)
     try:
         plant.initialize(stop_time=stop, **(plant_params or {}))
         ctrl.initialize(stop_time=stop, **(controller_params or {}))
-        n = int(round(stop / step))
-        for k in range(n + 1):
-            t = k * step
+        for t, h in points:
             y = plant.get("theta1", "theta2")
+            if order == "jacobi":
+                c = ctrl.get(*CTRL_OUT, *extra)
             ctrl.set(y1=y[0], y2=y[1])
             if command is not None:
                 r = command(t)
                 ctrl.set(r1=r[0], r2=r[1])
-            c = ctrl.get(*CTRL_OUT, *extra)
+            if order == "gauss-seidel":
+                c = ctrl.get(*CTRL_OUT, *extra)
             plant.set(u1=c[0], u2=c[1])
             p = plant.get(*PLANT_OUT)
             rows.append([t] + p + c)
-            if k == n:
+            if h is None:
                 break
             try:
-                ctrl.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
-                plant.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+                ctrl.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+                plant.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
             except Exception as e:  # a failed step ends the run; the outputs so far are finite
                 why = [m[2] for m in plant.messages + ctrl.messages if m[0] >= 2]
                 status = f"stopped at t = {t:.3f}: {why[-1] if why else e}"

@@ -1,7 +1,10 @@
-//! The FMU side of the FMI logger callback.
+//! The FMU side of the FMI logger callback: FMI 2.0's variadic `logger` with the instance name,
+//! or FMI 3.0's `logMessage` without it, and the rule each standard sets for when to call it.
 
-use crate::fmi2::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
-use std::ffi::CString;
+use crate::fmi2::{Fmi2CallbackLogger, Fmi2ComponentEnvironment};
+use crate::fmi3::Fmi3LogMessageCallback;
+use crate::status::Status;
+use std::ffi::{c_void, CString};
 
 /// The log categories every model description declares (checked by a test of each model).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -32,12 +35,12 @@ impl Category {
         }
     }
 
-    pub fn for_status(status: Fmi2Status) -> Category {
+    pub fn for_status(status: Status) -> Category {
         match status {
-            Fmi2Status::Warning => Category::Warning,
-            Fmi2Status::Discard => Category::Discard,
-            Fmi2Status::Error => Category::Error,
-            Fmi2Status::Fatal => Category::Fatal,
+            Status::Warning => Category::Warning,
+            Status::Discard => Category::Discard,
+            Status::Error => Category::Error,
+            Status::Fatal => Category::Fatal,
             _ => Category::Events,
         }
     }
@@ -47,30 +50,70 @@ impl Category {
     }
 }
 
-/// The logger and `componentEnvironment`, copied out of `fmi2CallbackFunctions` at
-/// instantiation (the caller's struct is only valid during that call).
+/// Where the messages go: the importer's callback and the environment pointer it wants back,
+/// copied at instantiation (FMI 2.0's callback struct is only valid during that call).
+enum Sink {
+    Fmi2 {
+        callback: Fmi2CallbackLogger,
+        environment: Fmi2ComponentEnvironment,
+    },
+    /// FMI 3.0 allows a NULL `logMessage`: then nothing is logged.
+    Fmi3 {
+        callback: Option<Fmi3LogMessageCallback>,
+        environment: *mut c_void,
+    },
+}
+
+/// The logger of one instance.
 pub struct Logger {
-    callback: Fmi2CallbackLogger,
-    environment: Fmi2ComponentEnvironment,
+    sink: Sink,
     instance_name: CString,
     category_names: [CString; 5],
     enabled: [bool; 5],
 }
 
 // SAFETY: the environment pointer is the importer's; the FMU only passes it back to the
-// importer's logger. The standard lets an instance move between threads between calls.
+// importer's logger. The standards let an instance move between threads between calls.
 unsafe impl Send for Logger {}
 
 impl Logger {
+    /// An FMI 2.0 logger.
     pub fn new(
         callback: Fmi2CallbackLogger,
         environment: Fmi2ComponentEnvironment,
         instance_name: &str,
         logging_on: bool,
     ) -> Self {
+        Self::with_sink(
+            Sink::Fmi2 {
+                callback,
+                environment,
+            },
+            instance_name,
+            logging_on,
+        )
+    }
+
+    /// An FMI 3.0 logger.
+    pub fn fmi3(
+        callback: Option<Fmi3LogMessageCallback>,
+        environment: *mut c_void,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Self::with_sink(
+            Sink::Fmi3 {
+                callback,
+                environment,
+            },
+            instance_name,
+            logging_on,
+        )
+    }
+
+    fn with_sink(sink: Sink, instance_name: &str, logging_on: bool) -> Self {
         Logger {
-            callback,
-            environment,
+            sink,
             instance_name: to_c_string(instance_name),
             category_names: Category::ALL.map(|c| to_c_string(c.name())),
             enabled: [logging_on; 5],
@@ -103,34 +146,54 @@ impl Logger {
         Ok(())
     }
 
-    /// Whether a message of this category would reach the importer. Every message that comes
-    /// with a status other than fmi2OK always does (FMI 2.0, 2.1.3: `loggingOn` switches debug
-    /// logging only), so that a refused call or a failed step always says why; the events
-    /// (fmi2OK) follow `fmi2SetDebugLogging`. For fmi2Discard the standard suggests showing the
-    /// message only in debug mode; a discarded step names its cause here regardless, since the
-    /// master gets no other explanation.
+    /// Whether a message of this category would reach the importer.
+    ///
+    /// FMI 2.0: every message that comes with a status other than fmi2OK always does (2.1.3:
+    /// `loggingOn` switches debug logging only), so that a refused call or a failed step always
+    /// says why; the events (fmi2OK) follow `fmi2SetDebugLogging`. For fmi2Discard the standard
+    /// suggests showing the message only in debug mode; a discarded step names its cause here
+    /// regardless, since the master gets no other explanation.
+    ///
+    /// FMI 3.0 (2.3, fmi3InstantiateCoSimulation): "If loggingOn == fmi3False, then any logging
+    /// is disabled and the logMessage callback function is not called by the FMU"; every
+    /// category follows `loggingOn` and `fmi3SetDebugLogging`.
     pub fn is_enabled(&self, category: Category) -> bool {
-        category != Category::Events || self.enabled[category.index()]
+        match self.sink {
+            Sink::Fmi2 { .. } => category != Category::Events || self.enabled[category.index()],
+            Sink::Fmi3 { callback, .. } => callback.is_some() && self.enabled[category.index()],
+        }
     }
 
-    /// Sends `message` as `logger(env, instanceName, status, category, "%s", message)`: the
-    /// text is never read as a format, and `#` is doubled (the standard's escape character).
-    pub fn log(&self, status: Fmi2Status, category: Category, message: &str) {
+    /// Sends `message`, with `#` doubled (the standards' escape character): FMI 2.0 as
+    /// `logger(env, instanceName, status, category, "%s", message)`, so that the text is never
+    /// read as a format; FMI 3.0 as `logMessage(env, status, category, message)`.
+    pub fn log(&self, status: Status, category: Category, message: &str) {
         if !self.is_enabled(category) {
             return;
         }
         let escaped = message.replace('#', "##");
         let text = to_c_string(&escaped);
-        // SAFETY: the importer's logger, called with valid C strings that outlive the call.
+        let category = self.category_names[category.index()].as_ptr();
+        // SAFETY: the importer's callback, called with valid C strings that outlive the call.
         unsafe {
-            (self.callback)(
-                self.environment,
-                self.instance_name.as_ptr(),
-                status as libc::c_int,
-                self.category_names[category.index()].as_ptr(),
-                c"%s".as_ptr(),
-                text.as_ptr(),
-            );
+            match self.sink {
+                Sink::Fmi2 {
+                    callback,
+                    environment,
+                } => callback(
+                    environment,
+                    self.instance_name.as_ptr(),
+                    status as libc::c_int,
+                    category,
+                    c"%s".as_ptr(),
+                    text.as_ptr(),
+                ),
+                Sink::Fmi3 {
+                    callback: Some(callback),
+                    environment,
+                } => callback(environment, status, category, text.as_ptr()),
+                Sink::Fmi3 { callback: None, .. } => {}
+            }
         }
     }
 }

@@ -11,6 +11,7 @@ use api::md::vr;
 use api::*;
 use flexible_joint_fmu::fmi2::*;
 use flexible_joint_fmu::state::{Call, State};
+use flexible_joint_fmu::{Fmi2, Standard};
 use std::ffi::{c_char, CStr};
 use std::sync::Mutex;
 
@@ -19,7 +20,7 @@ use common::{instantiate, Log};
 
 /// Drives a fresh instance into `state`.
 unsafe fn reach(c: Fmi2Component, state: State) {
-    use Fmi2Status::*;
+    use flexible_joint_fmu::Status::*;
     if state == State::Instantiated {
         return;
     }
@@ -82,7 +83,7 @@ unsafe fn invoke(c: Fmi2Component, call: Call, time: f64) -> Fmi2Status {
         Call::DoStep => fmi2DoStep(c, time, 0.001, 1),
         Call::CancelStep => fmi2CancelStep(c),
         Call::GetStatus => fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut real),
-        Call::FreeInstance => unreachable!(),
+        Call::FreeInstance | Call::Unsupported => unreachable!(),
     }
 }
 
@@ -129,7 +130,7 @@ fn every_call_in_every_reachable_state_follows_the_standards_table() {
             let illegal = messages
                 .iter()
                 .any(|m| m.2.contains("illegal call sequence"));
-            if call.is_allowed_in(state) {
+            if Fmi2::is_allowed(call, state) {
                 assert!(!illegal, "{call:?} in {state:?} is allowed: {messages:?}");
             } else {
                 assert_eq!(status, Fmi2Status::Error, "{call:?} in {state:?}");
@@ -137,7 +138,7 @@ fn every_call_in_every_reachable_state_follows_the_standards_table() {
                 assert!(
                     messages
                         .iter()
-                        .any(|m| m.2.contains(state.name()) && m.1 == "logStatusError"),
+                        .any(|m| m.2.contains(Fmi2::state_name(state)) && m.1 == "logStatusError"),
                     "{call:?} in {state:?} must name the state: {messages:?}"
                 );
             }

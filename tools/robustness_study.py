@@ -1,17 +1,29 @@
-"""A Monte-Carlo robustness study of the closed loop (plant FMU + controller FMU, default
-configuration, fmpy master at 1 ms) on Dask: a local cluster by default, an existing Dask
-scheduler with --scheduler ADDRESS. Each run draws the payload factor and windows, the
-disturbance gains, the noise seed and the reference amplitude and period. Writes a CSV of every
-run and a PNG of the distributions of tracking RMS and peak error; the failures (divergence, or
-outside twice the headline bars of issue 3) are named.
+"""A Monte-Carlo robustness study of the closed loop (plant FMU + controller FMU, the controller's
+default configuration, nothing re-tuned) on Dask: a local cluster by default, an existing Dask
+scheduler with --scheduler ADDRESS.
+
+Each run draws the payload factor and windows, the disturbance gains, the noise seed, the
+reference amplitude and period, the plant's physical constants (link inertias, springs, rotor
+inertias, friction, damping: each within +-30 % of Section IV), the master order (Jacobi for
+half of the runs) and the communication step (fixed 0.25, 0.5, 1, 2 or 4 ms, or drawn anew every
+step from [0.5, 2] ms). `--master native` runs each case with the native master (`fmu-cosim`)
+instead of fmpy. Writes a CSV of every run and a PNG of the distributions of tracking RMS and
+peak error; the failures (divergence, or outside twice the headline bars of issue 3) are named.
+
+What a run needs travels through Dask, not through files: the client sends the FMUs' bytes, the
+loop code (python-tests/closed_loop.py, fmusim.py) and, for the native master, the fmu-cosim
+binary; a worker keeps them in its own temporary directory. So workers on other machines, which
+see nothing of this checkout, run the study as well.
 
     .venv/bin/python tools/robustness_study.py [--runs 500] [--stop 40] [--workers 2]
-                                               [--scheduler tcp://host:8786] [--out out/robustness]
+                                               [--master fmpy|native] [--scheduler tcp://host:8786]
+                                               [--out out/robustness]
                                                [--replot out/robustness/robustness.csv]
 """
 
 import argparse
 import csv
+import hashlib
 import math
 import sys
 from pathlib import Path
@@ -21,25 +33,59 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parent
 BARS = {"rms": 0.02, "max_after_settle": 0.10, "saturated": 0.05, "mean_du": 0.05}
+# The communication steps a run draws from (s); "0.0005:0.002" is a step drawn anew every step.
+STEPS = ["0.00025", "0.0005", "0.001", "0.002", "0.004", "0.0005:0.002"]
+# The plant's physical constants, varied by one factor each within +-30 %. A tuple is varied
+# together: the cos(theta2) terms of M with V (the coupling l1 m2 a2 of both, which keeps
+# x1'(M'/2 - V)x1 = 0), M12's constant part with M22 (both the inertia of link 2), and each
+# joint's spring and damping on both sides (K2 = K1/r, B2 = B1/r: the same spring through the
+# gear ratio r).
+PHYSICAL = [
+    ("M.m11_const",), ("M.m11_cos", "M.m12_cos", "V.coefficient"), ("M.m12_const", "M.m22"),
+    ("K1[1]", "K2[1]"), ("K1[2]", "K2[2]"), ("J[1]",), ("J[2]",),
+    ("F1[1]",), ("F1[2]",), ("F2[1]",), ("F2[2]",), ("B1[1]", "B2[1]"), ("B1[2]", "B2[2]"),
+]
+SPREAD = 0.3
+FILES = {"FlexibleJointPlant.fmu": REPO / "dist" / "FlexibleJointPlant.fmu",
+         "FlexibleJointController.fmu": REPO / "dist" / "FlexibleJointController.fmu"}
+MODULES = [REPO / "python-tests" / "fmusim.py", REPO / "python-tests" / "closed_loop.py"]
+COSIM = REPO / "target" / "release" / "fmu-cosim"
 
 
-def draw_cases(n, seed):
-    """The sampled scenarios: plant and controller start values per run."""
+def nominal_plant():
+    """The plant's start values of the varied constants, from its model description."""
+    from fmpy import read_model_description
+
+    md = read_model_description(str(FILES["FlexibleJointPlant.fmu"]))
+    start = {v.name: v.start for v in md.modelVariables if v.type == "Real"}
+    return {name: float(start[name]) for group in PHYSICAL for name in group}
+
+
+def draw_cases(n, seed, nominal):
+    """The sampled scenarios: master, steps, plant and controller start values per run."""
     rng = np.random.default_rng(seed)
     cases = []
     for k in range(n):
         period = rng.uniform(8.0, 12.0)
+        plant = {
+            "payload.factor": float(rng.uniform(1.0, 4.0)),
+            "payload.first_on": float(rng.uniform(2.0, 8.0)),
+            "payload.duration": float(rng.uniform(2.0, 0.6 * period)),
+            "payload.period": float(period),
+            "disturbance.sin_gain": float(rng.uniform(0.0, 0.02)),
+            "disturbance.atan_gain": float(10 ** rng.uniform(-3.0, -1.3)),
+            "noise.seed": int(rng.integers(1, 2**31 - 1)),
+        }
+        for group in PHYSICAL:
+            factor = float(rng.uniform(1.0 - SPREAD, 1.0 + SPREAD))
+            for name in group:
+                plant[name] = nominal[name] * factor
         cases.append({
             "run": k,
-            "plant": {
-                "payload.factor": float(rng.uniform(1.0, 4.0)),
-                "payload.first_on": float(rng.uniform(2.0, 8.0)),
-                "payload.duration": float(rng.uniform(2.0, 0.6 * period)),
-                "payload.period": float(period),
-                "disturbance.sin_gain": float(rng.uniform(0.0, 0.02)),
-                "disturbance.atan_gain": float(10 ** rng.uniform(-3.0, -1.3)),
-                "noise.seed": int(rng.integers(1, 2**31 - 1)),
-            },
+            "order": "jacobi" if k % 2 else "gauss-seidel",
+            "step": STEPS[int(rng.integers(len(STEPS)))],
+            "step_seed": int(rng.integers(1, 2**31 - 1)),
+            "plant": plant,
             "controller": {
                 "reference.amplitude": float(rng.uniform(4.0, 12.0)),
                 "reference.period": float(rng.uniform(10.0, 30.0)),
@@ -48,14 +94,79 @@ def draw_cases(n, seed):
     return cases
 
 
-def run_case(case, stop, repo):
-    """One closed-loop run (executes on a Dask worker)."""
-    sys.path.insert(0, str(Path(repo) / "python-tests"))
-    from closed_loop import metrics, simulate
+def payload(master):
+    """What every run needs, as bytes: {"files": {name: bytes}, "modules": {name: source},
+    "key": content hash}."""
+    files = {name: path.read_bytes() for name, path in FILES.items()}
+    if master == "native":
+        if not COSIM.is_file():
+            raise SystemExit(f"{COSIM} is missing: cargo build --release -p fmu-cosim")
+        files["fmu-cosim"] = COSIM.read_bytes()
+    modules = {path.name: path.read_text() for path in MODULES}
+    digest = hashlib.sha256()
+    for name in sorted(files):
+        digest.update(name.encode() + files[name])
+    for name in sorted(modules):
+        digest.update(name.encode() + modules[name].encode())
+    return {"files": files, "modules": modules, "key": digest.hexdigest()[:16]}
 
-    run = simulate(stop=stop, plant_params=case["plant"], controller_params=case["controller"])
-    m = metrics(run)
-    row = {"run": case["run"], **case["plant"], **case["controller"]}
+
+def unpack(shipped):
+    """On a worker: the directory of its own copy of the shipped files (written once per
+    content), with the loop code importable from it."""
+    import importlib
+    import os
+    import tempfile
+
+    where = Path(tempfile.gettempdir()) / f"flexible-joint-study-{shipped['key']}"
+    if not (where / "complete").is_file():
+        where.mkdir(parents=True, exist_ok=True)
+        for name, data in list(shipped["files"].items()) + [
+                (n, s.encode()) for n, s in shipped["modules"].items()]:
+            part = where / f"{name}.{os.getpid()}.part"
+            part.write_bytes(data)
+            if name == "fmu-cosim":
+                part.chmod(0o755)
+            part.replace(where / name)
+        (where / "complete").write_text("")
+    if str(where) not in sys.path:
+        sys.path.insert(0, str(where))
+    for name in ("fmusim", "closed_loop"):
+        module = sys.modules.get(name)
+        if module is not None and Path(module.__file__).parent != where:
+            del sys.modules[name]  # another version's: import the shipped one
+    importlib.invalidate_caches()
+    return where
+
+
+def run_case(case, stop, master, shipped):
+    """One closed-loop run (executes on a Dask worker)."""
+    import json
+    import subprocess
+
+    where = unpack(shipped)
+    if master == "native":
+        command = [str(where / "fmu-cosim"), "--dist", str(where), "--stop", str(stop), "--metrics",
+                   "--order", case["order"], "--step", case["step"], "--step-seed", str(case["step_seed"])]
+        for fmu in ("plant", "controller"):
+            for name, value in case[fmu].items():
+                command += ["--set", f"{fmu}.{name}={value}"]
+        done = subprocess.run(command, capture_output=True, text=True)
+        lines = done.stdout.strip().splitlines()
+        if not lines or not lines[-1].startswith("{"):
+            raise RuntimeError(f"fmu-cosim failed: {done.stderr[-2000:]}")
+        m = json.loads(lines[-1])
+    else:
+        from closed_loop import metrics, simulate
+
+        step = case["step"]
+        steps = (*map(float, step.split(":")), case["step_seed"]) if ":" in step else None
+        run = simulate(stop=stop, plant_params=case["plant"], controller_params=case["controller"],
+                       order=case["order"], step=float(step.split(":")[0]), steps=steps,
+                       fmus=(where / "FlexibleJointPlant.fmu", where / "FlexibleJointController.fmu"))
+        m = metrics(run)
+    row = {"run": case["run"], "order": case["order"], "step": case["step"], "step_seed": case["step_seed"],
+           **case["plant"], **case["controller"]}
     row.update({k: m[k] for k in m if k != "status"})
     row["status"] = m["status"]
     within = not m["diverged"] and all(
@@ -92,11 +203,48 @@ def plot(rows, path):
     fig.savefig(path, dpi=90)
 
 
+def read_rows(path):
+    with open(path) as f:
+        rows = []
+        for r in csv.DictReader(f):
+            row = {}
+            for k, v in r.items():
+                if v in ("True", "False"):
+                    row[k] = v == "True"
+                elif k in ("status", "order", "step"):
+                    row[k] = v
+                else:
+                    row[k] = float(v)
+            rows.append(row)
+    return rows
+
+
+def summary(rows):
+    """The lines the study prints: totals, the spread of the RMS, the failures by case."""
+    failures = [r for r in rows if not r["within_2x_bars"]]
+    out = [f"{len(rows)} runs, {len(failures)} outside 2x the headline bars, "
+           f"{sum(r['diverged'] for r in rows)} diverged"]
+    rms = np.array([[r["rms1"], r["rms2"]] for r in rows if not r["diverged"]])
+    if len(rms):
+        out.append(f"RMS error median {np.median(rms, axis=0)} rad, 95th percentile "
+                   f"{np.percentile(rms, 95, axis=0)} rad, worst {rms.max(axis=0)} rad")
+    for r in failures:
+        out.append(f"  run {int(r['run'])}: {r['status']}; {r['order']}, step {r['step']}; "
+                   f"payload x{r['payload.factor']:.2f}, atan gain {r['disturbance.atan_gain']:.4f}, "
+                   f"amplitude {r['reference.amplitude']:.1f}, period {r['reference.period']:.1f} s; "
+                   f"RMS {r['rms1']:.4f}/{r['rms2']:.4f}, max {r['max_after_settle1']:.3f}/"
+                   f"{r['max_after_settle2']:.3f}, at limit {r['saturated1']:.3f}/{r['saturated2']:.3f}, "
+                   f"mean du {r['mean_du1']:.3f}/{r['mean_du2']:.3f}")
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", type=int, default=500)
     ap.add_argument("--stop", type=float, default=40.0)
     ap.add_argument("--seed", type=int, default=2026)
+    ap.add_argument("--master", choices=["fmpy", "native"], default="fmpy",
+                    help="the master of each run: fmpy's FMU2Slave loop or the native fmu-cosim")
     ap.add_argument("--workers", type=int, default=2, help="workers of the local cluster")
     ap.add_argument("--scheduler", help="address of an existing Dask scheduler (default: a local cluster)")
     ap.add_argument("--out", type=Path, default=REPO / "out" / "robustness")
@@ -104,16 +252,19 @@ def main():
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     if args.replot:
-        with open(args.replot) as f:
-            rows = [{k: (v == "True" if v in ("True", "False") else float(v) if k != "status" else v)
-                     for k, v in r.items()} for r in csv.DictReader(f)]
+        rows = read_rows(args.replot)
         plot(rows, args.out / "robustness.png")
+        print("\n".join(summary(rows)))
         print(f"wrote {args.out / 'robustness.png'}")
         return
 
+    import cloudpickle
     from dask.distributed import Client, LocalCluster, as_completed
     from tqdm import tqdm
 
+    # run_case and unpack travel by value, so a worker needs nothing of this file either.
+    if run_case.__module__ != "__main__":
+        cloudpickle.register_pickle_by_value(sys.modules[run_case.__module__])
     if args.scheduler:
         client = Client(args.scheduler)
         cluster = None
@@ -122,8 +273,10 @@ def main():
                                dashboard_address=None)
         client = Client(cluster)
     try:
-        cases = draw_cases(args.runs, args.seed)
-        futures = client.map(run_case, cases, stop=args.stop, repo=str(REPO), pure=False)
+        cases = draw_cases(args.runs, args.seed, nominal_plant())
+        shipped = client.scatter(payload(args.master), broadcast=True)
+        futures = client.map(run_case, cases, stop=args.stop, master=args.master, shipped=shipped,
+                             pure=False)
         rows = []
         for future in tqdm(as_completed(futures), total=len(futures), desc="closed-loop runs"):
             rows.append(future.result())
@@ -139,19 +292,7 @@ def main():
         w.writerows(rows)
     png_path = args.out / "robustness.png"
     plot(rows, png_path)
-    failures = [r for r in rows if not r["within_2x_bars"]]
-    rms = np.array([[r["rms1"], r["rms2"]] for r in rows if not r["diverged"]])
-    print(f"{len(rows)} runs, {len(failures)} outside 2x the headline bars, "
-          f"{sum(r['diverged'] for r in rows)} diverged")
-    if len(rms):
-        print(f"RMS error median {np.median(rms, axis=0)} rad, 95th percentile "
-              f"{np.percentile(rms, 95, axis=0)} rad, worst {rms.max(axis=0)} rad")
-    for r in failures:
-        print(f"  run {r['run']}: {r['status']}; payload x{r['payload.factor']:.2f}, "
-              f"atan gain {r['disturbance.atan_gain']:.4f}, amplitude {r['reference.amplitude']:.1f}, "
-              f"period {r['reference.period']:.1f} s; RMS {r['rms1']:.4f}/{r['rms2']:.4f}, "
-              f"max {r['max_after_settle1']:.3f}/{r['max_after_settle2']:.3f}, "
-              f"mean du {r['mean_du1']:.3f}/{r['mean_du2']:.3f}")
+    print("\n".join(summary(rows)))
     print(f"wrote {csv_path}")
     print(f"wrote {png_path}")
 

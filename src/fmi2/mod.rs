@@ -20,30 +20,8 @@ pub type Fmi2Byte = c_char;
 pub const FMI2_TRUE: Fmi2Boolean = 1;
 pub const FMI2_FALSE: Fmi2Boolean = 0;
 
-/// `fmi2Status`.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Fmi2Status {
-    Ok = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-    Pending = 5,
-}
-
-impl Fmi2Status {
-    pub fn name(self) -> &'static str {
-        match self {
-            Fmi2Status::Ok => "fmi2OK",
-            Fmi2Status::Warning => "fmi2Warning",
-            Fmi2Status::Discard => "fmi2Discard",
-            Fmi2Status::Error => "fmi2Error",
-            Fmi2Status::Fatal => "fmi2Fatal",
-            Fmi2Status::Pending => "fmi2Pending",
-        }
-    }
-}
+/// `fmi2Status`: the [`Status`] of both versions.
+pub type Fmi2Status = crate::status::Status;
 
 /// `fmi2Type`: fmi2ModelExchange = 0, fmi2CoSimulation = 1.
 pub type Fmi2Type = c_int;
@@ -84,6 +62,5 @@ pub struct Fmi2CallbackFunctions {
 pub mod abi;
 mod export_macro;
 pub mod exports;
-mod handles;
 #[cfg(test)]
 mod tests;

@@ -1,11 +1,12 @@
 //! The error and fatal states through the exported functions, with models that fail or panic.
 
 use super::exports::*;
-use super::handles::{component, component_magic, Component};
 use super::*;
 use crate::description::ModelDescription;
+use crate::handles::{component, new_component};
 use crate::instance::{FmuModel, Instance, ModelFailure};
 use crate::logger::Logger;
+use crate::standard::Fmi2;
 use crate::state::State;
 use std::ffi::{c_char, c_int, CStr};
 use std::sync::Mutex;
@@ -94,10 +95,7 @@ fn test_logger() -> Logger {
 
 /// A component of `M`, initialized (in stepComplete at t = 0).
 fn initialized<M: FmuModel>() -> Fmi2Component {
-    let c = Box::into_raw(Box::new(Component {
-        magic: component_magic::<M>(),
-        instance: Instance::<M>::new(test_logger()),
-    })) as Fmi2Component;
+    let c = new_component(Instance::<M, Fmi2>::new(test_logger()));
     unsafe {
         assert_eq!(enter_initialization_mode::<M>(c), Fmi2Status::Ok);
         assert_eq!(exit_initialization_mode::<M>(c), Fmi2Status::Ok);
@@ -113,7 +111,10 @@ fn the_error_state_allows_what_the_standard_allows_and_nothing_else() {
         let mut state: Fmi2FmuState = std::ptr::null_mut();
         assert_eq!(get_fmu_state::<M>(c, &mut state), Fmi2Status::Ok);
         assert_eq!(do_step::<M>(c, 0.0, 0.001), Fmi2Status::Error);
-        assert_eq!(component::<M>(c).unwrap().instance.state(), State::Error);
+        assert_eq!(
+            component::<M, Fmi2>(c).unwrap().instance.state(),
+            State::Error
+        );
         // Forbidden in the error state.
         assert_eq!(do_step::<M>(c, 0.0, 0.001), Fmi2Status::Error);
         assert_eq!(terminate::<M>(c), Fmi2Status::Error);
@@ -141,13 +142,13 @@ fn the_error_state_allows_what_the_standard_allows_and_nothing_else() {
         // Restoring the state taken before the failure leaves the error state.
         assert_eq!(set_fmu_state::<M>(c, state), Fmi2Status::Ok);
         assert_eq!(
-            component::<M>(c).unwrap().instance.state(),
+            component::<M, Fmi2>(c).unwrap().instance.state(),
             State::StepComplete
         );
         assert_eq!(do_step::<M>(c, 0.0, 0.001), Fmi2Status::Error);
         assert_eq!(reset::<M>(c), Fmi2Status::Ok);
         assert_eq!(
-            component::<M>(c).unwrap().instance.state(),
+            component::<M, Fmi2>(c).unwrap().instance.state(),
             State::Instantiated
         );
         assert_eq!(free_fmu_state::<M>(c, &mut state), Fmi2Status::Ok);
@@ -167,7 +168,10 @@ fn a_panic_is_caught_logged_and_answered_with_fatal() {
     let c = initialized::<M>();
     unsafe {
         assert_eq!(do_step::<M>(c, 0.0, 0.001), Fmi2Status::Fatal);
-        assert_eq!(component::<M>(c).unwrap().instance.state(), State::Fatal);
+        assert_eq!(
+            component::<M, Fmi2>(c).unwrap().instance.state(),
+            State::Fatal
+        );
         // Poisoned: nothing but fmi2FreeInstance is accepted.
         assert_eq!(reset::<M>(c), Fmi2Status::Error);
         let mut y = [0.0];

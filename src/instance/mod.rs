@@ -1,16 +1,21 @@
-//! The generic FMI 2.0 Co-Simulation instance, written once for every model.
+//! The generic Co-Simulation instance, written once for every model and for both FMI 2.0 and
+//! FMI 3.0.
 //!
 //! [`Instance`] owns a model, the state machine, the logger and the experiment's times. It
-//! checks every call against the state machine and every argument against the variable table
-//! generated from the model description, and answers refused calls with fmi2Error and a log
-//! message naming the function, the variable and the value. A refused call changes nothing:
-//! the instance stays in the state it was in, with the values it had.
+//! checks every call against the state machine of its [`Standard`] and every argument against
+//! the variable table generated from the model description, and answers refused calls with
+//! the Error status and a log message naming the function, the variable and the value. A
+//! refused call changes no value; the instance stays in the state it was in (FMI 2.0), or moves
+//! to Terminated where FMI 3.0 says every fmi3Error does.
 
 use crate::description::ModelDescription;
-use crate::fmi2::Fmi2Status;
 use crate::logger::{Category, Logger};
+use crate::standard::{Function, Standard};
 use crate::state::{Call, State};
+use crate::status::Status;
 use flexible_joint_common::codec::Codec;
+use std::cell::Cell;
+use std::marker::PhantomData;
 
 mod snapshot;
 mod values;
@@ -20,23 +25,23 @@ pub use snapshot::{Snapshot, SERIALIZED_STATE_MAGIC, SERIALIZED_STATE_VERSION};
 /// Why a model could not do what it was asked.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelFailure {
-    /// fmi2Discard (the step was not taken, the instance can still be read, terminated or
-    /// reset) or fmi2Error.
-    pub status: Fmi2Status,
+    /// Discard (the step was not taken, the instance can still be read, terminated or reset)
+    /// or Error.
+    pub status: Status,
     pub message: String,
 }
 
 impl ModelFailure {
     pub fn discard(message: String) -> Self {
         ModelFailure {
-            status: Fmi2Status::Discard,
+            status: Status::Discard,
             message,
         }
     }
 
     pub fn error(message: String) -> Self {
         ModelFailure {
-            status: Fmi2Status::Error,
+            status: Status::Error,
             message,
         }
     }
@@ -44,7 +49,8 @@ impl ModelFailure {
 
 /// What a model provides to the FMI layer. Value references passed in are known to exist and
 /// to be of the method's base type; `None`/`false` means "not implemented" (a defect, reported
-/// as fmi2Error; a test of each model checks that every variable is implemented).
+/// as an error; a test of each model checks that every variable is implemented). The model
+/// knows nothing of the version of the standard it is exported with.
 pub trait FmuModel: Send + Clone + Codec + 'static {
     fn description() -> &'static ModelDescription;
     /// A model with every variable at its start value.
@@ -61,11 +67,11 @@ pub trait FmuModel: Send + Clone + Codec + 'static {
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelFailure>;
     /// Checks, before anything is computed, that a step of `h` is one the model can take (for
     /// example not so long that its internal steps would not finish in reasonable time). An
-    /// `Err` refuses the step with fmi2Error and changes nothing.
+    /// `Err` refuses the step with the Error status and changes nothing.
     fn check_step(&self, _h: f64) -> Result<(), String> {
         Ok(())
     }
-    /// A warning raised by the last step (logged, and `fmi2DoStep` answers fmi2Warning).
+    /// A warning raised by the last step (logged, and the step answers Warning).
     fn take_warning(&mut self) -> Option<String> {
         None
     }
@@ -77,26 +83,34 @@ fn same_time(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
 }
 
-/// One FMU instance.
-pub struct Instance<M: FmuModel> {
+/// One FMU instance of model `M` under the standard `V`.
+pub struct Instance<M: FmuModel, V: Standard> {
     logger: Logger,
-    state: State,
+    /// A `Cell`, so that a refusal (which only reads the instance otherwise) can move an FMI 3.0
+    /// instance to Terminated.
+    state: Cell<State>,
     start_time: f64,
     stop_time: Option<f64>,
     time: f64,
     model: M,
+    standard: PhantomData<V>,
 }
 
-impl<M: FmuModel> Instance<M> {
+impl<M: FmuModel, V: Standard> Instance<M, V> {
     pub fn new(logger: Logger) -> Self {
         Instance {
             logger,
-            state: State::Instantiated,
+            state: Cell::new(State::Instantiated),
             start_time: 0.0,
             stop_time: None,
             time: 0.0,
             model: M::new(),
+            standard: PhantomData,
         }
+    }
+    /// The name of `f` in this standard.
+    pub(crate) fn name(&self, f: Function) -> &'static str {
+        V::name(f)
     }
     pub fn model(&self) -> &M {
         &self.model
@@ -107,10 +121,10 @@ impl<M: FmuModel> Instance<M> {
     /// Logs `message` prefixed by the function name and returns `status`.
     pub(crate) fn refuse(
         &self,
-        status: Fmi2Status,
+        status: Status,
         function: &str,
         message: std::fmt::Arguments,
-    ) -> Fmi2Status {
+    ) -> Status {
         if self.logger.is_enabled(Category::for_status(status)) {
             self.logger.log(
                 status,
@@ -121,21 +135,22 @@ impl<M: FmuModel> Instance<M> {
         status
     }
     /// The state-machine check of every function.
-    pub(crate) fn check(&self, call: Call, function: &str) -> Result<(), Fmi2Status> {
-        if call.is_allowed_in(self.state) {
+    pub(crate) fn check(&self, call: Call, function: &str) -> Result<(), Status> {
+        let state = self.state.get();
+        if V::is_allowed(call, state) {
             return Ok(());
         }
         let allowed: Vec<&str> = State::ALL
             .iter()
-            .filter(|s| call.is_allowed_in(**s))
-            .map(|s| s.name())
+            .filter(|s| V::is_allowed(call, **s))
+            .map(|s| V::state_name(*s))
             .collect();
         Err(self.refuse(
-            Fmi2Status::Error,
+            Status::Error,
             function,
             format_args!(
                 "illegal call sequence: not allowed in state {} (allowed in: {})",
-                self.state.name(),
+                V::state_name(state),
                 if allowed.is_empty() {
                     "no state this FMU enters".to_string()
                 } else {
@@ -150,38 +165,41 @@ impl<M: FmuModel> Instance<M> {
     }
     /// The state-machine state.
     pub fn state(&self) -> State {
-        self.state
+        self.state.get()
+    }
+    fn set_state(&mut self, state: State) {
+        self.state.set(state);
     }
     pub fn model_identifier(&self) -> &'static str {
         self.description().model_identifier
     }
-    /// After a caught panic: only fmi2FreeInstance is accepted from now on.
+    /// After a caught panic: only fmiFreeInstance is accepted from now on.
     pub fn poison(&mut self) {
-        self.state = State::Fatal;
+        self.set_state(State::Fatal);
     }
     /// Logs a refusal decided by the export layer (bad pointers) and returns `status`.
-    pub fn refuse_call(&self, status: Fmi2Status, function: &str, message: &str) -> Fmi2Status {
+    pub fn refuse_call(&self, status: Status, function: &str, message: &str) -> Status {
         self.refuse(status, function, format_args!("{message}"))
     }
     /// The state-machine check of a function the export layer answers itself.
-    pub fn check_call(&self, call: Call, function: &str) -> Fmi2Status {
+    pub fn check_call(&self, call: Call, function: &str) -> Status {
         match self.check(call, function) {
-            Ok(()) => Fmi2Status::Ok,
+            Ok(()) => Status::Ok,
             Err(s) => s,
         }
     }
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Fmi2Status {
-        const F: &str = "fmi2SetDebugLogging";
-        if let Err(s) = self.check(Call::SetDebugLogging, F) {
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
+        let f = self.name(Function::SetDebugLogging);
+        if let Err(s) = self.check(Call::SetDebugLogging, f) {
             return s;
         }
         match self.logger.set_debug_logging(on, categories) {
-            Ok(()) => Fmi2Status::Ok,
+            Ok(()) => Status::Ok,
             Err(unknown) => {
                 let known: Vec<&str> = Category::ALL.iter().map(|c| c.name()).collect();
                 self.refuse(
-                    Fmi2Status::Error,
-                    F,
+                    Status::Error,
+                    f,
                     format_args!(
                         "unknown log category '{unknown}' (this FMU declares: {})",
                         known.join(", ")
@@ -190,113 +208,147 @@ impl<M: FmuModel> Instance<M> {
             }
         }
     }
-    pub fn setup_experiment(
+    /// Checks and applies the experiment's times: fmi2SetupExperiment, or the arguments of
+    /// fmi3EnterInitializationMode.
+    fn apply_experiment(
         &mut self,
+        function: &str,
         tolerance: Option<f64>,
         start: f64,
         stop: Option<f64>,
-    ) -> Fmi2Status {
-        const F: &str = "fmi2SetupExperiment";
-        if let Err(s) = self.check(Call::SetupExperiment, F) {
-            return s;
-        }
+    ) -> Result<(), Status> {
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
-                return self.refuse(
-                    Fmi2Status::Error,
-                    F,
+                return Err(self.refuse(
+                    Status::Error,
+                    function,
                     format_args!("tolerance {tol} is not finite and positive"),
-                );
+                ));
             }
         }
         if !start.is_finite() {
-            return self.refuse(
-                Fmi2Status::Error,
-                F,
+            return Err(self.refuse(
+                Status::Error,
+                function,
                 format_args!("startTime {start} is not finite"),
-            );
+            ));
         }
         if let Some(stop) = stop {
             if !stop.is_finite() || stop < start {
-                return self.refuse(
-                    Fmi2Status::Error,
-                    F,
+                return Err(self.refuse(
+                    Status::Error,
+                    function,
                     format_args!("stopTime {stop} is not finite or before startTime {start}"),
-                );
+                ));
             }
         }
         self.start_time = start;
         self.stop_time = stop;
         self.time = start;
-        Fmi2Status::Ok
+        Ok(())
     }
-    pub fn enter_initialization_mode(&mut self) -> Fmi2Status {
-        if let Err(s) = self.check(Call::EnterInitializationMode, "fmi2EnterInitializationMode") {
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
+        let f = self.name(Function::SetupExperiment);
+        if let Err(s) = self.check(Call::SetupExperiment, f) {
             return s;
         }
-        self.state = State::InitializationMode;
-        Fmi2Status::Ok
+        match self.apply_experiment(f, tolerance, start, stop) {
+            Ok(()) => Status::Ok,
+            Err(s) => s,
+        }
     }
-    pub fn exit_initialization_mode(&mut self) -> Fmi2Status {
-        const F: &str = "fmi2ExitInitializationMode";
-        if let Err(s) = self.check(Call::ExitInitializationMode, F) {
+    /// fmi2EnterInitializationMode (the experiment set up before).
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        let f = self.name(Function::EnterInitializationMode);
+        if let Err(s) = self.check(Call::EnterInitializationMode, f) {
+            return s;
+        }
+        self.set_state(State::InitializationMode);
+        Status::Ok
+    }
+    /// fmi3EnterInitializationMode: the experiment's times, then Initialization Mode.
+    pub fn enter_initialization_mode_with(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
+        let f = self.name(Function::EnterInitializationMode);
+        if let Err(s) = self.check(Call::EnterInitializationMode, f) {
+            return s;
+        }
+        if let Err(s) = self.apply_experiment(f, tolerance, start, stop) {
+            return s;
+        }
+        self.set_state(State::InitializationMode);
+        Status::Ok
+    }
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        let f = self.name(Function::ExitInitializationMode);
+        if let Err(s) = self.check(Call::ExitInitializationMode, f) {
             return s;
         }
         match self.model.exit_initialization(self.start_time) {
             Ok(()) => {
                 self.time = self.start_time;
-                self.state = State::StepComplete;
+                self.set_state(State::StepComplete);
                 if self.logger.is_enabled(Category::Events) {
                     self.logger.log(
-                        Fmi2Status::Ok,
+                        Status::Ok,
                         Category::Events,
-                        &format!("{F}: initialized at t = {}", self.start_time),
+                        &format!("{f}: initialized at t = {}", self.start_time),
                     );
                 }
-                Fmi2Status::Ok
+                Status::Ok
             }
-            // The parameters can still be corrected in initialization mode.
-            Err(f) => self.refuse(
-                f.status.max(Fmi2Status::Error),
-                F,
-                format_args!("{}", f.message),
+            // The parameters can still be corrected in initialization mode (FMI 2.0).
+            Err(failure) => self.refuse(
+                failure.status.max(Status::Error),
+                f,
+                format_args!("{}", failure.message),
             ),
         }
     }
-    pub fn terminate(&mut self) -> Fmi2Status {
-        if let Err(s) = self.check(Call::Terminate, "fmi2Terminate") {
+    pub fn terminate(&mut self) -> Status {
+        if let Err(s) = self.check(Call::Terminate, self.name(Function::Terminate)) {
             return s;
         }
-        self.state = State::Terminated;
-        Fmi2Status::Ok
+        self.set_state(State::Terminated);
+        Status::Ok
     }
-    pub fn reset(&mut self) -> Fmi2Status {
-        if let Err(s) = self.check(Call::Reset, "fmi2Reset") {
+    pub fn reset(&mut self) -> Status {
+        if let Err(s) = self.check(Call::Reset, self.name(Function::Reset)) {
             return s;
         }
         self.model = M::new();
-        self.state = State::Instantiated;
+        self.set_state(State::Instantiated);
         self.start_time = 0.0;
         self.stop_time = None;
         self.time = 0.0;
-        Fmi2Status::Ok
+        Status::Ok
     }
-    pub fn do_step(&mut self, current: f64, step: f64) -> Fmi2Status {
-        const F: &str = "fmi2DoStep";
-        if let Err(s) = self.check(Call::DoStep, F) {
+    pub fn do_step(&mut self, current: f64, step: f64) -> Status {
+        let f = self.name(Function::DoStep);
+        if let Err(s) = self.check(Call::DoStep, f) {
             return s;
         }
         if !(step.is_finite() && step > 0.0) {
             return self.refuse(
-                Fmi2Status::Error,
-                F,
+                Status::Error,
+                f,
                 format_args!("communicationStepSize {step} is not finite and positive"),
             );
         }
         if !current.is_finite() || !same_time(current, self.time) {
             return self.refuse(
-                Fmi2Status::Error,
-                F,
+                Status::Error,
+                f,
                 format_args!(
                     "currentCommunicationPoint {current} is not the FMU's time {} (the previous step ended there)",
                     self.time
@@ -306,18 +358,18 @@ impl<M: FmuModel> Instance<M> {
         if let Some(stop) = self.stop_time {
             if current + step > stop && !same_time(current + step, stop) {
                 return self.refuse(
-                    Fmi2Status::Error,
-                    F,
+                    Status::Error,
+                    f,
                     format_args!(
-                        "a step of {step} from t = {current} passes the stop time {stop} given to fmi2SetupExperiment"
+                        "a step of {step} from t = {current} passes the stop time {stop} given at initialization"
                     ),
                 );
             }
         }
         if let Err(why) = self.model.check_step(step) {
             return self.refuse(
-                Fmi2Status::Error,
-                F,
+                Status::Error,
+                f,
                 format_args!("communicationStepSize {step}: {why}; nothing was computed"),
             );
         }
@@ -325,17 +377,13 @@ impl<M: FmuModel> Instance<M> {
             Ok(()) => {
                 self.time = current + step;
                 match self.model.take_warning() {
-                    None => Fmi2Status::Ok,
-                    Some(w) => self.refuse(Fmi2Status::Warning, F, format_args!("{w}")),
+                    None => Status::Ok,
+                    Some(w) => self.refuse(Status::Warning, f, format_args!("{w}")),
                 }
             }
             Err(failure) => {
-                self.state = if failure.status == Fmi2Status::Discard {
-                    State::StepFailed
-                } else {
-                    State::Error
-                };
-                self.refuse(failure.status, F, format_args!("{}", failure.message))
+                self.set_state(V::after_failed_step(failure.status));
+                self.refuse(failure.status, f, format_args!("{}", failure.message))
             }
         }
     }
@@ -343,13 +391,13 @@ impl<M: FmuModel> Instance<M> {
     pub fn last_successful_time(&self) -> f64 {
         self.time
     }
-    /// A function whose capability flag is false: state check, then fmi2Error with the reason.
-    pub fn unsupported(&mut self, function: &str, call: Call, reason: &str) -> Fmi2Status {
+    /// A function whose capability flag is false: state check, then Error with the reason.
+    pub fn unsupported(&mut self, function: &str, call: Call, reason: &str) -> Status {
         if let Err(s) = self.check(call, function) {
             return s;
         }
         self.refuse(
-            Fmi2Status::Error,
+            Status::Error,
             function,
             format_args!("not supported: {reason}"),
         )

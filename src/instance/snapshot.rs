@@ -1,9 +1,12 @@
-//! FMU state (fmi2GetFMUstate and the others): a snapshot of everything the simulation depends
-//! on, and its versioned, checksummed serialization.
+//! FMU state (fmi2GetFMUstate, fmi3GetFMUState and the others): a snapshot of everything the
+//! simulation depends on, and its versioned, checksummed serialization, the same for FMI 2.0
+//! and 3.0 (the bytes name the FMU's GUID or instantiation token, so that neither version's
+//! bytes restore into the other).
 
 use super::{FmuModel, Instance};
-use crate::fmi2::Fmi2Status;
+use crate::standard::{Function, Standard};
 use crate::state::{Call, State};
+use crate::status::Status;
 use flexible_joint_common::codec::{fnv1a64, Codec, DecodeError, Reader};
 
 /// A saved FMU state: everything of the instance that a simulation depends on (the logger,
@@ -46,12 +49,12 @@ pub const SERIALIZED_STATE_MAGIC: &[u8; 8] = b"FJ-FMUst";
 /// The version of the serialized format; bytes of another version are refused.
 pub const SERIALIZED_STATE_VERSION: u32 = 1;
 
-impl<M: FmuModel> Instance<M> {
-    /// fmi2GetFMUstate: a copy of everything the simulation depends on.
-    pub fn get_fmu_state(&mut self) -> Result<Snapshot<M>, Fmi2Status> {
-        self.check(Call::GetFmuState, "fmi2GetFMUstate")?;
+impl<M: FmuModel, V: Standard> Instance<M, V> {
+    /// GetFMUState: a copy of everything the simulation depends on.
+    pub fn get_fmu_state(&mut self) -> Result<Snapshot<M>, Status> {
+        self.check(Call::GetFmuState, self.name(Function::GetFmuState))?;
         Ok(Snapshot {
-            state: self.state,
+            state: self.state(),
             start_time: self.start_time,
             stop_time: self.stop_time,
             time: self.time,
@@ -59,31 +62,30 @@ impl<M: FmuModel> Instance<M> {
         })
     }
 
-    /// fmi2SetFMUstate: restores a state taken from an instance of the same model.
-    pub fn set_fmu_state(&mut self, state: &Snapshot<M>) -> Fmi2Status {
-        const F: &str = "fmi2SetFMUstate";
-        if let Err(s) = self.check(Call::SetFmuState, F) {
+    /// SetFMUState: restores a state taken from an instance of the same model.
+    pub fn set_fmu_state(&mut self, state: &Snapshot<M>) -> Status {
+        if let Err(s) = self.check(Call::SetFmuState, self.name(Function::SetFmuState)) {
             return s;
         }
         let snapshot = state.clone();
-        self.state = snapshot.state;
+        self.set_state(snapshot.state);
         self.start_time = snapshot.start_time;
         self.stop_time = snapshot.stop_time;
         self.time = snapshot.time;
         self.model = snapshot.model;
-        Fmi2Status::Ok
+        Status::Ok
     }
 
-    /// fmi2SerializeFMUstate: the versioned, checksummed bytes of `snapshot`.
+    /// SerializeFMUState: the versioned, checksummed bytes of `snapshot`.
     pub fn serialize_fmu_state(
         &self,
         function: &str,
         snapshot: &Snapshot<M>,
-    ) -> Result<Vec<u8>, Fmi2Status> {
+    ) -> Result<Vec<u8>, Status> {
         self.check(Call::SetFmuState, function)?;
         let mut payload = Vec::new();
         snapshot.encode(&mut payload);
-        let guid = self.description().guid.as_bytes();
+        let guid = V::identity(self.description()).as_bytes();
         let mut out = Vec::with_capacity(payload.len() + 64);
         out.extend_from_slice(SERIALIZED_STATE_MAGIC);
         SERIALIZED_STATE_VERSION.encode(&mut out);
@@ -95,14 +97,14 @@ impl<M: FmuModel> Instance<M> {
         Ok(out)
     }
 
-    /// fmi2DeSerializeFMUstate: a state from bytes; the instance itself is not changed.
-    pub fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<Snapshot<M>, Fmi2Status> {
-        const F: &str = "fmi2DeSerializeFMUstate";
-        self.check(Call::SetFmuState, F)?;
+    /// DeserializeFMUState: a state from bytes; the instance itself is not changed.
+    pub fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<Snapshot<M>, Status> {
+        let f = self.name(Function::DeserializeFmuState);
+        self.check(Call::SetFmuState, f)?;
         let fail = |why: String| {
             self.refuse(
-                Fmi2Status::Error,
-                F,
+                Status::Error,
+                f,
                 format_args!("{why}; the instance was not changed"),
             )
         };
@@ -128,10 +130,10 @@ impl<M: FmuModel> Instance<M> {
                 "format version {version}, this FMU reads version {SERIALIZED_STATE_VERSION}"
             )));
         }
-        let ours = self.description().guid;
+        let ours = V::identity(self.description());
         if guid != ours.as_bytes() {
             return Err(fail(format!(
-                "the state belongs to the FMU with GUID {}, this is {} {ours}",
+                "the state belongs to the FMU with GUID or instantiation token {}, this is {} {ours}",
                 String::from_utf8_lossy(&guid),
                 self.description().model_identifier
             )));

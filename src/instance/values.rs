@@ -1,46 +1,55 @@
-//! fmi2Get/Set of the generic instance: every value reference, type, state and number is
-//! checked against the variable table before anything is read or written.
+//! Get and Set of the generic instance, for FMI 2.0 and 3.0 alike: every value reference, type,
+//! state and number is checked against the variable table before anything is read or written.
 
 use super::{FmuModel, Instance};
 use crate::description::{BaseType, Causality, Initial, Variability, Variable};
-use crate::fmi2::Fmi2Status;
+use crate::standard::{Function, Standard};
 use crate::state::{Call, State};
+use crate::status::Status;
 
-impl<M: FmuModel> Instance<M> {
+impl<M: FmuModel, V: Standard> Instance<M, V> {
+    /// The value reference of the independent variable `time`, if the standard declares it.
+    pub fn time_value_reference(&self) -> Option<u32> {
+        V::INDEPENDENT_TIME.then(|| self.description().variables.len() as u32)
+    }
     /// The variable behind `vr`, checked to exist and to be of `base`.
-    fn lookup(
-        &self,
-        function: &str,
-        vr: u32,
-        base: BaseType,
-    ) -> Result<&'static Variable, Fmi2Status> {
+    fn lookup(&self, function: &str, vr: u32, base: BaseType) -> Result<&'static Variable, Status> {
         match self.description().variable(vr) {
             Some(v) if v.base == base => Ok(v),
             Some(v) => Err(self.refuse(
-                Fmi2Status::Error,
+                Status::Error,
                 function,
                 format_args!(
                     "value reference {vr} is variable '{}' of type {}, not {}",
                     v.name,
-                    v.base.name(),
-                    base.name()
+                    V::type_name(v.base),
+                    V::type_name(base)
+                ),
+            )),
+            None if Some(vr) == self.time_value_reference() => Err(self.refuse(
+                Status::Error,
+                function,
+                format_args!(
+                    "value reference {vr} is the independent variable 'time' of type {}, not {}",
+                    V::type_name(BaseType::Real),
+                    V::type_name(base)
                 ),
             )),
             None => Err(self.refuse(
-                Fmi2Status::Error,
+                Status::Error,
                 function,
                 format_args!(
                     "unknown value reference {vr} (this FMU has value references 0 to {})",
-                    self.description().variables.len() - 1
+                    self.description().variables.len() - 1 + V::INDEPENDENT_TIME as usize
                 ),
             )),
         }
     }
     /// Whether `var` may be set in the present state (the standard's conditions 1, 3 and 6).
-    fn check_settable(&self, function: &str, var: &Variable) -> Result<(), Fmi2Status> {
+    fn check_settable(&self, function: &str, var: &Variable) -> Result<(), Status> {
         let configurable = var.causality == Causality::Input
             || (var.causality == Causality::Parameter && var.initial == Initial::Exact);
-        let ok = match self.state {
+        let ok = match self.state() {
             State::Instantiated | State::InitializationMode => configurable,
             State::StepComplete => {
                 var.causality == Causality::Input
@@ -53,24 +62,25 @@ impl<M: FmuModel> Instance<M> {
             return Ok(());
         }
         let why = match (var.causality, var.variability) {
-            (Causality::Parameter, Variability::Fixed) => {
-                "is a fixed parameter: it can only be set before fmi2ExitInitializationMode"
-            }
-            (Causality::Output, _) => "is an output: it cannot be set",
-            _ => "cannot be set in this state",
+            (Causality::Parameter, Variability::Fixed) => format!(
+                "is a fixed parameter: it can only be set before {}",
+                self.name(Function::ExitInitializationMode)
+            ),
+            (Causality::Output, _) => "is an output: it cannot be set".into(),
+            _ => "cannot be set in this state".into(),
         };
         Err(self.refuse(
-            Fmi2Status::Error,
+            Status::Error,
             function,
             format_args!("variable '{}' (value reference {}) {why}", var.name, var.vr),
         ))
     }
-    fn check_range(&self, function: &str, var: &Variable, value: f64) -> Result<(), Fmi2Status> {
+    fn check_range(&self, function: &str, var: &Variable, value: f64) -> Result<(), Status> {
         let below = var.min.is_some_and(|lo| value < lo);
         let above = var.max.is_some_and(|hi| value > hi);
         if below || above {
             return Err(self.refuse(
-                Fmi2Status::Error,
+                Status::Error,
                 function,
                 format_args!(
                     "variable '{}' (value reference {}): value {value} is outside [{}, {}]",
@@ -83,8 +93,9 @@ impl<M: FmuModel> Instance<M> {
         }
         Ok(())
     }
-    /// The common part of the fmi2GetXxx functions: state, value references, types, then
-    /// each value read and `validate`d.
+    /// The common part of the Get functions: state, value references, types, then each value
+    /// read and `validate`d; `time` answers the independent variable.
+    #[allow(clippy::too_many_arguments)]
     fn get_values<T: Copy>(
         &mut self,
         function: &'static str,
@@ -92,12 +103,20 @@ impl<M: FmuModel> Instance<M> {
         vrs: &[u32],
         values: &mut [T],
         read: impl Fn(&mut M, u32) -> Option<T>,
-        validate: impl Fn(&Self, &Variable, T) -> Result<(), Fmi2Status>,
-    ) -> Fmi2Status {
+        validate: impl Fn(&Self, &Variable, T) -> Result<(), Status>,
+        time: impl Fn(f64) -> Option<T>,
+    ) -> Status {
         if let Err(s) = self.check(Call::Get, function) {
             return s;
         }
+        let time_vr = self.time_value_reference();
         for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+            if Some(vr) == time_vr {
+                if let Some(t) = time(self.time) {
+                    *out = t;
+                    continue;
+                }
+            }
             let var = match self.lookup(function, vr, base) {
                 Ok(v) => v,
                 Err(s) => return s,
@@ -110,11 +129,11 @@ impl<M: FmuModel> Instance<M> {
             }
             *out = x;
         }
-        Fmi2Status::Ok
+        Status::Ok
     }
-    /// The common part of the fmi2SetXxx functions: everything is checked (state, value
-    /// reference, type, settable in this state, `validate`) before anything is written, so that
-    /// a refused call sets nothing.
+    /// The common part of the Set functions: everything is checked (state, value reference,
+    /// type, settable in this state, `validate`) before anything is written, so that a refused
+    /// call sets nothing.
     fn set_values<T: Copy>(
         &mut self,
         function: &'static str,
@@ -122,12 +141,22 @@ impl<M: FmuModel> Instance<M> {
         vrs: &[u32],
         values: &[T],
         write: impl Fn(&mut M, u32, T) -> bool,
-        validate: impl Fn(&Self, &Variable, T) -> Result<(), Fmi2Status>,
-    ) -> Fmi2Status {
+        validate: impl Fn(&Self, &Variable, T) -> Result<(), Status>,
+    ) -> Status {
         if let Err(s) = self.check(Call::Set, function) {
             return s;
         }
+        let time_vr = self.time_value_reference();
         for (&vr, &x) in vrs.iter().zip(values) {
+            if Some(vr) == time_vr && base == BaseType::Real {
+                return self.refuse(
+                    Status::Error,
+                    function,
+                    format_args!(
+                        "value reference {vr} is the independent variable 'time': it cannot be set (its value is the communication point)"
+                    ),
+                );
+            }
             let var = match self.lookup(function, vr, base) {
                 Ok(v) => v,
                 Err(s) => return s,
@@ -144,11 +173,11 @@ impl<M: FmuModel> Instance<M> {
                 return self.not_implemented(function, &self.description().variables[vr as usize]);
             }
         }
-        Fmi2Status::Ok
+        Status::Ok
     }
-    fn not_implemented(&self, function: &str, var: &Variable) -> Fmi2Status {
+    fn not_implemented(&self, function: &str, var: &Variable) -> Status {
         self.refuse(
-            Fmi2Status::Error,
+            Status::Error,
             function,
             format_args!(
                 "variable '{}' (value reference {}) is not implemented by the model",
@@ -156,105 +185,108 @@ impl<M: FmuModel> Instance<M> {
             ),
         )
     }
-    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Fmi2Status {
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
+        let f = self.name(Function::GetReal);
         self.get_values(
-            "fmi2GetReal",
+            f,
             BaseType::Real,
             vrs,
             values,
             M::get_real,
-            |me, var, x| {
+            move |me, var, x| {
                 if x.is_finite() {
                     return Ok(());
                 }
                 Err(me.refuse(
-                    Fmi2Status::Error,
-                    "fmi2GetReal",
+                    Status::Error,
+                    f,
                     format_args!(
                         "variable '{}' (value reference {}) has the non-finite value {x} at t = {}",
                         var.name, var.vr, me.time
                     ),
                 ))
             },
+            Some,
         )
     }
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Fmi2Status {
-        const F: &str = "fmi2SetReal";
-        self.set_values(F, BaseType::Real, vrs, values, M::set_real, |me, var, x| {
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        let f = self.name(Function::SetReal);
+        self.set_values(f, BaseType::Real, vrs, values, M::set_real, move |me, var, x| {
             if !x.is_finite() {
                 return Err(me.refuse(
-                    Fmi2Status::Error,
-                    F,
+                    Status::Error,
+                    f,
                     format_args!(
                         "variable '{}' (value reference {}): value {x} is not finite; the value was not set",
                         var.name, var.vr
                     ),
                 ));
             }
-            me.check_range(F, var, x)
+            me.check_range(f, var, x)
         })
     }
-    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Fmi2Status {
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Status {
+        let f = self.name(Function::GetInteger);
         self.get_values(
-            "fmi2GetInteger",
+            f,
             BaseType::Integer,
             vrs,
             values,
             M::get_integer,
             |_, _, _| Ok(()),
+            |_| None,
         )
     }
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Fmi2Status {
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        let f = self.name(Function::SetInteger);
         self.set_values(
-            "fmi2SetInteger",
+            f,
             BaseType::Integer,
             vrs,
             values,
             M::set_integer,
-            |me, var, x| me.check_range("fmi2SetInteger", var, x as f64),
+            move |me, var, x| me.check_range(f, var, x as f64),
         )
     }
-    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Fmi2Status {
-        let read = |m: &mut M, vr| m.get_boolean(vr).map(i32::from);
+    /// Boolean values as C integers: fmi2Boolean is an `int`, fmi3Boolean a one-byte `bool`
+    /// that the export layer reads as a byte (any byte but 0 is true).
+    pub fn get_boolean<B: From<bool> + Copy>(&mut self, vrs: &[u32], values: &mut [B]) -> Status {
+        let f = self.name(Function::GetBoolean);
+        let read = |m: &mut M, vr| m.get_boolean(vr).map(B::from);
         self.get_values(
-            "fmi2GetBoolean",
+            f,
             BaseType::Boolean,
             vrs,
             values,
             read,
             |_, _, _| Ok(()),
+            |_| None,
         )
     }
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Fmi2Status {
-        // C truth: any non-zero fmi2Boolean is fmi2True.
-        let write = |m: &mut M, vr, x: i32| m.set_boolean(vr, x != 0);
-        self.set_values(
-            "fmi2SetBoolean",
-            BaseType::Boolean,
-            vrs,
-            values,
-            write,
-            |_, _, _| Ok(()),
-        )
+    pub fn set_boolean<B: Into<i64> + Copy>(&mut self, vrs: &[u32], values: &[B]) -> Status {
+        let f = self.name(Function::SetBoolean);
+        // C truth: any non-zero value is true.
+        let write = |m: &mut M, vr, x: B| m.set_boolean(vr, x.into() != 0);
+        self.set_values(f, BaseType::Boolean, vrs, values, write, |_, _, _| Ok(()))
     }
-    pub fn string_access(&mut self, function: &str, call: Call, vrs: &[u32]) -> Fmi2Status {
+    pub fn string_access(&mut self, function: &str, call: Call, vrs: &[u32]) -> Status {
         if let Err(s) = self.check(call, function) {
             return s;
         }
         match vrs.first() {
-            None => Fmi2Status::Ok,
+            None => Status::Ok,
             Some(&vr) => match self.description().variable(vr) {
                 Some(v) => self.refuse(
-                    Fmi2Status::Error,
+                    Status::Error,
                     function,
                     format_args!(
                         "value reference {vr} is variable '{}' of type {}, not String (this FMU has no String variables)",
                         v.name,
-                        v.base.name()
+                        V::type_name(v.base)
                     ),
                 ),
                 None => self.refuse(
-                    Fmi2Status::Error,
+                    Status::Error,
                     function,
                     format_args!("unknown value reference {vr} (this FMU has no String variables)"),
                 ),

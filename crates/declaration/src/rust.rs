@@ -54,10 +54,25 @@ fn capitalized(s: &str) -> String {
         .unwrap_or_default()
 }
 
-/// The module `md::<model>` of the FMI layer: GUID, final XML (`xml_file` in OUT_DIR), value
-/// references, the variable table, and the macro `<model>_binding!()` that writes the six
-/// get/set methods of the FMU crate's `FmuModel` implementation.
-pub fn description_module(m: &Model, guid: &str, handle_tag: u64, xml_file: &str) -> String {
+/// What identifies a model description of each version: the FMI 2.0 GUID and the FMI 3.0
+/// instantiation token, each with the file in OUT_DIR that holds the final XML.
+pub struct Identities<'a> {
+    pub guid: &'a str,
+    pub xml_file: &'a str,
+    pub token: &'a str,
+    pub xml3_file: &'a str,
+}
+
+/// The module `md::<model>` of the FMI layer: GUID and instantiation token, the final XMLs of
+/// both versions, value references, the variable table, and the macro `<model>_binding!()`
+/// that writes the six get/set methods of the FMU crate's `FmuModel` implementation.
+pub fn description_module(m: &Model, ids: &Identities, handle_tag: u64) -> String {
+    let Identities {
+        guid,
+        xml_file,
+        token,
+        xml3_file,
+    } = ids;
     let module = module_name(&m.name);
     let mut s = String::new();
     let w = &mut s;
@@ -70,9 +85,23 @@ pub fn description_module(m: &Model, guid: &str, handle_tag: u64, xml_file: &str
     let _ = writeln!(w, "    use crate::description::*;");
     let _ = writeln!(w, "    pub const MODEL_IDENTIFIER: &str = {:?};", m.name);
     let _ = writeln!(w, "    pub const GUID: &str = {guid:?};");
+    let _ = writeln!(w, "    pub const INSTANTIATION_TOKEN: &str = {token:?};");
     let _ = writeln!(
         w,
         "    pub const MODEL_DESCRIPTION_XML: &str = include_str!(concat!(env!(\"OUT_DIR\"), \"/{xml_file}\"));"
+    );
+    let _ = writeln!(
+        w,
+        "    pub const MODEL_DESCRIPTION_XML3: &str = include_str!(concat!(env!(\"OUT_DIR\"), \"/{xml3_file}\"));"
+    );
+    let _ = writeln!(
+        w,
+        "    /// The value reference of the independent variable `time` (FMI 3.0 only)."
+    );
+    let _ = writeln!(
+        w,
+        "    pub const TIME: u32 = {};",
+        crate::fmi3::time_value_reference(m)
     );
     let _ = writeln!(
         w,
@@ -134,7 +163,7 @@ pub fn description_module(m: &Model, guid: &str, handle_tag: u64, xml_file: &str
     let _ = writeln!(w, "    ];");
     let _ = writeln!(
         w,
-        "    pub static DESCRIPTION: ModelDescription = ModelDescription {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, xml: MODEL_DESCRIPTION_XML, variables: VARIABLES, log_categories: LOG_CATEGORIES, parameter_fields: PARAMETER_FIELDS, default_stop_time: {:?}, handle_tag: {handle_tag:#018x} }};",
+        "    pub static DESCRIPTION: ModelDescription = ModelDescription {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, xml: MODEL_DESCRIPTION_XML, instantiation_token: INSTANTIATION_TOKEN, xml3: MODEL_DESCRIPTION_XML3, variables: VARIABLES, log_categories: LOG_CATEGORIES, parameter_fields: PARAMETER_FIELDS, default_stop_time: {:?}, handle_tag: {handle_tag:#018x} }};",
         m.stop_time
     );
     let _ = writeln!(w, "}}");

@@ -2,13 +2,19 @@
 //! [`FmuModel`]: an `fmi2FMUstate` is a handle tagged with its model's number.
 #![allow(clippy::missing_safety_doc)]
 
-use super::super::handles::{
-    array, array_mut, free_state, null_array, state_handle, store_state, with_instance,
-};
 use super::super::*;
-use crate::instance::{FmuModel, Instance};
+use super::{with_instance, Instance};
+use crate::handles::{array, array_mut, null_array};
+use crate::instance::FmuModel;
+use crate::standard::Fmi2;
 use crate::state::Call;
 use libc::size_t;
+
+unsafe fn state_handle<'a, M: FmuModel>(
+    state: Fmi2FmuState,
+) -> Option<&'a mut crate::handles::StateHandle<M, Fmi2>> {
+    crate::handles::state_handle::<M, Fmi2>(state)
+}
 
 fn bad_state<M: FmuModel>(s: &Instance<M>, function: &str) -> Fmi2Status {
     s.refuse_call(
@@ -49,7 +55,7 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: Fmi2Component, state: *mut Fmi2FmuSt
         }
         match s.get_fmu_state() {
             Ok(snapshot) => {
-                store_state(state, snapshot);
+                crate::handles::store_state::<M, Fmi2>(state, snapshot);
                 Fmi2Status::Ok
             }
             Err(status) => status,
@@ -82,7 +88,7 @@ pub unsafe fn free_fmu_state<M: FmuModel>(
         if state_handle::<M>(*state).is_none() {
             return bad_state(s, F);
         }
-        free_state::<M>(*state);
+        crate::handles::free_state::<M, Fmi2>(*state);
         *state = std::ptr::null_mut();
         Fmi2Status::Ok
     })
@@ -168,7 +174,7 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
         };
         match s.deserialize_fmu_state(data) {
             Ok(snapshot) => {
-                store_state(state, snapshot);
+                crate::handles::store_state::<M, Fmi2>(state, snapshot);
                 Fmi2Status::Ok
             }
             Err(status) => status,

@@ -15,13 +15,11 @@
 //! detected and answered with fmi2Error.
 #![allow(clippy::missing_safety_doc)]
 
-use super::handles::{
-    array, array_mut, component, component_magic, free_component, null_array, with_instance,
-    Component,
-};
 use super::*;
-use crate::instance::{FmuModel, Instance};
+use crate::handles::{array, array_mut, component, free_component, new_component, null_array};
+use crate::instance::FmuModel;
 use crate::logger::{Category, Logger};
+use crate::standard::Fmi2;
 use crate::state::{Call, State};
 use libc::{c_char, size_t};
 use std::ffi::CStr;
@@ -29,6 +27,18 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 mod fmu_state;
 pub use fmu_state::*;
+
+/// The instance type of the FMI 2.0 exports.
+type Instance<M> = crate::instance::Instance<M, Fmi2>;
+
+/// [`crate::handles::with_instance`] for an FMI 2.0 component.
+fn with_instance<M: FmuModel>(
+    c: Fmi2Component,
+    function: &'static str,
+    f: impl FnOnce(&mut Instance<M>) -> Fmi2Status,
+) -> Fmi2Status {
+    crate::handles::with_instance::<M, Fmi2>(c, function, f)
+}
 
 // ---------------------------------------------------------------------------------------------
 // Common functions
@@ -131,11 +141,7 @@ pub unsafe fn instantiate<M: FmuModel>(
                 ours.model_identifier, ours.guid
             ));
         }
-        let comp = Box::new(Component {
-            magic: component_magic::<M>(),
-            instance: Instance::<M>::new(logger),
-        });
-        Box::into_raw(comp) as Fmi2Component
+        new_component(Instance::<M>::new(logger))
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
@@ -143,7 +149,7 @@ pub unsafe fn instantiate<M: FmuModel>(
 /// `fmi2FreeInstance`.
 pub unsafe fn free_instance<M: FmuModel>(c: Fmi2Component) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        let Some(comp) = component::<M>(c) else {
+        let Some(comp) = component::<M, Fmi2>(c) else {
             return;
         };
         if comp
@@ -153,7 +159,7 @@ pub unsafe fn free_instance<M: FmuModel>(c: Fmi2Component) {
         {
             return;
         }
-        free_component::<M>(c);
+        free_component::<M, Fmi2>(c);
     }));
 }
 

@@ -1,0 +1,165 @@
+//! The FMI 3.0 `modelDescription.xml` of a declaration (FMI 3.0.2, 2.4 and 4.3): the same
+//! variables, names, units, causality, variability, start values and structure as the FMI 2.0
+//! one ([`crate::fmi2`], whose checks it relies on), in the types of 3.0 (Float64, Int32,
+//! Boolean), with the independent variable `time` that 3.0 requires, its value reference the
+//! one after the model's variables.
+
+use crate::fmi2::escape;
+use crate::parse::{Model, Var};
+use crate::units;
+use std::collections::BTreeSet;
+use std::fmt::Write as _;
+
+/// The FMI 3.0 element name of a declared base type.
+pub fn type_name(base: &str) -> &'static str {
+    match base {
+        "Real" => "Float64",
+        "Integer" => "Int32",
+        "Boolean" => "Boolean",
+        other => panic!("no FMI 3.0 type for {other}"),
+    }
+}
+
+/// The value reference of the independent variable `time`.
+pub fn time_value_reference(m: &Model) -> u32 {
+    m.variables.len() as u32
+}
+
+/// The FMI 3.0 modelDescription.xml, with `token` as the instantiation token and the version
+/// number `version`.
+pub fn model_description(m: &Model, token: &str, version: &str) -> String {
+    let mut x = String::new();
+    let w = &mut x;
+    let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        w,
+        r#"<!-- Written by build.rs from modelDescription/{name}.xml, the declaration of every variable. -->
+<fmiModelDescription
+  fmiVersion="3.0"
+  modelName="{name}"
+  instantiationToken="{token}"
+  description="{description}"
+  author="flexible-joint-fmu developers"
+  version="{version}"
+  generationTool="flexible-joint-fmu build.rs"
+  variableNamingConvention="structured">
+  <CoSimulation
+    modelIdentifier="{name}"
+    canHandleVariableCommunicationStepSize="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="false"
+    providesAdjointDerivatives="false"
+    providesPerElementDependencies="false"
+    maxOutputDerivativeOrder="0"
+    providesIntermediateUpdate="false"
+    mightReturnEarlyFromDoStep="false"
+    canReturnEarlyAfterIntermediateUpdate="false"
+    hasEventMode="false"
+    providesEvaluateDiscreteStates="false"/>"#,
+        name = m.name,
+        description = escape(&m.description),
+    );
+    let used: BTreeSet<&str> = m
+        .variables
+        .iter()
+        .filter_map(|v| v.unit.as_deref())
+        .chain(["s"])
+        .collect();
+    let _ = writeln!(w, "  <UnitDefinitions>");
+    for u in used {
+        let e = units::parse(u).expect("checked");
+        let base = units::base_unit_attributes(&e);
+        let _ = writeln!(
+            w,
+            r#"    <Unit name="{}"><BaseUnit{base}/></Unit>"#,
+            escape(u)
+        );
+    }
+    let _ = writeln!(w, "  </UnitDefinitions>");
+    let _ = writeln!(w, "  <LogCategories>");
+    for (name, description) in &m.categories {
+        let _ = writeln!(
+            w,
+            r#"    <Category name="{name}" description="{}"/>"#,
+            escape(description)
+        );
+    }
+    let _ = writeln!(w, "  </LogCategories>");
+    let _ = writeln!(
+        w,
+        r#"  <DefaultExperiment startTime="0" stopTime="{}" stepSize="{}"/>"#,
+        m.stop_time, m.step_size
+    );
+    let _ = writeln!(w, "  <ModelVariables>");
+    let _ = writeln!(
+        w,
+        r#"    <Float64 name="time" valueReference="{}" causality="independent" variability="continuous" unit="s" description="Simulation time: the communication point the last fmi3DoStep reached"/>"#,
+        time_value_reference(m)
+    );
+    for v in &m.variables {
+        let initial = if v.initial.is_empty() {
+            String::new()
+        } else {
+            format!(r#" initial="{}""#, v.initial)
+        };
+        let mut attributes = String::new();
+        for (key, value) in [
+            ("unit", &v.unit),
+            ("min", &v.min),
+            ("max", &v.max),
+            ("start", &v.start),
+        ] {
+            if let Some(value) = value {
+                let _ = write!(attributes, r#" {key}="{}""#, escape(value));
+            }
+        }
+        let _ = writeln!(
+            w,
+            r#"    <{} name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{initial}{attributes}/>"#,
+            type_name(&v.base),
+            escape(&v.name),
+            v.vr,
+            escape(&v.description),
+            v.causality,
+            v.variability
+        );
+    }
+    let _ = writeln!(w, "  </ModelVariables>");
+    let _ = writeln!(w, "  <ModelStructure>");
+    let outputs: Vec<&Var> = m
+        .variables
+        .iter()
+        .filter(|v| v.causality == "output")
+        .collect();
+    let vr_of = |name: &str| {
+        m.variables
+            .iter()
+            .find(|v| v.name == name)
+            .expect("checked")
+            .vr
+    };
+    for v in &outputs {
+        let deps: Vec<String> = v
+            .depends_on
+            .as_ref()
+            .expect("outputs have dependencies")
+            .iter()
+            .map(|d| vr_of(d).to_string())
+            .collect();
+        let _ = writeln!(
+            w,
+            r#"    <Output valueReference="{}" dependencies="{}"/>"#,
+            v.vr,
+            deps.join(" ")
+        );
+    }
+    // Outputs with initial="calculated" (FMI 3.0.2, 2.4.8): all of them.
+    for v in &outputs {
+        let _ = writeln!(w, r#"    <InitialUnknown valueReference="{}"/>"#, v.vr);
+    }
+    let _ = writeln!(w, "  </ModelStructure>");
+    let _ = writeln!(w, "</fmiModelDescription>");
+    x
+}
