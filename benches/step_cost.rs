@@ -7,7 +7,7 @@
 //! cargo bench --bench step_cost
 
 mod api {
-    pub use controller_fmu::fmi2_api::*;
+    pub use controller_fmi2::fmi2_api::*;
     pub use flexible_joint_fmu::md::flexible_joint_controller as md;
 }
 #[path = "../tests/common/mod.rs"]

@@ -13,6 +13,7 @@
 //!   version exports its API with [`export_fmi2`] or [`export_fmi3`], one binary per FMU.
 
 pub mod description;
+pub mod exports;
 pub mod fmi2;
 pub mod fmi3;
 mod handles;

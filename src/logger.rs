@@ -164,13 +164,24 @@ impl Logger {
         }
     }
 
+    /// Sends `message` whatever the switches say, if there is a callback: the reason an
+    /// instantiation failed, which the standards want logged (FMI 3.0, 2.3: "If a null pointer
+    /// is returned, then instantiation failed. In that case, logMessage is called with
+    /// detailed information about the reason").
+    pub fn log_always(&self, status: Status, category: Category, message: &str) {
+        self.send(status, category, message);
+    }
+
     /// Sends `message`, with `#` doubled (the standards' escape character): FMI 2.0 as
     /// `logger(env, instanceName, status, category, "%s", message)`, so that the text is never
     /// read as a format; FMI 3.0 as `logMessage(env, status, category, message)`.
     pub fn log(&self, status: Status, category: Category, message: &str) {
-        if !self.is_enabled(category) {
-            return;
+        if self.is_enabled(category) {
+            self.send(status, category, message);
         }
+    }
+
+    fn send(&self, status: Status, category: Category, message: &str) {
         let escaped = message.replace('#', "##");
         let text = to_c_string(&escaped);
         let category = self.category_names[category.index()].as_ptr();

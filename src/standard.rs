@@ -28,6 +28,9 @@ pub enum Function {
     SetBoolean,
     GetFmuState,
     SetFmuState,
+    FreeFmuState,
+    SerializedFmuStateSize,
+    SerializeFmuState,
     DeserializeFmuState,
     DoStep,
 }
@@ -103,6 +106,9 @@ impl Standard for Fmi2 {
             Function::SetBoolean => "fmi2SetBoolean",
             Function::GetFmuState => "fmi2GetFMUstate",
             Function::SetFmuState => "fmi2SetFMUstate",
+            Function::FreeFmuState => "fmi2FreeFMUstate",
+            Function::SerializedFmuStateSize => "fmi2SerializedFMUstateSize",
+            Function::SerializeFmuState => "fmi2SerializeFMUstate",
             Function::DeserializeFmuState => "fmi2DeSerializeFMUstate",
             Function::DoStep => "fmi2DoStep",
         }
@@ -180,6 +186,9 @@ impl Standard for Fmi3 {
             Function::SetBoolean => "fmi3SetBoolean",
             Function::GetFmuState => "fmi3GetFMUState",
             Function::SetFmuState => "fmi3SetFMUState",
+            Function::FreeFmuState => "fmi3FreeFMUState",
+            Function::SerializedFmuStateSize => "fmi3SerializedFMUStateSize",
+            Function::SerializeFmuState => "fmi3SerializeFMUState",
             Function::DeserializeFmuState => "fmi3DeserializeFMUState",
             Function::DoStep => "fmi3DoStep",
         }

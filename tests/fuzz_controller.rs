@@ -1,7 +1,7 @@
 //! The API fuzzer (tests/fuzz) on the FlexibleJointController FMU.
 
 mod api {
-    pub use controller_fmu::fmi2_api::*;
+    pub use controller_fmi2::fmi2_api::*;
     pub use flexible_joint_fmu::md::flexible_joint_controller as md;
 }
 mod common;

@@ -2,7 +2,7 @@
 
 mod api {
     pub use flexible_joint_fmu::md::flexible_joint_plant as md;
-    pub use plant_fmu::fmi2_api::*;
+    pub use plant_fmi2::fmi2_api::*;
 }
 mod common;
 mod fuzz;

@@ -4,7 +4,7 @@
 
 mod alloc_counter;
 mod api {
-    pub use controller_fmu::fmi2_api::*;
+    pub use controller_fmi2::fmi2_api::*;
     pub use flexible_joint_fmu::md::flexible_joint_controller as md;
 }
 mod common;

@@ -5,7 +5,7 @@
 mod alloc_counter;
 mod api {
     pub use flexible_joint_fmu::md::flexible_joint_plant as md;
-    pub use plant_fmu::fmi2_api::*;
+    pub use plant_fmi2::fmi2_api::*;
 }
 mod common;
 

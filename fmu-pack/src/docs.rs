@@ -60,7 +60,22 @@ fn markdown_table(markdown: &str, heading: &str) -> Option<String> {
 
 /// `documentation/index.html` of one FMU: its equations, the deviations from the paper, the
 /// variable table with units and start values, the citation, and its Fig. 3 run.
-pub fn documentation(model: &ModelDescription) -> Result<String, String> {
+pub fn documentation(model: &ModelDescription, version: u8) -> Result<String, String> {
+    let (standard, identity) = match version {
+        3 => (
+            "FMI 3.0 Co-Simulation FMU (x86_64-linux)",
+            format!("Instantiation token {}", model.instantiation_token),
+        ),
+        _ => (
+            "FMI 2.0 Co-Simulation FMU (linux64)",
+            format!("GUID {}", model.guid),
+        ),
+    };
+    let type_name = |b: BaseType| match (version, b) {
+        (3, BaseType::Real) => "Float64",
+        (3, BaseType::Integer) => "Int32",
+        (_, b) => b.name(),
+    };
     let root = workspace_root();
     let id = model.model_identifier;
     let read =
@@ -106,7 +121,7 @@ pub fn documentation(model: &ModelDescription) -> Result<String, String> {
             "<tr><td><code>{}</code></td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             v.name,
             v.causality,
-            v.base.name(),
+            type_name(v.base),
             escape(v.unit),
             start,
             escape(v.description)
@@ -120,22 +135,21 @@ pub fn documentation(model: &ModelDescription) -> Result<String, String> {
 td,th{{border:1px solid #aaa;padding:2px 6px;vertical-align:top}} pre{{background:#f4f4f4;padding:0.5em}}</style></head>
 <body>
 <h1>{id}</h1>
-<p>FMI 2.0 Co-Simulation FMU (linux64) of W. Chatlatanagulchai and P. H. Meckl, <i>Backstepping
+<p>{standard} of W. Chatlatanagulchai and P. H. Meckl, <i>Backstepping
 High-Order Differential Neural Network Control of Flexible-Joint Manipulator</i> (Purdue
-University). GUID {guid}.</p>
+University). {identity}.</p>
 {fragment}
 <h2>{title}</h2>
 {tables}
 <h2>Variables</h2>
-<p>Parameters are fixed: set them before <code>fmi2ExitInitializationMode</code>.</p>
+<p>Parameters are fixed: set them before <code>fmi{version}ExitInitializationMode</code>.</p>
 {vars}
 <h2>The Fig. 3 scenario in closed loop</h2>
 <p>Plant FMU and controller FMU co-simulated with fmpy at 1 ms for 40 s (deadzone, backlash,
 white noise, payload ×3 windows, the arctan term of d_a1, d_a4 read as ×0.01).</p>
 <img src="fig3_headline.png" alt="the twelve panels of Fig. 3" style="max-width:100%">
 </body></html>
-"#,
-        guid = model.guid
+"#
     ))
 }
 

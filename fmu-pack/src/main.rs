@@ -19,26 +19,45 @@ pub(crate) struct Fmu {
     library: &'static str,
     /// A model for measurements only (it goes into `dist/bench/`).
     bench_only: bool,
+    /// The FMI version of the library: 2 (`dist/`) or 3 (`dist/fmi3/`).
+    version: u8,
 }
 
-pub(crate) const FMUS: [Fmu; 3] = [
+pub(crate) const FMUS: [Fmu; 5] = [
     Fmu {
         description: &md::flexible_joint_plant::DESCRIPTION,
-        package: "plant-fmu",
-        library: "libplant_fmu.so",
+        package: "plant-fmi2",
+        library: "libplant_fmi2.so",
         bench_only: false,
+        version: 2,
     },
     Fmu {
         description: &md::flexible_joint_controller::DESCRIPTION,
-        package: "controller-fmu",
-        library: "libcontroller_fmu.so",
+        package: "controller-fmi2",
+        library: "libcontroller_fmi2.so",
         bench_only: false,
+        version: 2,
     },
     Fmu {
         description: &md::pass_through::DESCRIPTION,
         package: "pass-through-fmu",
         library: "libpass_through_fmu.so",
         bench_only: true,
+        version: 2,
+    },
+    Fmu {
+        description: &md::flexible_joint_plant::DESCRIPTION,
+        package: "plant-fmi3",
+        library: "libplant_fmi3.so",
+        bench_only: false,
+        version: 3,
+    },
+    Fmu {
+        description: &md::flexible_joint_controller::DESCRIPTION,
+        package: "controller-fmi3",
+        library: "libcontroller_fmi3.so",
+        bench_only: false,
+        version: 3,
     },
 ];
 
@@ -46,7 +65,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 const USAGE: &str = "\
-fmu-pack: build the flexible-joint cdylib and pack the FMI 2.0 Co-Simulation FMUs
+fmu-pack: build the flexible-joint libraries and pack the FMI 2.0 and FMI 3.0 Co-Simulation FMUs
 
 Usage: cargo run --release -p fmu-pack -- [OPTIONS]
 
@@ -61,11 +80,15 @@ Options:
   -h, --help     print this help
 
 Writes:
-  DIR/<modelIdentifier>.fmu      for FlexibleJointPlant and FlexibleJointController: modelDescription.xml
-                                 at the root, binaries/linux64/<modelIdentifier>.so, documentation/
+  DIR/<modelIdentifier>.fmu      FMI 2.0, for FlexibleJointPlant and FlexibleJointController:
+                                 modelDescription.xml at the root, binaries/linux64/<modelIdentifier>.so,
+                                 documentation/
+  DIR/fmi3/<modelIdentifier>.fmu the same models in FMI 3.0: binaries/x86_64-linux/<modelIdentifier>.so
   DIR/bench/PassThrough.fmu      a trivial model from the same FMI layer, for measuring masters
-  DIR/FlexibleJointLoop.ssp      the closed loop as an SSP 1.0 package (both FMUs, connections, parameters)
-  DIR/include/flexible_joint_fmi2.h   the C header of the exported FMI API (cbindgen)
+  DIR/FlexibleJointLoop.ssp      the closed loop as an SSP 1.0 package (the FMI 2.0 FMUs, connections,
+                                 parameters)
+  DIR/include/flexible_joint_fmi2.h, flexible_joint_fmi3.h
+                                 the C headers of the exported FMI APIs (cbindgen)
 
 Environment: CARGO (the cargo to build with; default `cargo`), CARGO_TARGET_DIR.";
 
@@ -148,12 +171,17 @@ fn run(opts: &Options) -> Result<(), String> {
     let libraries = target_dir().join(if opts.release { "fmu" } else { "debug" });
     std::fs::create_dir_all(&opts.out)
         .map_err(|e| format!("cannot create {}: {e}", opts.out.display()))?;
-    let header = header::write_header(&opts.out)?;
+    let headers = [
+        header::write_header(&opts.out, 2)?,
+        header::write_header(&opts.out, 3)?,
+    ];
     for fmu in package::pack(&opts.out, &libraries)? {
         println!("wrote {}", fmu.display());
     }
     println!("wrote {}", package::pack_ssp(&opts.out)?.display());
-    println!("wrote {}", header.display());
+    for header in headers {
+        println!("wrote {}", header.display());
+    }
     Ok(())
 }
 

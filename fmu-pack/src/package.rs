@@ -54,10 +54,14 @@ pub fn pack(out: &Path, libraries: &Path) -> Result<Vec<PathBuf>, String> {
             )
         })?;
         let model = fmu.description;
-        let dir = if fmu.bench_only {
-            out.join("bench")
-        } else {
-            out.to_path_buf()
+        let dir = match (fmu.bench_only, fmu.version) {
+            (true, _) => out.join("bench"),
+            (false, 3) => out.join("fmi3"),
+            (false, _) => out.to_path_buf(),
+        };
+        let (xml, platform) = match fmu.version {
+            3 => (model.xml3, "x86_64-linux"),
+            _ => (model.xml, "linux64"),
         };
         std::fs::create_dir_all(&dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
@@ -65,11 +69,11 @@ pub fn pack(out: &Path, libraries: &Path) -> Result<Vec<PathBuf>, String> {
         let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
             (
                 "modelDescription.xml".into(),
-                model.xml.as_bytes().to_vec(),
+                xml.as_bytes().to_vec(),
                 0o644,
             ),
             (
-                format!("binaries/linux64/{}.so", model.model_identifier),
+                format!("binaries/{platform}/{}.so", model.model_identifier),
                 binary,
                 0o755,
             ),
@@ -79,7 +83,7 @@ pub fn pack(out: &Path, libraries: &Path) -> Result<Vec<PathBuf>, String> {
             let png = std::fs::read(&figure).map_err(|e| format!("{}: {e}", figure.display()))?;
             entries.push((
                 "documentation/index.html".into(),
-                documentation(model)?.into_bytes(),
+                documentation(model, fmu.version)?.into_bytes(),
                 0o644,
             ));
             entries.push(("documentation/fig3_headline.png".into(), png, 0o644));

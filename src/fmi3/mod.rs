@@ -59,3 +59,7 @@ pub type Fmi3ClockUpdateCallback =
 /// `fmi3LockPreemptionCallback`, `fmi3UnlockPreemptionCallback`.
 pub type Fmi3LockPreemptionCallback = unsafe extern "C" fn();
 pub type Fmi3UnlockPreemptionCallback = unsafe extern "C" fn();
+
+pub mod abi;
+mod export_macro;
+pub mod exports;

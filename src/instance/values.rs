@@ -269,28 +269,43 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         let write = |m: &mut M, vr, x: B| m.set_boolean(vr, x.into() != 0);
         self.set_values(f, BaseType::Boolean, vrs, values, write, |_, _, _| Ok(()))
     }
-    pub fn string_access(&mut self, function: &str, call: Call, vrs: &[u32]) -> Status {
+    /// Get or Set of a type this FMU has no variables of: every value reference is refused
+    /// with the type of the variable it is (an empty list is OK).
+    pub fn no_variables_of_type(
+        &mut self,
+        function: &str,
+        type_name: &str,
+        call: Call,
+        vrs: &[u32],
+    ) -> Status {
         if let Err(s) = self.check(call, function) {
             return s;
         }
-        match vrs.first() {
-            None => Status::Ok,
-            Some(&vr) => match self.description().variable(vr) {
-                Some(v) => self.refuse(
-                    Status::Error,
-                    function,
-                    format_args!(
-                        "value reference {vr} is variable '{}' of type {}, not String (this FMU has no String variables)",
-                        v.name,
-                        V::type_name(v.base)
-                    ),
+        let Some(&vr) = vrs.first() else {
+            return Status::Ok;
+        };
+        let real = if Some(vr) == self.time_value_reference() {
+            Some(("time", V::type_name(BaseType::Real)))
+        } else {
+            self.description()
+                .variable(vr)
+                .map(|v| (v.name, V::type_name(v.base)))
+        };
+        match real {
+            Some((name, real_type)) => self.refuse(
+                Status::Error,
+                function,
+                format_args!(
+                    "value reference {vr} is variable '{name}' of type {real_type}, not {type_name} (this FMU has no {type_name} variables)"
                 ),
-                None => self.refuse(
-                    Status::Error,
-                    function,
-                    format_args!("unknown value reference {vr} (this FMU has no String variables)"),
+            ),
+            None => self.refuse(
+                Status::Error,
+                function,
+                format_args!(
+                    "unknown value reference {vr} (this FMU has no {type_name} variables)"
                 ),
-            },
+            ),
         }
     }
 }

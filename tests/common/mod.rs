@@ -3,7 +3,7 @@
 //!
 //! Each test binary drives one FMU crate (each exports the same `fmi2*` symbols, so two cannot
 //! be linked into one binary) and names it in a module `api`:
-//! `mod api { pub use plant_fmu::fmi2_api::*; pub use flexible_joint_fmu::md::flexible_joint_plant as md; }`.
+//! `mod api { pub use plant_fmi2::fmi2_api::*; pub use flexible_joint_fmu::md::flexible_joint_plant as md; }`.
 #![allow(dead_code)] // each test crate uses a part
 
 use crate::api::*;

@@ -21,8 +21,6 @@ use flexible_joint_fmu::description::ModelDescription;
 use flexible_joint_fmu::md::flexible_joint_controller::DESCRIPTION;
 use flexible_joint_fmu::{FmuModel, ModelFailure};
 
-flexible_joint_fmu::export_fmi2!(ControllerFmu);
-
 #[derive(Clone)]
 pub struct ControllerFmu {
     controller: SampledController,

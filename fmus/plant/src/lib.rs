@@ -1,5 +1,6 @@
 //! The FlexibleJointPlant FMU: the [`Plant`] behind the variables declared in
-//! `modelDescription/FlexibleJointPlant.xml`, and the FMI functions of its library. The get/set
+//! `modelDescription/FlexibleJointPlant.xml` (the crates `plant-fmi2` and `plant-fmi3` export
+//! it with the FMI 2.0 and FMI 3.0 functions). The get/set
 //! binding is written from the declaration (`flexible_joint_plant_binding!`); what is left here
 //! is what happens around it: the initial state follows the parameters until the FMU is
 //! initialized, and a step is checked and taken.
@@ -9,13 +10,11 @@ use flexible_joint_fmu::md::flexible_joint_plant::DESCRIPTION;
 use flexible_joint_fmu::{FmuModel, ModelFailure};
 use flexible_joint_plant::{Plant, PlantParams};
 
-flexible_joint_fmu::export_fmi2!(PlantFmu);
-
 flexible_joint_common::codec_struct! {
     #[derive(Clone)]
     pub struct PlantFmu {
         plant: Plant,
-        /// Set by fmi2ExitInitializationMode; before it, changing a parameter re-applies the
+        /// Set when initialization mode is left; before it, changing a parameter re-applies the
         /// initial state so that the initial outputs are those of the new parameters.
         initialized: bool,
     }

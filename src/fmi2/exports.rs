@@ -1,43 +1,34 @@
 //! The 34 functions of the FMI 2.0 common and Co-Simulation APIs for any [`FmuModel`], with
 //! the standard's C arguments. An FMU's library exports them under the standard's names with
-//! [`crate::export_fmi2`], which calls these.
+//! [`crate::export_fmi2`], which calls these. What FMI 3.0 does alike is written once in
+//! [`crate::exports`]; what is FMI 2.0's own is here.
 //!
 //! Every function catches panics (a caught panic logs, poisons the instance and answers
 //! fmi2Fatal), checks the component and every pointer and length, then hands safe Rust values
-//! to the generic [`Instance`].
-//!
-//! # Safety
-//!
-//! The functions are `unsafe` because they take raw pointers. Their contract is the FMI 2.0
-//! standard's: a component is NULL or a pointer returned by `fmi2Instantiate` and not yet
-//! freed, and each array holds at least the length passed with it. Within that contract no
-//! call can cause undefined behaviour; NULL pointers and a NULL or foreign component are
-//! detected and answered with fmi2Error.
+//! to the generic [`crate::Instance`]. See [`crate::exports`] for the safety contract.
 #![allow(clippy::missing_safety_doc)]
 
 use super::*;
-use crate::handles::{array, array_mut, component, free_component, new_component, null_array};
+use crate::exports as shared;
+use crate::handles::new_component;
 use crate::instance::FmuModel;
 use crate::logger::{Category, Logger};
-use crate::standard::Fmi2;
+use crate::standard::{Fmi2, Function};
 use crate::state::{Call, State};
 use libc::{c_char, size_t};
 use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-mod fmu_state;
-pub use fmu_state::*;
-
 /// The instance type of the FMI 2.0 exports.
 type Instance<M> = crate::instance::Instance<M, Fmi2>;
 
-/// [`crate::handles::with_instance`] for an FMI 2.0 component.
+/// [`crate::exports::with_instance`] for an FMI 2.0 component.
 fn with_instance<M: FmuModel>(
     c: Fmi2Component,
     function: &'static str,
     f: impl FnOnce(&mut Instance<M>) -> Fmi2Status,
 ) -> Fmi2Status {
-    crate::handles::with_instance::<M, Fmi2>(c, function, f)
+    shared::with_instance::<M, Fmi2>(c, function, f)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -61,29 +52,7 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
     n_categories: size_t,
     categories: *const Fmi2String,
 ) -> Fmi2Status {
-    const F: &str = "fmi2SetDebugLogging";
-    with_instance::<M>(c, F, |s| {
-        let Some(list) = array(categories, n_categories) else {
-            return null_array(s, F, "categories", n_categories);
-        };
-        let mut names = Vec::with_capacity(list.len());
-        for (i, &p) in list.iter().enumerate() {
-            if p.is_null() {
-                return s.refuse_call(Fmi2Status::Error, F, &format!("categories[{i}] is NULL"));
-            }
-            match CStr::from_ptr(p).to_str() {
-                Ok(name) => names.push(name),
-                Err(_) => {
-                    return s.refuse_call(
-                        Fmi2Status::Error,
-                        F,
-                        &format!("categories[{i}] is not UTF-8"),
-                    )
-                }
-            }
-        }
-        s.set_debug_logging(logging_on != FMI2_FALSE, &names)
-    })
+    shared::set_debug_logging::<M, Fmi2>(c, logging_on != FMI2_FALSE, n_categories, categories)
 }
 
 /// `fmi2Instantiate`: a new instance of `M`, or NULL (after logging why) for a NULL or wrong
@@ -104,11 +73,7 @@ pub unsafe fn instantiate<M: FmuModel>(
         let Some(callback) = callbacks.logger else {
             return std::ptr::null_mut();
         };
-        let name = if instance_name.is_null() {
-            None
-        } else {
-            CStr::from_ptr(instance_name).to_str().ok()
-        };
+        let name = shared::instance_name(instance_name);
         let logger = Logger::new(
             callback,
             callbacks.component_environment,
@@ -148,19 +113,7 @@ pub unsafe fn instantiate<M: FmuModel>(
 
 /// `fmi2FreeInstance`.
 pub unsafe fn free_instance<M: FmuModel>(c: Fmi2Component) {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        let Some(comp) = component::<M, Fmi2>(c) else {
-            return;
-        };
-        if comp
-            .instance
-            .check_call(Call::FreeInstance, "fmi2FreeInstance")
-            != Fmi2Status::Ok
-        {
-            return;
-        }
-        free_component::<M, Fmi2>(c);
-    }));
+    shared::free_instance::<M, Fmi2>(c)
 }
 
 /// `fmi2SetupExperiment`, the tolerance and the stop time given if defined.
@@ -184,59 +137,17 @@ pub unsafe fn enter_initialization_mode<M: FmuModel>(c: Fmi2Component) -> Fmi2St
 
 /// `fmi2ExitInitializationMode`.
 pub unsafe fn exit_initialization_mode<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2ExitInitializationMode", |s| {
-        s.exit_initialization_mode()
-    })
+    shared::exit_initialization_mode::<M, Fmi2>(c)
 }
 
 /// `fmi2Terminate`.
 pub unsafe fn terminate<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2Terminate", |s| s.terminate())
+    shared::terminate::<M, Fmi2>(c)
 }
 
 /// `fmi2Reset`.
 pub unsafe fn reset<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2Reset", |s| s.reset())
-}
-
-/// The common part of the fmi2GetXxx functions: pointer and length checks.
-unsafe fn get_values<M: FmuModel, T>(
-    c: Fmi2Component,
-    function: &'static str,
-    vr: *const Fmi2ValueReference,
-    nvr: size_t,
-    value: *mut T,
-    getter: fn(&mut Instance<M>, &[u32], &mut [T]) -> Fmi2Status,
-) -> Fmi2Status {
-    with_instance::<M>(c, function, |s| {
-        let Some(vrs) = array(vr, nvr) else {
-            return null_array(s, function, "vr", nvr);
-        };
-        let Some(values) = array_mut(value, nvr) else {
-            return null_array(s, function, "value", nvr);
-        };
-        getter(s, vrs, values)
-    })
-}
-
-/// The common part of the fmi2SetXxx functions: pointer and length checks.
-unsafe fn set_values<M: FmuModel, T>(
-    c: Fmi2Component,
-    function: &'static str,
-    vr: *const Fmi2ValueReference,
-    nvr: size_t,
-    value: *const T,
-    setter: fn(&mut Instance<M>, &[u32], &[T]) -> Fmi2Status,
-) -> Fmi2Status {
-    with_instance::<M>(c, function, |s| {
-        let Some(vrs) = array(vr, nvr) else {
-            return null_array(s, function, "vr", nvr);
-        };
-        let Some(values) = array(value, nvr) else {
-            return null_array(s, function, "value", nvr);
-        };
-        setter(s, vrs, values)
-    })
+    shared::reset::<M, Fmi2>(c)
 }
 
 /// `fmi2GetReal`.
@@ -246,7 +157,15 @@ pub unsafe fn get_real<M: FmuModel>(
     nvr: size_t,
     value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    get_values(c, "fmi2GetReal", vr, nvr, value, Instance::<M>::get_real)
+    shared::get_values(
+        c,
+        Function::GetReal,
+        vr,
+        nvr,
+        value,
+        None,
+        Instance::<M>::get_real,
+    )
 }
 
 /// `fmi2GetInteger`.
@@ -256,12 +175,13 @@ pub unsafe fn get_integer<M: FmuModel>(
     nvr: size_t,
     value: *mut Fmi2Integer,
 ) -> Fmi2Status {
-    get_values(
+    shared::get_values(
         c,
-        "fmi2GetInteger",
+        Function::GetInteger,
         vr,
         nvr,
         value,
+        None,
         Instance::<M>::get_integer,
     )
 }
@@ -273,12 +193,13 @@ pub unsafe fn get_boolean<M: FmuModel>(
     nvr: size_t,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    get_values(
+    shared::get_values(
         c,
-        "fmi2GetBoolean",
+        Function::GetBoolean,
         vr,
         nvr,
         value,
+        None,
         Instance::<M>::get_boolean,
     )
 }
@@ -290,7 +211,15 @@ pub unsafe fn set_real<M: FmuModel>(
     nvr: size_t,
     value: *const Fmi2Real,
 ) -> Fmi2Status {
-    set_values(c, "fmi2SetReal", vr, nvr, value, Instance::<M>::set_real)
+    shared::set_values(
+        c,
+        Function::SetReal,
+        vr,
+        nvr,
+        value,
+        None,
+        Instance::<M>::set_real,
+    )
 }
 
 /// `fmi2SetInteger`.
@@ -300,12 +229,13 @@ pub unsafe fn set_integer<M: FmuModel>(
     nvr: size_t,
     value: *const Fmi2Integer,
 ) -> Fmi2Status {
-    set_values(
+    shared::set_values(
         c,
-        "fmi2SetInteger",
+        Function::SetInteger,
         vr,
         nvr,
         value,
+        None,
         Instance::<M>::set_integer,
     )
 }
@@ -317,72 +247,114 @@ pub unsafe fn set_boolean<M: FmuModel>(
     nvr: size_t,
     value: *const Fmi2Boolean,
 ) -> Fmi2Status {
-    set_values(
+    shared::set_values(
         c,
-        "fmi2SetBoolean",
+        Function::SetBoolean,
         vr,
         nvr,
         value,
+        None,
         Instance::<M>::set_boolean,
     )
 }
 
-/// The fmi2GetString and fmi2SetString functions: this FMU has no String variables.
-unsafe fn string_access<M: FmuModel, T>(
-    c: Fmi2Component,
-    function: &'static str,
-    call: Call,
-    vr: *const Fmi2ValueReference,
-    nvr: size_t,
-    value: *const T,
-) -> Fmi2Status {
-    with_instance::<M>(c, function, |s| {
-        let Some(vrs) = array(vr, nvr) else {
-            return null_array(s, function, "vr", nvr);
-        };
-        if nvr > 0 && value.is_null() {
-            return null_array(s, function, "value", nvr);
-        }
-        s.string_access(function, call, vrs)
-    })
-}
-
-/// `fmi2GetString`.
+/// `fmi2GetString`: this FMU has no String variables.
 pub unsafe fn get_string<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: size_t,
     value: *mut Fmi2String,
 ) -> Fmi2Status {
-    string_access::<M, _>(
+    shared::no_variables_of_type::<M, Fmi2>(
         c,
         "fmi2GetString",
+        "String",
         Call::Get,
         vr,
         nvr,
-        value as *const Fmi2String,
+        !value.is_null(),
+        None,
     )
 }
 
-/// `fmi2SetString`.
+/// `fmi2SetString`: this FMU has no String variables.
 pub unsafe fn set_string<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: size_t,
     value: *const Fmi2String,
 ) -> Fmi2Status {
-    string_access::<M, _>(c, "fmi2SetString", Call::Set, vr, nvr, value)
+    shared::no_variables_of_type::<M, Fmi2>(
+        c,
+        "fmi2SetString",
+        "String",
+        Call::Set,
+        vr,
+        nvr,
+        !value.is_null(),
+        None,
+    )
+}
+
+// ---------------------------------------------------------------------------------------------
+// FMU state
+// ---------------------------------------------------------------------------------------------
+
+/// `fmi2GetFMUstate`.
+pub unsafe fn get_fmu_state<M: FmuModel>(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    shared::get_fmu_state::<M, Fmi2>(c, state)
+}
+
+/// `fmi2SetFMUstate`.
+pub unsafe fn set_fmu_state<M: FmuModel>(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+    shared::set_fmu_state::<M, Fmi2>(c, state)
+}
+
+/// `fmi2FreeFMUstate`.
+pub unsafe fn free_fmu_state<M: FmuModel>(
+    c: Fmi2Component,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    shared::free_fmu_state::<M, Fmi2>(c, state)
+}
+
+/// `fmi2SerializedFMUstateSize`.
+pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut size_t,
+) -> Fmi2Status {
+    shared::serialized_fmu_state_size::<M, Fmi2>(c, state, size)
+}
+
+/// `fmi2SerializeFMUstate`.
+pub unsafe fn serialize_fmu_state<M: FmuModel>(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: size_t,
+) -> Fmi2Status {
+    shared::serialize_fmu_state::<M, Fmi2>(c, state, bytes as *mut u8, size)
+}
+
+/// `fmi2DeSerializeFMUstate`.
+pub unsafe fn deserialize_fmu_state<M: FmuModel>(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: size_t,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    shared::deserialize_fmu_state::<M, Fmi2>(c, bytes as *const u8, size, state)
 }
 
 /// `fmi2GetDirectionalDerivative`: not supported.
 pub unsafe fn get_directional_derivative<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2GetDirectionalDerivative", |s| {
-        s.unsupported(
-            "fmi2GetDirectionalDerivative",
-            Call::GetDirectionalDerivative,
-            "providesDirectionalDerivative is false in modelDescription.xml",
-        )
-    })
+    shared::unsupported::<M, Fmi2>(
+        c,
+        "fmi2GetDirectionalDerivative",
+        Call::GetDirectionalDerivative,
+        "providesDirectionalDerivative is false in modelDescription.xml",
+    )
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -391,24 +363,22 @@ pub unsafe fn get_directional_derivative<M: FmuModel>(c: Fmi2Component) -> Fmi2S
 
 /// `fmi2SetRealInputDerivatives`: not supported.
 pub unsafe fn set_real_input_derivatives<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2SetRealInputDerivatives", |s| {
-        s.unsupported(
-            "fmi2SetRealInputDerivatives",
-            Call::SetRealInputDerivatives,
-            "canInterpolateInputs is false: inputs are held over each step",
-        )
-    })
+    shared::unsupported::<M, Fmi2>(
+        c,
+        "fmi2SetRealInputDerivatives",
+        Call::SetRealInputDerivatives,
+        "canInterpolateInputs is false: inputs are held over each step",
+    )
 }
 
 /// `fmi2GetRealOutputDerivatives`: not supported.
 pub unsafe fn get_real_output_derivatives<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2GetRealOutputDerivatives", |s| {
-        s.unsupported(
-            "fmi2GetRealOutputDerivatives",
-            Call::GetRealOutputDerivatives,
-            "maxOutputDerivativeOrder is 0",
-        )
-    })
+    shared::unsupported::<M, Fmi2>(
+        c,
+        "fmi2GetRealOutputDerivatives",
+        Call::GetRealOutputDerivatives,
+        "maxOutputDerivativeOrder is 0",
+    )
 }
 
 /// `fmi2DoStep`.
@@ -424,13 +394,12 @@ pub unsafe fn do_step<M: FmuModel>(
 
 /// `fmi2CancelStep`: not supported.
 pub unsafe fn cancel_step<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2CancelStep", |s| {
-        s.unsupported(
-            "fmi2CancelStep",
-            Call::CancelStep,
-            "fmi2DoStep never returns fmi2Pending, so there is no step to cancel",
-        )
-    })
+    shared::unsupported::<M, Fmi2>(
+        c,
+        "fmi2CancelStep",
+        Call::CancelStep,
+        "fmi2DoStep never returns fmi2Pending, so there is no step to cancel",
+    )
 }
 
 /// The common part of the fmi2Get*Status functions: state check, kind check, NULL check.
