@@ -41,7 +41,7 @@ fn models() {
                     y: [x[0], x[1]],
                     command: [0.0; 2],
                 };
-                c.advance(t, 0.001, &m, false).expect("the loop runs");
+                c.advance(t, 0.001, &m).expect("the loop runs");
                 p.set_input(c.state.output);
                 p.step(0.001).expect("the plant steps");
                 t += 0.001;
@@ -144,7 +144,7 @@ fn growth() {
                     y: [y, -y],
                     command: [0.0; 2],
                 };
-                c.advance(t, h, &m, false).expect("the controller samples");
+                c.advance(t, h, &m).expect("the controller samples");
                 k += 1;
                 t = k as f64 * h;
             },

@@ -3,12 +3,16 @@
 //! deadzone, backlash, noise, payload x3 windows), for both readings of the arctan term.
 //! Plain Rust closed loop (crates/closed-loop/src/closed_loop.rs), the master order of the FMU masters.
 //!
-//! cargo run --release --example ablation [-- --stop 40]
+//! cargo run --release --example ablation [-- --stop 40] [--write]
+//!
+//! With `--write`, the table replaces the one between the markers `<!-- ablation: begin -->`
+//! and `<!-- ablation: end -->` of docs/paper-notes.md.
 
 use flexible_joint_controller::observer::ObserverMode;
-use flexible_joint_controller::{ControllerParams, SampledController};
+use flexible_joint_controller::{ControllerParams, OutputTiming, SampledController};
 use flexible_joint_loop::closed_loop::{simulate, Metrics};
 use flexible_joint_plant::{Plant, PlantParams};
+use std::fmt::Write as _;
 
 type Revert = fn(&mut ControllerParams);
 
@@ -99,22 +103,76 @@ fn main() {
             p.hodnn.adaptation.sigma_g = 0.0;
             p.hodnn.adaptation.leak_to_initial = false;
         }),
+        (
+            "D11",
+            "u from the corrected x̂(t), put out at t + h (no prediction)",
+            "7, 8",
+            |p| p.output_timing = OutputTiming::Delayed,
+        ),
+        (
+            "D13",
+            "no supervisor (nor the tracking restart)",
+            "4, 7, 8",
+            |p| p.hodnn.supervisor.enabled = false,
+        ),
+        ("D14", "no tracking restart", "9", |p| {
+            p.hodnn.supervisor.error_limit = 0.0
+        }),
+        ("D15", "no projection of θh", "9", |p| {
+            p.hodnn.adaptation.theta_h_bound = 0.0
+        }),
+        ("D16", "adaptation while u is saturated", "9", |p| {
+            p.hodnn.adaptation.pause_saturated = false
+        }),
+        ("D17", "no reference limit", "IV", |p| {
+            p.reference.limit = 0.0
+        }),
     ];
-    println!("Fig. 3 scenario, {stop} s. Each cell: RMS e1 / e2 (rad); max |e| after 2 s (rad); samples at ±u_max; mean |u_k − u_(k−1)| (N·m)\n");
-    println!("| reverted | paper value | eq. | arctan ×0.01 | arctan as printed |");
-    println!("|---|---|---|---|---|");
+    let write = std::env::args().any(|a| a == "--write");
+    let mut table = String::from(
+        "| reverted | paper value | eq. | arctan ×0.01 | arctan as printed |\n|---|---|---|---|---|\n",
+    );
     for (name, paper, eq, revert) in &rows {
         let a = run(*revert, 0.01, stop, [0.0; 2]);
         let b = run(*revert, 1.0, stop, [0.0; 2]);
-        println!("| {name} | {paper} | {eq} | {} | {} |", cell(&a), cell(&b));
+        let _ = writeln!(
+            table,
+            "| {name} | {paper} | {eq} | {} | {} |",
+            cell(&a),
+            cell(&b)
+        );
     }
-    // D10 changes nothing when the arm starts at θ = 0: measure it from θ(0) = (0.1, −0.2).
+    // D10 and D18 change nothing when the arm starts at θ = 0: measured from θ(0) = (0.1, −0.2).
     let start = [0.1, -0.2];
     let on = run(|_| {}, 0.01, stop, start);
-    let off = run(|p| p.hodnn.observer.init_from_y = false, 0.01, stop, start);
-    println!(
-        "| D10 | x̂(0) = 0 (arm starting at θ = (0.1, −0.2) rad) | 7 | {} (default, from θ = (0.1, −0.2): {}) | |",
-        cell(&off),
-        cell(&on)
-    );
+    for (name, paper, eq, revert) in [
+        (
+            "D10",
+            "x̂(0) = 0",
+            "7",
+            (|p| p.hodnn.observer.init_from_y = false) as Revert,
+        ),
+        ("D18", "θd(0) = 0", "IV", |p| {
+            p.reference.init_from_y = false
+        }),
+    ] {
+        let off = run(revert, 0.01, stop, start);
+        let _ = writeln!(
+            table,
+            "| {name} | {paper} (arm starting at θ = (0.1, −0.2) rad) | {eq} | {} (default, from θ = (0.1, −0.2): {}) | |",
+            cell(&off),
+            cell(&on)
+        );
+    }
+    println!("Fig. 3 scenario, {stop} s. Each cell: RMS e1 / e2 (rad); max |e| after 2 s (rad); samples at ±u_max; mean |u_k − u_(k−1)| (N·m)\n");
+    print!("{table}");
+    if write {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/paper-notes.md");
+        let text = std::fs::read_to_string(path).expect("docs/paper-notes.md");
+        let (begin, end) = ("<!-- ablation: begin -->\n", "<!-- ablation: end -->");
+        let (head, rest) = text.split_once(begin).expect("the begin marker");
+        let (_, tail) = rest.split_once(end).expect("the end marker");
+        std::fs::write(path, format!("{head}{begin}{table}{end}{tail}")).expect("written");
+        println!("\nwrote {path}");
+    }
 }

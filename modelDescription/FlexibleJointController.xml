@@ -10,66 +10,77 @@
        description="Output-feedback backstepping HODNN controller of the flexible-joint manipulator from the link angles only (Chatlatanagulchai and Meckl, Section III): identifier (4)-(5), observer (7), backstepping (8), adaptation (9), saturation, the Section IV reference"
        stopTime="40" stepSize="0.001">
   <LogCategory name="logEvents" description="Initialization and other events"/>
-  <LogCategory name="logStatusWarning" description="Warnings: the tracking alarm"/>
-  <LogCategory name="logStatusDiscard" description="Steps that could not be completed (fmi2Discard), with the matrix or state that failed and the time"/>
+  <LogCategory name="logStatusWarning" description="Warnings: supervisor actions (with the time and the cause), a command beyond reference.limit, the tracking alarm"/>
+  <LogCategory name="logStatusDiscard" description="Steps that could not be completed (Discard; only with supervisor.enabled = false), with the matrix or state that failed and the time"/>
   <LogCategory name="logStatusError" description="Errors: refused calls and bad arguments (always logged)"/>
   <LogCategory name="logStatusFatal" description="Fatal errors (always logged)"/>
 
-  <Inputs changed="self.input_set({changed})">
+  <Inputs>
     <Real name="y{I}" size="2" unit="rad" start="0" set="self.measurement.y[{i}]"
           description="Measured link angle theta{I} (y{I} = x1{I}): connect to the plant's theta{I}"/>
     <Real name="r{I}" size="2" unit="rad" start="0" set="self.measurement.command[{i}]"
           description="External command for joint {I}, shaped by the prefilter (used when reference.source = 1)"/>
   </Inputs>
 
-  <!-- Every output is a sample, held until the next one. -->
-  <Outputs variability="discrete" dependsOn="y1 y2 r1 r2">
-    <Real name="u{I}" size="2" unit="N.m" get="self.view().output[{i}]"
-          description="Torque command u{I} of the present sample, saturated at +-u_max (computed from the present y)"/>
-    <Real name="theta_d{I}" size="2" unit="rad" dependsOn=""
-          get="self.controller.state.reference[{i}].derivatives()[0]"
-          description="Reference theta_d{I} of the present sample (Section IV: square wave through 1/(s+2)^3)"/>
+  <!-- Every output is a sample, held until the next one, computed at the end of the step
+       before: no output depends on an input of the same instant but the tracking errors. -->
+  <Outputs variability="discrete" dependsOn="">
+    <Real name="u{I}" size="2" unit="N.m" get="self.controller.state.output[{i}]"
+          description="Torque command u{I}, saturated at +-u_max: computed at the end of the step before, for the present instant, from the observer state predicted to it (0 at the start)"/>
+    <Real name="theta_d{I}" size="2" unit="rad"
+          get="self.controller.state.reference[{i}].output()"
+          description="Reference theta_d{I} at the present instant (Section IV: square wave through 1/(s+2)^3)"/>
     <Real name="tracking_error{I}" size="2" unit="rad" dependsOn="y{I}"
-          get="self.measurement.y[{i}] - self.controller.state.reference[{i}].derivatives()[0]"
-          description="Tracking error y{I} - theta_d{I} of the present sample"/>
+          get="self.measurement.y[{i}] - self.controller.state.reference[{i}].output()"
+          description="Tracking error y{I} - theta_d{I} at the present instant"/>
     <Real name="xhat{I}{J}" size="4,2" unit="rad rad rad/s rad/s rad rad rad/s rad/s"
           labels="link angle; link angle; link rate; link rate; motor angle; motor angle; motor rate; motor rate"
-          get="self.view().hodnn.x_hat[{k}]"
+          get="self.controller.state.hodnn.x_hat[{k}]"
           description="Observer state x^{I}{J} of eq. (7): estimated {label} of joint {J}"/>
-    <Real name="zeta{I}" size="2" unit="rad" get="self.view().hodnn.xi[{i}]"
+    <Real name="zeta{I}" size="2" unit="rad" get="self.controller.state.hodnn.xi[{i}]"
           description="Output zeta{I} = xi1{I} of the HODNN identifier (4)-(5), integrated open loop with the applied u"/>
-    <Real name="f2{I}_hat" size="2" unit="rad/s2" get="self.view().hodnn.diag.f2_hat[{i}]"
+    <Real name="f2{I}_hat" size="2" unit="rad/s2" get="self.controller.state.hodnn.diag.f2_hat[{i}]"
           description="f^2{I} of the identifier at the observer state (Fig. 3e, 3f; compare with the plant's f2{I})"/>
-    <Real name="e{I}{J}" size="4,2" unit="rad rad rad/s rad/s rad rad rad/s rad/s" get="self.view().hodnn.diag.e[{i}][{j}]"
+    <Real name="e{I}{J}" size="4,2" unit="rad rad rad/s rad/s rad rad rad/s rad/s" get="self.controller.state.hodnn.diag.e[{i}][{j}]"
           description="Backstepping error e{I}{J} = x^{I}{J} - x{I}{J}d of eq. (8)"/>
-    <Real name="det_g2_hat" unit="1/s4" get="self.view().hodnn.diag.det_g2"
+    <Real name="det_g2_hat" unit="1/s4" get="self.controller.state.hodnn.diag.det_g2"
           unitNote="det of g^2, whose entries are 1/s2 (g^2 x3 in dx2: rad/s2 from rad)"
           description="det g^2 at the observer state (health: the inverse in x3d needs it away from 0)"/>
-    <Real name="det_g4_hat" unit="rad2/(kg2.m4)" get="self.view().hodnn.diag.det_g4"
+    <Real name="det_g4_hat" unit="rad2/(kg2.m4)" get="self.controller.state.hodnn.diag.det_g4"
           unitNote="det of g^4, whose entries are rad/(kg.m2) (g^4 u in dx4: rad/s2 from N.m)"
           description="det g^4 at the observer state (health: the inverse in u needs it away from 0)"/>
-    <Real name="theta_h_norm" unit="1" get="self.view().hodnn.weight_norms().0"
+    <Real name="theta_h_norm" unit="1" get="self.controller.state.hodnn.weight_norms().0"
           unitNote="a norm over weights of rad/s (theta_h1, theta_h3) and rad/s2 (theta_h2, theta_h4): a health figure, in no single unit"
           description="Euclidean norm of all theta_h weights (health)"/>
-    <Real name="theta_g_norm" unit="1" get="self.view().hodnn.weight_norms().1"
+    <Real name="theta_g_norm" unit="1" get="self.controller.state.hodnn.weight_norms().1"
           unitNote="a norm over the weights of g^1..g^4, of units 1, 1/s2, 1 and rad/(kg.m2)"
           description="Euclidean norm of all theta_g weights (health)"/>
-    <Real name="vsc_gain_max" unit="1" get="self.view().hodnn.vsc_gain_max()"
+    <Real name="vsc_gain_max" unit="1" get="self.controller.state.hodnn.vsc_gain_max()"
           unitNote="the entries of K_io multiply regressors of different units (eq. 8): no single unit"
           description="Largest adaptive VSC gain K of eq. (9) (health)"/>
-    <Real name="saturation_fraction" unit="1" get="self.view().saturation_fraction()"
+    <Real name="saturation_fraction" unit="1" get="self.controller.state.saturation_fraction()"
           description="Fraction of the samples so far with abs(u) at u_max (health)"/>
-    <Boolean name="saturated" get="self.view().saturated"
+    <Boolean name="saturated" get="self.controller.state.saturated"
           description="True when abs(u1) or abs(u2) is at u_max in the present sample (health)"/>
-    <Boolean name="tracking_alarm" dependsOn="y1 y2" get="self.view().alarm"
-          description="True once abs(y - theta_d) has passed error_threshold on a joint (health; logged as a warning with the time)"/>
+    <Boolean name="tracking_alarm" get="self.controller.state.alarm"
+          description="True once abs(y - theta_d) has passed error_threshold on a joint at a sample instant (health; logged as a warning with the time)"/>
+    <Integer name="supervisor_actions" get="saturating_i32(self.controller.state.supervisor_actions)"
+          description="How many times the supervisor acted: observer re-initialisations from y, control-law fallbacks, restarts of the reference (health; each logged as a warning with the time and the cause)"/>
+    <Real name="supervisor_last_time" unit="s" get="self.controller.state.supervisor_last_time.unwrap_or(-1.0)"
+          description="The time of the last supervisor action (-1 if none; health)"/>
+    <Integer name="identifier_resyncs" get="saturating_i32(self.controller.state.hodnn.xi_resets)"
+          description="How many times the open-loop identifier state xi was re-synchronised to x^ because its output drifted from y (health)"/>
   </Outputs>
 
   <Parameters type="ControllerParams" at="self.controller.params" changed="self.parameters_changed()">
     <Integer name="control_law" field="law" start="0" min="0" max="1"
              description="0 = the paper's backstepping HODNN output feedback (default), 1 = link-angle PD baseline (not in the paper)"/>
     <Real name="sample_period" unit="s" start="0.001" paper="0.001" min="1e-6"
-          description="Controller sample period; fmi2DoStep runs every sample instant inside the step"/>
+          description="Controller sample period: u changes at most once per sample period; a communication step longer than this is one control period, u held over it"/>
+    <Real name="max_communication_step" unit="s" start="0.004" min="1e-6"
+          description="The longest communication step served: a longer one is refused with the Error status, nothing computed (not in the paper)"/>
+    <Integer name="output_timing" start="0" min="0" max="1"
+             description="Which observer state u uses: 0 = the state predicted with the model to the instant u is put out (u for t+h computed at the end of the step from t), 1 = the state corrected at t (one step of computational delay; for comparison)"/>
     <Real name="u_max" unit="N.m" start="15" paper="15" min="0" description="Input saturation limit +-u_max"/>
     <Real name="error_threshold" unit="rad" start="1" min="0"
           description="Tracking error abs(y - theta_d) that raises tracking_alarm and a warning"/>
@@ -82,16 +93,20 @@
             description="Amplitude of the zero-mean square wave (theta_d = amplitude/pole^3 = 1.25 rad)"/>
       <Real name="reference.period" unit="s" start="20" paper="20" min="0" description="Period of the square wave"/>
       <Real name="reference.pole" unit="1/s" start="2" paper="2" min="0" description="Pole p of the prefilter 1/(s+p)^3"/>
+      <Real name="reference.limit" unit="rad" start="2" paper="0" deviation="D17" min="0"
+            description="The prefilter's input is clamped so that abs(theta_d) stays within this (0 = no limit): the envelope the identifier's model was fitted in; a warning the first time the reference passes it"/>
+      <Boolean name="reference.init_from_y" start="true" paper="false" deviation="D18"
+               description="The prefilter starts at rest at the first measurement, theta_d(0) = y(0) (Section IV: at 0; identical when the arm starts at 0)"/>
     </Struct>
 
     <Struct field="hodnn" type="HodnnParams">
       <!-- The identifier (4)-(5): xi'_i = f^_i + g^_i xi_(i+1), f^_io = -a_io xi_io + theta_hio^T z_hio, g^_iop = theta_giop^T z_giop. -->
       <Struct field="identifier" type="Identifier">
         <Real name="identifier.a" size="4,2" unit="1/s"
-              start="0 0 0.2093469148119581 1.4348993723301808 0 0 3.452623238694103 4.286702584535317"
+              start="0 0 0.1815624918413956 1.479939603384679 0 0 3.452623238694103 4.286702584535317"
               paper="15" deviation="D1 D1 D2 D2 D1 D1 D2 D2"
               description="a_{I}{J} of eq. (5)"/>
-        <Real name="identifier.kappa" size="4" unit="rad rad/s rad rad/s" start="2 2 4 4" paper="1" deviation="D4" min="1e-9"
+        <Real name="identifier.kappa" size="4" unit="rad rad/s rad rad/s" start="8 2 4 4" paper="1" deviation="D4" min="1e-9"
               unitNote="z = s(xi_i/kappa_i) needs a dimensionless argument: kappa_i has the unit of xi_i (x1, x3 rad; x2, x4 rad/s)"
               description="Input scale of the logistic regressors of x{I}: z = s(xi/kappa) (1: no scale)"/>
         <Real name="identifier.theta_h1" size="2" unit="rad/s" start="0" paper="0"
@@ -110,7 +125,7 @@
               unitNote="g^1 x2 is dx1: rad/s from rad/s, so g^1 is dimensionless"
               description="Initial weight of g^1{I}{J} = theta * 1"/>
         <Real name="identifier.theta_g2" size="2,2" field="theta_g[1]" unit="1/s2"
-              start="3.1920168970337897 -5.3750290658283335 -5.482289863578892 28.095748300213284"
+              start="3.3120658356870494 -5.6584973259252545 -5.589933430945459 29.619826472839407"
               paper="6 -5 2 20" deviation="D3"
               unitNote="g^2 x3 is dx2: rad/s2 from a motor angle in rad, with g^2 = theta_g2 z2 and z2 dimensionless: 1/s2"
               description="Initial weight of g^2{I}{J} = theta * z2"/>
@@ -146,7 +161,7 @@
 
       <!-- Backstepping with the smooth VSC terms (8). -->
       <Struct field="backstepping" type="BacksteppingParams">
-        <Real name="backstepping.c" size="4" unit="1/s" start="12 6 12 4" paper="50" deviation="D6" min="0"
+        <Real name="backstepping.c" size="4" unit="1/s" start="12 6 5 4" paper="50" deviation="D6" min="0"
               description="Backstepping gain c{I} of eq. (8)"/>
         <Real name="backstepping.mu" size="4" unit="rad rad/s rad rad/s" start="0.1" paper="0.1" min="1e-12"
               unitNote="atan(e_i/mu_i) in phi of eq. (8) needs a dimensionless argument: mu_i has the unit of e_i"
@@ -201,6 +216,25 @@
               description="Smallest det g^ / det g^(0) the projection allows"/>
         <Real name="adaptation.deadband" unit="rad" start="0" min="0"
               description="Adaptation paused while max abs(e1) is below this (not in the paper: 0)"/>
+        <Real name="adaptation.theta_h_bound" unit="1" start="10" paper="0" deviation="D15" min="0"
+              unitNote="one bound for weights of rad/s and rad/s2 (as theta_h_norm)"
+              description="Projection of every theta_h weight into theta_h(0) +- this (0 = none)"/>
+        <Boolean name="adaptation.pause_saturated" start="true" paper="false" deviation="D16"
+                 description="Anti-windup: the adaptation (9) paused at the samples where the unsaturated u is beyond +-u_max"/>
+      </Struct>
+
+      <!-- The supervisor, not in the paper. -->
+      <Struct field="supervisor" type="SupervisorParams">
+        <Boolean name="supervisor.enabled" start="true" paper="false" deviation="D13"
+                 description="The supervisor: x^ and xi re-initialised from y when x^ is not finite, the innovation or an estimated rate exceeds its limit, or dH^/dx^ is singular; when u has no finite value, x^ from y, then the initial weights, then u = 0; the tracking restart below. Each action logged with the time and counted in supervisor_actions"/>
+        <Real name="supervisor.innovation_limit" unit="rad" start="0.5" min="0"
+              description="Largest abs(y - x^1) before x^ is re-initialised from y (and abs(y - zeta) before xi is re-synchronised to x^)"/>
+        <Real name="supervisor.rate_limit" unit="rad/s" start="1000" min="0"
+              description="Largest estimated link or motor rate abs(x^2), abs(x^4) before x^ is re-initialised from y"/>
+        <Real name="supervisor.error_limit" unit="rad" start="0.1" paper="0" deviation="D14" min="0"
+              description="Tracking restart (0 = off): when abs(y - theta_d) exceeds this at a sample, the weights go back to their initial values and the reference restarts from the arm (theta_d = y, its rate = x^2)"/>
+        <Real name="supervisor.holdoff" unit="s" start="0.2" min="0"
+              description="The least time between two tracking restarts"/>
       </Struct>
 
       <Real name="u_filter_tau" unit="s" start="0" min="0"

@@ -23,20 +23,26 @@ def test_the_loop_runs_finite_and_quiet_for_five_seconds():
     assert run["theta_d1"][k] == pytest.approx(1.25 * (1 - math.exp(-10) * 61), rel=1e-6)
 
 
-def test_u_is_computed_from_the_present_measurement():
-    """Direct feedthrough: reading u after setting y gives u(y_k), with no sample of delay
+def test_u_comes_from_the_measurement_of_the_step_before_whatever_the_call_order():
+    """No direct feedthrough: the u read at t_k was computed at the end of the step from
+    t_(k-1) and does not change when y_k is set; the y set at t_k acts on the u of t_(k+1)
     (checked on the PD law, whose u is known in closed form)."""
-    c = Slave(fmu_path("FlexibleJointController"))
-    try:
-        c.initialize(control_law=1)
-        c.set(y1=0.0)
-        u_zero = c.get("u1")[0]
-        c.set(y1=-1.0)
-        u_neg = c.get("u1")[0]
-        kp1 = c.fmu.getReal([c.vr["pd.kp[1]"]])[0]
-        assert u_neg - u_zero == pytest.approx(kp1 * 1.0, rel=1e-9)
-    finally:
-        c.free()
+    us = []
+    for y in (0.0, -1.0):
+        c = Slave(fmu_path("FlexibleJointController"))
+        try:
+            # θd(0) = 0 whatever y(0) is, so that u measures y alone.
+            c.initialize(control_law=1, **{"reference.init_from_y": False})
+            c.set(y1=y)
+            c.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.001)
+            before = c.get("u1")[0]
+            c.set(y1=5.0)  # the measurement of t = 1 ms: u(1 ms) must not move
+            assert c.get("u1")[0] == before
+            us.append(before)
+            kp1 = c.fmu.getReal([c.vr["pd.kp[1]"]])[0]
+        finally:
+            c.free()
+    assert us[1] - us[0] == pytest.approx(kp1 * 1.0, rel=1e-6)
 
 
 def test_the_tracking_alarm_is_a_warning_with_the_time():

@@ -61,12 +61,15 @@ def test_native_master_reports_bad_arguments(tmp_path):
 
 
 def test_a_failed_run_keeps_its_csv_up_to_the_failure(tmp_path):
-    # D7 reverted (the smooth VSC of (8) with unbounded adaptive gains) fails at t = 0.17 s.
+    # Section IV as printed, with g^1(0) = g^3(0) = I (docs/paper-notes.md, "Paper-literal"):
+    # the adaptive VSC gains run away and the law fails within the first 0.1 s.
     csv = tmp_path / "failed.csv"
+    sets = REPO / "parameters" / "controller"
     r = subprocess.run([str(COSIM), "--dist", str(DIST), "--stop", "1", "--csv", str(csv),
-                        "--set", "controller.backstepping.vsc_enabled=true"], capture_output=True, text=True)
+                        "--parameters", str(sets / "paper-literal.ssv"),
+                        "--parameters", str(sets / "g-identity.ssv")], capture_output=True, text=True)
     assert r.returncode == 1
     assert "fmi2Discard" in r.stderr and "up to the failure" in r.stderr, r.stderr
     rows = np.genfromtxt(csv, delimiter=",", names=True)
-    assert 0.1 < rows["time"][-1] < 1.0
+    assert 0.03 < rows["time"][-1] < 0.1
     assert np.all(np.isfinite(rows["u1"]))

@@ -1,12 +1,14 @@
 """dist/FlexibleJointLoop.ssp, the closed loop as an SSP 1.0 package, loaded and simulated by
 fmpy's SSP support and by libcosimpy, against the python-tests master.
 
-Master ordering: fmpy's `simulate_ssp` steps every component, then copies outputs to inputs
-(Jacobi), so the plant gets each sample's u one communication step late. libcosim also steps
-every component first, but then transfers the connections one by one (get, set), so the
-controller may see this step's y before its u is read. The python-tests master sets y, reads
-u, then steps (Gauss-Seidel), without delay. The tolerance, 0.01 rad over 10 s, is what one
-sample of delay (1 ms) costs the link angles (measured: 4e-3 and 7e-3 rad for fmpy's SSP)."""
+Master ordering does not matter: the controller's u at t_k was computed at the end of the step
+before, so fmpy's `simulate_ssp` (every component stepped, then the outputs copied to the inputs:
+Jacobi), libcosim and the python-tests master (Gauss-Seidel) run the same loop. fmpy's SSP
+runner adds the step to its time (`time += step_size`): with the same time points the python
+master gives the same bits. libcosim counts time in integer nanoseconds, so its communication
+points differ from k·h in the last bits; the loop amplifies last bits (docs/performance.md,
+"Last bits": 1e-12 rad grows to a few mrad within 5-8 s), so against it the first second agrees
+to 1e-9 rad and the whole run meets the headline bars."""
 
 import numpy as np
 import pytest
@@ -44,6 +46,13 @@ def master_run():
     return simulate(stop=STOP, plant_params={"disturbance.atan_gain": 0.01})
 
 
+@pytest.fixture(scope="module")
+def accumulated_master_run():
+    """The python master at fmpy's SSP time points: t_(k+1) = t_k + h."""
+    return simulate(stop=STOP, plant_params={"disturbance.atan_gain": 0.01}, order="jacobi",
+                    steps=(0.001, 0.001, 0))
+
+
 def test_the_ssd_is_valid_and_complete():
     ssd, ps = ssp_parameter_set()  # read_ssd validates against the SSP 1.0 schema
     assert ssd.version == "1.0"
@@ -52,16 +61,17 @@ def test_the_ssd_is_valid_and_complete():
     assert [(p.name, float(p.value)) for p in ps.parameters] == [("plant.disturbance.atan_gain", 0.01)]
 
 
-def test_fmpy_simulates_the_ssp_and_agrees_with_the_master(fmpy_ssp_run, master_run):
-    r = fmpy_ssp_run
-    t = r["time"] + 0.001  # simulate_ssp records each row after the step from `time`
+def test_fmpy_simulates_the_ssp_and_agrees_with_the_master_bit_for_bit(fmpy_ssp_run, accumulated_master_run):
+    r, m = fmpy_ssp_run, accumulated_master_run
+    # simulate_ssp records each row after the step from `time`; the master records at the
+    # start of a step: row k of the SSP is row k + 1 of the master.
+    n = min(len(r), len(m.data) - 1)
+    assert n >= int(STOP / 0.001) - 1
     for j in (1, 2):
+        assert np.array_equal(r[f"plant.theta{j}"][:n], m[f"theta{j}"][1:n + 1]), j
+        assert np.array_equal(r[f"controller.u{j}"][:n], m[f"u{j}"][1:n + 1]), j
         e = r[f"plant.theta{j}"] - r[f"controller.theta_d{j}"]
-        assert np.abs(e[t >= 2.0]).max() < 0.05, j
-        master = np.interp(t, master_run["time"], master_run[f"theta{j}"])
-        diff = np.abs(r[f"plant.theta{j}"] - master).max()
-        print(f"joint {j}: max |theta_ssp - theta_master| = {diff:.2e} rad")
-        assert diff < 0.01, (j, diff)
+        assert np.abs(e[r["time"] + 0.001 >= 2.0]).max() < 0.02, j
 
 
 def test_libcosim_loads_and_simulates_the_ssp(master_run, capfd):
@@ -85,8 +95,12 @@ def test_libcosim_loads_and_simulates_the_ssp(master_run, capfd):
     times = np.arange(1, len(theta) + 1) * 0.1
     for j in (1, 2):
         master = np.interp(times, master_run["time"], master_run[f"theta{j}"])
-        diff = np.abs(theta[:, j - 1] - master).max()
-        print(f"joint {j}: max |theta_libcosim - theta_master| = {diff:.2e} rad")
-        assert diff < 0.01, (j, diff)
+        diff = np.abs(theta[:, j - 1] - master)
+        print(f"joint {j}: max |theta_libcosim - theta_master| = {diff[times <= 1.0].max():.2e} rad "
+              f"up to 1 s, {diff.max():.2e} rad over {STOP} s")
+        assert diff[times <= 1.0].max() < 1e-9, j
+        # Later the difference is the loop's amplification of last bits: the size of its
+        # hunting around the hold positions, within the headline bar on the error.
+        assert diff.max() < 0.02, (j, diff.max())
     err = capfd.readouterr().err.lower()
     assert "[error]" not in err and "[warning]" not in err

@@ -96,9 +96,7 @@ pub fn control(
         y,
         command: [0.0; 2],
     };
-    controller
-        .advance(t, 0.001, &m, false)
-        .expect("the loop runs");
+    controller.advance(t, 0.001, &m).expect("the loop runs");
     controller.state.output
 }
 

@@ -1,6 +1,7 @@
 //! The closed loop of plant and sampled controller in plain Rust, with the figures of merit the
-//! project reports: the master's order is y_k → u_k → plant step with u_k held (the same order
-//! as the fmpy master of tools/closed_loop.py).
+//! project reports: at t_k the plant gets the u_k the controller put out at t_k, the controller
+//! steps with y_k, the plant steps with u_k held (the controller's outputs depend on no input of
+//! the same instant, so the master's order does not matter).
 
 use flexible_joint_controller::{Measurement, SampledController};
 use flexible_joint_plant::Plant;
@@ -54,12 +55,14 @@ pub fn simulate(
             command: [0.0; 2],
         };
         m.end_time = t;
-        if controller.advance(t, ts, &meas, false).is_err() {
+        // The outputs at t (the u put out at t, θd(t)) depend on no input of t.
+        let u = controller.state.output;
+        let theta_d = controller.state.theta_d;
+        if controller.advance(t, ts, &meas).is_err() {
             return m;
         }
-        let u = controller.state.output;
         for i in 0..2 {
-            let e = y[i] - controller.state.theta_d[i];
+            let e = y[i] - theta_d[i];
             sq[i] += e * e;
             m.max_error = m.max_error.max(e.abs());
             if t >= settle_time {

@@ -36,14 +36,26 @@ flexible_joint_common::codec_struct! {
         pub g_projection_det_ratio: f64,
         /// Adaptation paused while max|e1| < this (rad); 0 = never paused (Section IV).
         pub deadband: f64,
+        /// Projection of every θh weight into θh(0) ± this (not in the paper; 0 = none).
+        pub theta_h_bound: f64,
+        /// Anti-windup: the adaptation paused at the controls where the unsaturated u is beyond
+        /// ±u_max (not in the paper).
+        pub pause_saturated: bool,
     }
 }
 
 impl HodnnController {
-    /// Adaptation laws (9), Euler over one sample, with the optional leakage target,
-    /// projection, K bound and dead band.
+    /// Adaptation laws (9), Euler over the interval `dt` since the last control, with the
+    /// optional leakage target, projections, K bound, dead band and pause while `saturated`.
     /// `ch` = the chain of (8) with u (0 if not finite) held in the model flow.
-    pub(crate) fn adaptation(&mut self, u: &Vector2<f64>, z0: &[f64; 8], ch: &Chain) {
+    pub(crate) fn adaptation(
+        &mut self,
+        u: &Vector2<f64>,
+        z0: &[f64; 8],
+        ch: &Chain,
+        dt: f64,
+        saturated: bool,
+    ) {
         let mut e = [Vector2::zeros(); 4];
         let mut xd = [Vector2::zeros(); 4];
         for i in 0..4 {
@@ -68,8 +80,8 @@ impl HodnnController {
         self.diag.det_g4 = m.g[3].determinant();
         self.diag.f2_hat = [m.f[1][0], m.f[1][1]];
         let p = self.params.adaptation;
-        let dt = self.dt;
-        let paused = p.deadband > 0.0 && e[0].amax() < p.deadband;
+        let paused =
+            (p.deadband > 0.0 && e[0].amax() < p.deadband) || (p.pause_saturated && saturated);
         if !paused && e.iter().all(|v| v[0].is_finite() && v[1].is_finite()) {
             let z = m.z;
             let id0 = &self.identifier0;
@@ -99,6 +111,20 @@ impl HodnnController {
                     let t0 = if lt { id0.theta_h4[o][k] } else { 0.0 };
                     id.theta_h4[o][k] +=
                         dt * p.gamma_h * (zh4[k] * e[3][o] - p.sigma_h * (id.theta_h4[o][k] - t0));
+                }
+            }
+            if p.theta_h_bound > 0.0 {
+                let bound = p.theta_h_bound;
+                let clamp = |w: &mut f64, w0: f64| *w = w.clamp(w0 - bound, w0 + bound);
+                for o in 0..2 {
+                    clamp(&mut id.theta_h1[o], id0.theta_h1[o]);
+                    clamp(&mut id.theta_h3[o], id0.theta_h3[o]);
+                    for k in 0..9 {
+                        clamp(&mut id.theta_h2[o][k], id0.theta_h2[o][k]);
+                    }
+                    for k in 0..4 {
+                        clamp(&mut id.theta_h4[o][k], id0.theta_h4[o][k]);
+                    }
                 }
             }
             // θ_g

@@ -95,13 +95,14 @@ pub(crate) fn vsc_regressor<T: Smooth>(e: T, a: f64, xd: [f64; 2], mu: f64) -> [
 
 impl HodnnController {
     /// Advances the filter of the reference jerk (see
-    /// [`BacksteppingParams::reference_jerk_tau`]) over the last sample, to the sample at `t`.
-    pub(crate) fn filter_reference_jerk(&mut self, t: f64, reference: &[[f64; 5]; 2]) {
-        if self.params.backstepping.reference_jerk_tau > 0.0 && self.started {
-            // critically damped 2nd-order filter of the jerk, advanced over the last sample
+    /// [`BacksteppingParams::reference_jerk_tau`]) over the interval `dt` since the last control,
+    /// in substeps of at most 0.1 ms (at least 10).
+    pub(crate) fn filter_reference_jerk(&mut self, dt: f64, reference: &[[f64; 5]; 2]) {
+        if self.params.backstepping.reference_jerk_tau > 0.0 && self.controlled {
+            // critically damped 2nd-order filter of the jerk
             let tau = self.params.backstepping.reference_jerk_tau;
-            let n = 10;
-            let h = (t - self.last_t) / n as f64;
+            let n = (((dt / 1e-4) * (1.0 - 1e-12)).ceil() as usize).max(10);
+            let h = dt / n as f64;
             for (o, filter) in self.jerk_filter.iter_mut().enumerate() {
                 let jerk = reference[o][3];
                 for _ in 0..n {

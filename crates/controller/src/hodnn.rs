@@ -1,7 +1,12 @@
 //! The output-feedback backstepping HODNN controller of Chatlatanagulchai & Meckl,
 //! "Backstepping High-Order Differential Neural Network Control of Flexible-Joint
-//! Manipulator", Section III: one sample of it ([`HodnnController::sample`]) runs the observer
-//! (7) on the identifier (4)–(5), the backstepping law (8) and the adaptation laws (9).
+//! Manipulator", Section III: the observer (7) on the identifier (4)–(5), the backstepping law
+//! (8) and the adaptation laws (9), in the three moves a sample is made of: the model
+//! prediction over an interval with the u held ([`HodnnController::predict`]), the correction
+//! with a measurement ([`HodnnController::correct`], watched by the supervisor of
+//! [`crate::supervisor`]), and the control law with the adaptation
+//! ([`HodnnController::control`]). [`crate::sampled`] orders them in time;
+//! [`HodnnController::sample`] is the three at one instant, the timing of the paper.
 //!
 //! Plain Rust and nalgebra, no globals, no heap allocation in a sample. State ordering
 //! everywhere: `x = [x11, x12, x21, x22, x31, x32, x41, x42]` (x1 link angles, x2 link rates,
@@ -14,7 +19,8 @@
 //! - (7), the observer: [`crate::observer`];
 //! - (8), backstepping with the smooth VSC terms: [`crate::backstepping`], on the Taylor jets
 //!   of [`crate::jet`];
-//! - (9), the adaptation laws: [`crate::adaptation`].
+//! - (9), the adaptation laws: [`crate::adaptation`];
+//! - the supervisor (not in the paper): [`crate::supervisor`].
 //!
 //! Written first as a standalone study (docs/controller-study.md), where every deviation from
 //! Section IV was measured; the presets ([`crate::presets`]) are the configuration it chose
@@ -28,6 +34,7 @@ use crate::adaptation::AdaptationParams;
 use crate::backstepping::BacksteppingParams;
 use crate::identifier::Identifier;
 use crate::observer::{observer_chain_gain, LogisticCache, ObserverParams};
+use crate::supervisor::SupervisorParams;
 use nalgebra::{SMatrix, SVector, Vector2, Vector4};
 
 pub type Vec8 = SVector<f64, 8>;
@@ -45,6 +52,8 @@ flexible_joint_common::codec_struct! {
         pub backstepping: BacksteppingParams,
         /// The adaptation laws (9).
         pub adaptation: AdaptationParams,
+        /// The supervisor (not in the paper).
+        pub supervisor: SupervisorParams,
         /// Time constant (s) of a first-order low-pass on the saturated u; 0 = off (Section IV).
         pub u_filter_tau: f64,
     }
@@ -95,8 +104,12 @@ flexible_joint_common::codec_struct! {
         pub(crate) reference: [[f64; 5]; 2],
         /// Per joint, the smoothed reference jerk and its derivative (see `reference_jerk_tau`).
         pub(crate) jerk_filter: [[f64; 2]; 2],
-        /// Per-joint sampled-observer gain K (ζ coordinates).
+        /// Per-joint sampled-observer gain K (ζ coordinates), for the prediction interval
+        /// `observer_gain_dt`.
         pub(crate) observer_gain: Vector4<f64>,
+        pub(crate) observer_gain_dt: f64,
+        /// Whether the control law has run once (the jerk and u filters start from it).
+        pub(crate) controlled: bool,
         /// u applied over the last sample (after saturation and optional filter).
         pub u_applied: Vector2<f64>,
         /// Virtual controls of the previous sample (for the |x_(i+1)d| entries of φ̄).
@@ -128,6 +141,8 @@ impl HodnnController {
             reference: [[0.0; 5]; 2],
             jerk_filter: [[0.0; 2]; 2],
             observer_gain,
+            observer_gain_dt: dt,
+            controlled: false,
             u_applied: Vector2::zeros(),
             xd_prev: [Vector2::zeros(); 4],
             y_prev: Vector2::zeros(),
@@ -139,25 +154,53 @@ impl HodnnController {
         }
     }
 
-    /// One controller sample: measured link angles y(t) and the reference of each joint,
-    /// [θd, θ̇d, θ̈d, θd⁽³⁾, θd⁽⁴⁾], → saturated torque command u(t).
+    /// One sample at the paper's timing: the prediction from the last sample, the correction
+    /// with y(t), u(t) from the corrected x̂ and the reference of each joint [θd, θ̇d, θ̈d, θd⁽³⁾,
+    /// θd⁽⁴⁾], held from t on. The supervisor is not consulted (the parts' tests look at the
+    /// failures themselves); [`crate::sampled::SampledController`] runs the law instead.
     pub fn sample(&mut self, t: f64, y: [f64; 2], reference: [[f64; 5]; 2]) -> [f64; 2] {
-        let yv = Vector2::new(y[0], y[1]);
-        if !self.started && self.params.observer.init_from_y {
-            for o in 0..2 {
-                self.x_hat[o] = y[o];
-                self.xi[o] = y[o];
-            }
-        }
+        let dt = if self.started {
+            t - self.last_t
+        } else {
+            self.dt
+        };
         if self.started {
-            let h = t - self.last_t;
-            self.observer_predict(h);
-            self.identifier_predict(h);
+            self.predict(dt, dt);
         }
+        let enabled = std::mem::replace(&mut self.params.supervisor.enabled, false);
+        self.correct(y, dt);
+        self.params.supervisor.enabled = enabled;
+        let u = self.control(reference, dt);
+        self.hold(u);
+        self.last_t = t;
+        u
+    }
+
+    /// The model prediction of x̂ (and of the identifier's ξ) over `h` with the u held
+    /// (`u_applied`), in equal RK4 substeps no longer than `max_substep`.
+    pub fn predict(&mut self, h: f64, max_substep: f64) {
+        let n = ((h / max_substep) * (1.0 - 1e-12)).ceil().max(1.0);
+        let hs = h / n;
+        for _ in 0..n as u64 {
+            self.observer_predict(hs);
+            self.identifier_predict(hs);
+        }
+    }
+
+    /// Holds u from now on: the u the next prediction and the next chain of (8) use.
+    pub fn hold(&mut self, u: [f64; 2]) {
+        self.u_applied = Vector2::new(u[0], u[1]);
+    }
+
+    /// The control law (8) at the present x̂ (corrected, or predicted to the instant u is put
+    /// out at) for the reference of each joint [θd, θ̇d, θ̈d, θd⁽³⁾, θd⁽⁴⁾], and the adaptation
+    /// (9) over `dt`, the interval since the last control. Returns the saturated (and, with
+    /// `u_filter_tau`, filtered) u; [`HodnnController::hold`] applies it.
+    pub fn control(&mut self, reference: [[f64; 5]; 2], dt: f64) -> [f64; 2] {
         self.reference = reference;
-        self.observer_correct(&yv);
-        self.filter_reference_jerk(t, &reference);
-        // The logistic inputs at the corrected x̂, shared by the control law and adaptation.
+        self.filter_reference_jerk(dt, &reference);
+        // The logistic inputs at x̂, shared by the control law and the adaptation (and, when x̂
+        // is not moved before the next prediction or correction, by their first evaluations).
         let z0 = self.identifier.logistic_inputs(&self.x_hat);
         self.logistic_cache = LogisticCache::new(self.x_hat, z0);
         let (u_raw, chain, u_flow) = self.control_law(&z0);
@@ -173,22 +216,29 @@ impl HodnnController {
         } else {
             Vector2::zeros()
         };
+        let saturated = u_raw.iter().any(|v| v.is_nan() || v.abs() >= lim);
         let chain = self.chain_at(&chain, &u_flow, &u_adapt);
-        self.adaptation(&u_sat, &z0, &chain);
-        let u_out = if self.params.u_filter_tau > 0.0 && self.started {
-            let a = self.dt / (self.params.u_filter_tau + self.dt);
+        self.adaptation(&u_sat, &z0, &chain, dt, saturated);
+        let u_out = if self.params.u_filter_tau > 0.0 && self.controlled {
+            let a = dt / (self.params.u_filter_tau + dt);
             self.u_applied + (u_sat - self.u_applied) * a
         } else {
             u_sat
         };
-        self.u_applied = u_out;
-        self.y_prev = yv;
-        self.last_t = t;
-        self.started = true;
+        self.controlled = true;
         [u_out[0], u_out[1]]
     }
 
-    /// value.
+    /// The discrete observer gain for a prediction interval of `dt` (recomputed when it
+    /// changes).
+    pub(crate) fn set_observer_gain(&mut self, dt: f64) {
+        if dt != self.observer_gain_dt && dt > 0.0 {
+            self.observer_gain = observer_chain_gain(&self.params.observer.poles, dt);
+            self.observer_gain_dt = dt;
+        }
+    }
+
+    /// Why the control law has no finite value.
     pub fn failure_cause(&self) -> String {
         let k_max = self
             .k_vsc
@@ -215,6 +265,20 @@ impl HodnnController {
                 values.join(", "),
                 STATES.join(", ")
             );
+        }
+        // ĝ1, ĝ3, ĝ4 have constant regressors: a singular one is the cause whatever x̂ became
+        // (the paper's θg1(0) = 0 makes the observer's ∂Ĥ/∂x̂ singular as well).
+        for i in [0usize, 2, 3] {
+            let g = &self.identifier.theta_g[i];
+            let det = g[0][0] * g[1][1] - g[0][1] * g[1][0];
+            if det == 0.0 || !det.is_finite() {
+                return format!(
+                    "g^{} is singular (det = {det}): x{}d = -g^{}^-1(...) has no value",
+                    i + 1,
+                    i + 2,
+                    i + 1
+                );
+            }
         }
         if let Some(k) = self.x_hat.iter().position(|v| !v.is_finite()) {
             return format!("the observer state {} is {}", STATES[k], self.x_hat[k]);
@@ -309,7 +373,8 @@ pub(crate) mod test_support {
     pub(crate) fn adapt(c: &mut HodnnController, u: &Vector2<f64>) {
         let z0 = c.identifier.logistic_inputs(&c.x_hat);
         let chain = c.virtual_controls(&z0, u);
-        c.adaptation(u, &z0, &chain);
+        let dt = c.dt;
+        c.adaptation(u, &z0, &chain, dt, false);
     }
 
     /// A model that is (almost exactly) linear: a = 0, θh = 0, ĝ constant; the logistic input

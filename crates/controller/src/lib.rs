@@ -8,10 +8,13 @@
 //! - [`backstepping`]: backstepping with the smooth VSC terms, eq. (8), on the Taylor jets of
 //!   [`jet`];
 //! - [`adaptation`]: the adaptation laws, eq. (9);
-//! - [`hodnn`]: one sample of the whole law;
+//! - [`hodnn`]: the whole law: prediction, correction, control and adaptation;
+//! - [`supervisor`]: what keeps the observer, the identifier and the weights bounded (not in
+//!   the paper);
 //! - [`mod@reference`]: the Section IV reference (square wave through 1/(s + 2)³);
-//! - [`sampled`]: the sample clock, the saturation ±u_max and the health signals around the
-//!   law; [`baseline`]: the link-angle PD law it is compared with (not in the paper);
+//! - [`sampled`]: the timing (u for the end of each communication step from the observer's
+//!   prediction), the saturation ±u_max and the health signals around the law; [`baseline`]:
+//!   the link-angle PD law it is compared with (not in the paper);
 //! - [`presets`]: the default configuration and Section IV as printed.
 
 pub mod adaptation;
@@ -25,6 +28,11 @@ pub mod output_derivatives;
 pub mod presets;
 pub mod reference;
 pub mod sampled;
+pub mod supervisor;
 
 pub use hodnn::{HodnnController, HodnnParams};
-pub use sampled::{ControlLaw, ControllerParams, ControllerState, Measurement, SampledController};
+pub use sampled::{
+    ControlLaw, ControllerParams, ControllerState, Measurement, OutputTiming, SampledController,
+    StepReport,
+};
+pub use supervisor::SupervisorCause;

@@ -68,7 +68,7 @@ impl LogisticCache {
         LogisticCache { x, z }
     }
     /// z if it was computed at exactly x.
-    fn get(&self, x: &Vec8) -> Option<[f64; 8]> {
+    pub(crate) fn get(&self, x: &Vec8) -> Option<[f64; 8]> {
         (self.x == *x).then_some(self.z)
     }
 }
@@ -156,9 +156,19 @@ impl HodnnController {
             return;
         }
         if self.jacobian_age == 0 || self.jacobian_age >= p.jacobian_period.max(1) {
-            self.jacobian =
-                self.identifier
-                    .observer_jacobian(&self.x_hat, &self.u_applied, p.jacobian_step);
+            // When the control law ran at this x̂ (predicted to the instant of its u), its
+            // logistic inputs are in the cache.
+            let cached = self.logistic_cache.get(&self.x_hat);
+            self.jacobian = match (p.jacobian_step > 0.0, cached) {
+                (false, Some(z)) => {
+                    self.identifier
+                        .output_derivative_jacobian_at(&self.x_hat, z, &self.u_applied)
+                }
+                _ => {
+                    self.identifier
+                        .observer_jacobian(&self.x_hat, &self.u_applied, p.jacobian_step)
+                }
+            };
             self.jacobian_age = 0;
         }
         self.jacobian_age += 1;

@@ -43,7 +43,16 @@ impl Identifier {
     /// few entries of the Section IV regressor z_h2 and of ĝ2 = θg2·z2, with z_j = s(x_j/κ):
     /// z' = s(1 − s)/κ, z'' = s(1 − s)(1 − 2s)/κ².
     pub fn output_derivative_jacobian(&self, x: &Vec8, u: &Vector2<f64>) -> Mat8 {
-        let z = self.logistic_inputs(x);
+        self.output_derivative_jacobian_at(x, self.logistic_inputs(x), u)
+    }
+    /// [`Identifier::output_derivative_jacobian`] with the logistic inputs z = s(x/κ) already
+    /// computed.
+    pub(crate) fn output_derivative_jacobian_at(
+        &self,
+        x: &Vec8,
+        z: [f64; 8],
+        u: &Vector2<f64>,
+    ) -> Mat8 {
         let mut dz = [0.0; 8];
         let mut ddz = [0.0; 8];
         for j in 0..8 {

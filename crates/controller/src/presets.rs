@@ -11,9 +11,10 @@ use crate::identifier::Identifier;
 use crate::observer::ObserverParams;
 use crate::reference::ReferenceParams;
 use crate::sampled::ControllerParams;
+use crate::supervisor::SupervisorParams;
 
 impl ControllerParams {
-    /// The FMU's start values: the paper's architecture with the deviations D1–D10 of
+    /// The FMU's start values: the paper's architecture with the deviations of
     /// docs/paper-notes.md.
     #[allow(clippy::unnecessary_fallible_conversions, clippy::useless_conversion)]
     pub fn default_configuration() -> Self {
@@ -48,7 +49,7 @@ mod tests {
     fn the_presets_carry_the_declared_values() {
         let d = ControllerParams::default_configuration();
         let p = ControllerParams::paper_literal();
-        assert_eq!(d.hodnn.backstepping.c, [12.0, 6.0, 12.0, 4.0]);
+        assert_eq!(d.hodnn.backstepping.c, [12.0, 6.0, 5.0, 4.0]);
         assert_eq!(p.hodnn.backstepping.c, [50.0; 4]);
         assert_eq!(d.hodnn.identifier.theta_g[3][1][1], 71.42857142857143);
         assert_eq!(p.hodnn.identifier.theta_g[1], [[6.0, -5.0], [2.0, 20.0]]);

@@ -27,21 +27,44 @@ flexible_joint_common::codec_struct! {
         pub period: f64,
         /// p of the prefilter 1/(s + p)³ (Section IV: 2).
         pub pole: f64,
+        /// The prefilter's input is clamped so that abs(θd) ≤ this (rad; 0 = no limit, the
+        /// paper): the envelope the identifier's model was fitted in.
+        pub limit: f64,
+        /// The prefilter starts at rest at the first measurement, θd(0) = y(0) (the paper: at 0).
+        pub init_from_y: bool,
     }
 }
 
 impl ReferenceParams {
     /// The prefilter's input at `t` seconds after the start: the square wave, or p³ times the
-    /// external `command` (rad).
+    /// external `command` (rad), clamped to ±p³·`limit` when there is a limit.
     pub fn prefilter_input(&self, t: f64, command: f64) -> f64 {
-        match self.source {
+        let cube = self.pole.powi(3);
+        let input = match self.source {
             ReferenceSource::SquareWave => SquareWave {
                 amplitude: self.amplitude,
                 period: self.period,
             }
             .value(t),
-            ReferenceSource::External => self.pole.powi(3) * command,
+            ReferenceSource::External => cube * command,
+        };
+        if self.limit > 0.0 {
+            input.clamp(-cube * self.limit, cube * self.limit)
+        } else {
+            input
         }
+    }
+
+    /// Whether the reference asks for more than `limit` (the square wave's level, or the
+    /// present `command`).
+    pub fn passes_limit(&self, command: &[f64; 2]) -> bool {
+        self.limit > 0.0
+            && match self.source {
+                ReferenceSource::SquareWave => {
+                    self.amplitude.abs() > self.limit * self.pole.powi(3)
+                }
+                ReferenceSource::External => command.iter().any(|r| r.abs() > self.limit),
+            }
     }
 }
 
@@ -108,6 +131,22 @@ impl Prefilter {
     pub fn transition(&self, h: f64) -> Matrix3<f64> {
         let n = self.system_matrix() + Matrix3::identity() * self.pole;
         (Matrix3::identity() + n * h + n * n * (0.5 * h * h)) * (-self.pole * h).exp()
+    }
+
+    /// θd, the filter's output.
+    pub fn output(&self) -> f64 {
+        self.state[0]
+    }
+
+    /// Puts the filter at rest at θd = y.
+    pub fn reset_to(&mut self, y: f64) {
+        self.reset_to_moving(y, 0.0);
+    }
+
+    /// Puts the filter at θd = y, θ̇d = v, θ̈d = 0 (a bumpless restart from a moving arm).
+    pub fn reset_to_moving(&mut self, y: f64, v: f64) {
+        self.state = Vector3::new(y, v, 0.0);
+        self.input = y * self.pole.powi(3);
     }
 
     /// Sets the input held from now on.

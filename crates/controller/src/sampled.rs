@@ -1,14 +1,24 @@
-//! The sampled controller around a control law: the sample clock, the reference of Section IV
-//! (or an external command through the same prefilter), the input saturation ±u_max of
-//! Section IV, and health signals. Plain Rust, no FMI types.
+//! The sampled controller around a control law: its timing, the reference of Section IV (or an
+//! external command through the same prefilter), the input saturation ±u_max of Section IV,
+//! and health signals. Plain Rust, no FMI types.
 //!
-//! The control law, the paper's backstepping HODNN output feedback ([`super::hodnn`]) or the
-//! link-angle PD baseline, runs once per sample instant t_k = t0 + k·T_s with the measurement
-//! y(t_k); its output u_k is held until the next instant.
+//! Timing (docs/paper-notes.md, D11 and D12): the outputs never depend on the inputs of the same
+//! instant. A communication step [t, t + h) ([`SampledController::advance`])
+//! 1. corrects the observer with the measurement y(t) if t is a sample instant (the instant the
+//!    present u was put out at);
+//! 2. predicts x̂ over [t, t + h] with the model and the u actually held over the step;
+//! 3. if a sample is due at t + h (t + h ≥ t0 + k·T_s), computes u for t + h from x̂ predicted to
+//!    t + h and θd(t + h) ([`OutputTiming::Predicted`]), saturates it and puts it out; it is held
+//!    from t + h until the next sample.
+//!
+//! So a master that sets y before it reads u and one that reads u first give the same loop; a
+//! step of n·T_s is one control period of n·T_s (the u the master holds over it is the one the
+//! controller assumes); steps shorter than T_s hold u between the sample instants. u(t0) = 0.
 
 use crate::baseline::{PdGains, PdState};
 use crate::hodnn::{HodnnController, HodnnParams};
 use crate::reference::{Prefilter, ReferenceParams, ReferenceSource};
+use crate::supervisor::SupervisorCause;
 
 flexible_joint_common::int_enum! {
     /// The control law.
@@ -20,14 +30,29 @@ flexible_joint_common::int_enum! {
     }
 }
 
+flexible_joint_common::int_enum! {
+    /// Which x̂ and θd the control law at the end of a step uses.
+    pub enum OutputTiming {
+        /// u for t + h from x̂ predicted to t + h with the u held over the step, and θd(t + h).
+        Predicted = 0,
+        /// u from the corrected x̂(t) and θd(t), put out at t + h: a plain sample of
+        /// computational delay (for comparison).
+        Delayed = 1,
+    }
+}
+
 flexible_joint_common::codec_struct! {
     /// Every parameter of the controller: the sample clock, the saturation, the reference and the
     /// control law's own.
     #[derive(Debug, Clone, PartialEq)]
     pub struct ControllerParams {
         pub law: ControlLaw,
-        /// T_s (Section IV: 1 ms).
+        /// T_s (Section IV: 1 ms): u changes at most once per sample period.
         pub sample_period: f64,
+        /// The longest communication step served (s); a longer one is refused.
+        pub max_communication_step: f64,
+        /// Which x̂ the control law uses.
+        pub output_timing: OutputTiming,
         /// ±u_max (Section IV: 15 N·m).
         pub u_max: f64,
         /// |θi − θdi| above which the tracking alarm is raised (rad).
@@ -47,6 +72,13 @@ impl ControllerParams {
     pub fn validate(&self) -> Result<(), (&'static str, f64, &'static str)> {
         if self.sample_period <= 0.0 {
             return Err(("sample_period", self.sample_period, "must be positive"));
+        }
+        if self.max_communication_step <= 0.0 {
+            return Err((
+                "max_communication_step",
+                self.max_communication_step,
+                "must be positive",
+            ));
         }
         if self.u_max <= 0.0 {
             return Err(("u_max", self.u_max, "must be positive"));
@@ -70,7 +102,7 @@ impl ControllerParams {
 }
 
 flexible_joint_common::codec_struct! {
-    /// Everything that changes from sample to sample (plain data, no heap: cloning is a copy).
+    /// Everything that changes from step to step (plain data, no heap: cloning is a copy).
     #[derive(Debug, Clone, PartialEq)]
     pub struct ControllerState {
         /// The HODNN law (observer, identifier, weights).
@@ -79,12 +111,28 @@ flexible_joint_common::codec_struct! {
         pub next_sample: u64,
         pub reference: [Prefilter; 2],
         pub pd: PdState,
-        /// u_k, held between samples (saturated).
+        /// The u put out at the last sample, held until the next (saturated).
         pub output: [f64; 2],
-        /// θd at the last sample.
+        /// θd at the present time (the end of the last step).
         pub theta_d: [f64; 2],
-        /// y − θd at the last sample.
+        /// y − θd at the last sample instant.
         pub tracking_error: [f64; 2],
+        /// Whether the present time is a sample instant whose measurement corrects the observer.
+        pub correction_due: bool,
+        /// The last correction and the last u put out (times).
+        pub last_correction: Option<f64>,
+        pub last_update: f64,
+        /// The measurement of the last sample instant.
+        pub y_sampled: [f64; 2],
+        /// u computed at the sample instant for the next one ([`OutputTiming::Delayed`]).
+        pub pending_u: [f64; 2],
+        /// Supervisor actions so far, and the time of the last.
+        pub supervisor_actions: u64,
+        pub supervisor_last_time: Option<f64>,
+        /// The last action of the tracking supervisor.
+        pub tracking_reset_time: Option<f64>,
+        /// The first time the reference asked for more than `reference.limit`.
+        pub reference_clamped_time: Option<f64>,
         pub saturated: bool,
         /// Samples so far, and how many of them had |u| at the limit.
         pub samples: u64,
@@ -95,13 +143,29 @@ flexible_joint_common::codec_struct! {
     }
 }
 
-/// A sample whose control u is not finite.
+/// A sample whose control u is not finite (the supervisor off).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SampleFailure {
-    /// The sample instant.
+    /// The instant u was due at.
     pub time: f64,
     /// What broke: the matrix or state, named.
     pub cause: String,
+}
+
+/// What the supervisor did during one step: how many actions, and the first with its time.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepReport {
+    pub actions: u32,
+    pub first: Option<(f64, SupervisorCause)>,
+}
+
+impl StepReport {
+    fn add(&mut self, t: f64, cause: SupervisorCause) {
+        self.actions += 1;
+        if self.first.is_none() {
+            self.first = Some((t, cause));
+        }
+    }
 }
 
 impl ControllerState {
@@ -116,7 +180,7 @@ impl ControllerState {
 }
 
 flexible_joint_common::codec_struct! {
-    /// The measured inputs of one sample.
+    /// The measured inputs, set at the start of a step.
     #[derive(Debug, Clone, Copy, PartialEq)]
     pub struct Measurement {
         /// y = θ1, θ2 (rad).
@@ -133,36 +197,41 @@ pub struct SampledController {
     /// The committed state. Boxed, as is `pending`: a step swaps the two pointers instead of
     /// moving kilobytes of state.
     pub state: Box<ControllerState>,
-    /// Where the samples of a step (or the tentative sample, see
-    /// [`SampledController::prepare`]) are computed before they are committed.
+    /// Where a step is computed before it is committed.
     pending: Box<ControllerState>,
-    /// Whether `pending` holds the sample due now, made by `prepare`.
-    pending_ready: bool,
 }
 
 impl SampledController {
     pub fn new(params: ControllerParams) -> Self {
-        let state = Box::new(Self::initial_state(&params));
+        let state = Box::new(Self::initial_state(&params, 0.0));
         let mut c = SampledController {
             pending: state.clone(),
             state,
             params,
             start_time: 0.0,
-            pending_ready: false,
         };
         c.initialize(0.0);
         c
     }
 
-    fn initial_state(p: &ControllerParams) -> ControllerState {
+    fn initial_state(p: &ControllerParams, start_time: f64) -> ControllerState {
         ControllerState {
             hodnn: HodnnController::new(p.hodnn.clone(), p.sample_period, p.u_max),
-            next_sample: 0,
+            next_sample: 1,
             reference: [Prefilter::new(p.reference.pole); 2],
             pd: PdState::default(),
             output: [0.0; 2],
             theta_d: [0.0; 2],
             tracking_error: [0.0; 2],
+            correction_due: true,
+            last_correction: None,
+            last_update: start_time,
+            y_sampled: [0.0; 2],
+            pending_u: [0.0; 2],
+            supervisor_actions: 0,
+            supervisor_last_time: None,
+            tracking_reset_time: None,
+            reference_clamped_time: None,
             saturated: false,
             samples: 0,
             saturated_samples: 0,
@@ -173,8 +242,7 @@ impl SampledController {
 
     pub fn initialize(&mut self, start_time: f64) {
         self.start_time = start_time;
-        *self.state = Self::initial_state(&self.params);
-        self.pending_ready = false;
+        *self.state = Self::initial_state(&self.params, start_time);
     }
 
     /// The time of sample instant k.
@@ -182,144 +250,224 @@ impl SampledController {
         self.start_time + k as f64 * self.params.sample_period
     }
 
-    /// Whether the next sample instant is at `t` (within a millionth of a sample period).
-    pub fn sample_due_at(&self, t: f64) -> bool {
-        (self.sample_time(self.state.next_sample) - t).abs() <= 1e-6 * self.params.sample_period
+    /// The most internal substeps (of at most a sample period) one step may take.
+    pub const MAX_SUBSTEPS_PER_STEP: f64 = 1e5;
+
+    /// The longest step served: `max_communication_step`, and at most
+    /// [`Self::MAX_SUBSTEPS_PER_STEP`] sample periods.
+    pub fn longest_step(&self) -> f64 {
+        let p = &self.params;
+        p.max_communication_step
+            .min(Self::MAX_SUBSTEPS_PER_STEP * p.sample_period)
     }
 
-    /// Runs the sample instant due at t_k on `state` with measurement `m`.
-    fn sample(p: &ControllerParams, start_time: f64, state: &mut ControllerState, m: &Measurement) {
-        let t = start_time + state.next_sample as f64 * p.sample_period;
-        let ts = p.sample_period;
-        // The reference at t_k: the prefilter's state (θd and derivatives), driven by the input
-        // held from t_k on.
+    /// Whether a step of `h` is served.
+    pub fn step_is_served(&self, h: f64) -> bool {
+        h <= self.longest_step() * (1.0 + 1e-9)
+    }
+
+    /// Sets the prefilter inputs for time `t`.
+    fn set_reference_input(
+        p: &ControllerParams,
+        start_time: f64,
+        filters: &mut [Prefilter; 2],
+        t: f64,
+        command: &[f64; 2],
+    ) {
+        for (i, filter) in filters.iter_mut().enumerate() {
+            filter.set_input(p.reference.prefilter_input(t - start_time, command[i]));
+        }
+    }
+
+    /// The reference at time `t` (the prefilter's state is at t): [θd, θ̇d, θ̈d, θd⁽³⁾] and the
+    /// same with θd⁽⁴⁾, the prefilter inputs set for t.
+    fn reference_at(
+        p: &ControllerParams,
+        start_time: f64,
+        filters: &mut [Prefilter; 2],
+        t: f64,
+        command: &[f64; 2],
+    ) -> ([[f64; 4]; 2], [[f64; 5]; 2]) {
+        Self::set_reference_input(p, start_time, filters, t, command);
         let mut reference = [[0.0; 4]; 2];
         let mut reference5 = [[0.0; 5]; 2];
-        for (i, filter) in state.reference.iter_mut().enumerate() {
-            let input = p.reference.prefilter_input(t - start_time, m.command[i]);
-            filter.set_input(input);
+        for (i, filter) in filters.iter().enumerate() {
             reference[i] = filter.derivatives();
             let [r0, r1, r2, r3] = reference[i];
             reference5[i] = [r0, r1, r2, r3, filter.snap()];
         }
-        let raw = match p.law {
-            ControlLaw::Pd => state
-                .pd
-                .control(&p.pd, ts, m.y, [reference[0], reference[1]]),
-            ControlLaw::Hodnn => state.hodnn.sample(t, m.y, reference5),
-        };
-        let mut saturated = false;
+        (reference, reference5)
+    }
+
+    /// The control law at the present x̂ for `reference`, over `dt` since the last control, with
+    /// the supervisor's fallbacks when its u is not finite (x̂ from y, then the initial weights,
+    /// then u = 0).
+    #[allow(clippy::too_many_arguments)]
+    fn control(
+        p: &ControllerParams,
+        state: &mut ControllerState,
+        reference: &[[f64; 4]; 2],
+        reference5: &[[f64; 5]; 2],
+        dt: f64,
+        t: f64,
+        report: &mut StepReport,
+    ) -> [f64; 2] {
+        let y = state.y_sampled;
+        match p.law {
+            ControlLaw::Pd => state.pd.control(&p.pd, dt, y, *reference),
+            ControlLaw::Hodnn => {
+                let h = &mut state.hodnn;
+                let mut u = h.control(*reference5, dt);
+                if !p.hodnn.supervisor.enabled {
+                    return u;
+                }
+                let finite = |u: &[f64; 2]| u.iter().all(|v| v.is_finite());
+                if !finite(&u) {
+                    report.add(t, SupervisorCause::Control);
+                    h.reinitialize_from(y);
+                    u = h.control(*reference5, dt);
+                }
+                if !finite(&u) {
+                    report.add(t, SupervisorCause::Weights);
+                    h.reset_weights();
+                    h.reinitialize_from(y);
+                    u = h.control(*reference5, dt);
+                }
+                if !finite(&u) {
+                    report.add(t, SupervisorCause::ZeroTorque);
+                    u = [0.0; 2];
+                }
+                u
+            }
+        }
+    }
+
+    /// Step 1 of [`SampledController::advance`]: the sample instant t, its correction with
+    /// y(t), the health signals and the tracking supervisor.
+    fn sample_instant(
+        p: &ControllerParams,
+        start: f64,
+        s: &mut ControllerState,
+        t: f64,
+        h: f64,
+        m: &Measurement,
+        report: &mut StepReport,
+    ) {
+        let ts = p.sample_period;
+        if s.last_correction.is_none() && p.reference.init_from_y {
+            for (filter, y) in s.reference.iter_mut().zip(m.y) {
+                filter.reset_to(y);
+            }
+        }
+        let dt_c = s.last_correction.map_or(ts, |tc| t - tc);
         for i in 0..2 {
-            let u = raw[i].clamp(-p.u_max, p.u_max);
-            saturated |= u.abs() >= p.u_max;
-            state.output[i] = u;
-            state.theta_d[i] = reference[i][0];
-            state.tracking_error[i] = m.y[i] - reference[i][0];
+            s.tracking_error[i] = m.y[i] - s.reference[i].output();
         }
-        state.saturated = saturated;
-        state.samples += 1;
-        state.saturated_samples += saturated as u64;
-        if !state.alarm
-            && state
-                .tracking_error
-                .iter()
-                .any(|e| e.abs() > p.error_threshold)
-        {
-            state.alarm = true;
-            state.alarm_time = Some(t);
+        if !s.alarm && s.tracking_error.iter().any(|e| e.abs() > p.error_threshold) {
+            s.alarm = true;
+            s.alarm_time = Some(t);
         }
-        for filter in state.reference.iter_mut() {
-            filter.advance(ts);
+        s.y_sampled = m.y;
+        let sup = p.hodnn.supervisor;
+        if p.law == ControlLaw::Hodnn {
+            if let Some(c) = s.hodnn.correct(m.y, dt_c) {
+                report.add(t, c);
+            }
+            let err = s.tracking_error[0].abs().max(s.tracking_error[1].abs());
+            let ready = s.tracking_reset_time.is_none_or(|t0| t - t0 >= sup.holdoff);
+            if sup.enabled && sup.error_limit > 0.0 && err > sup.error_limit && ready {
+                report.add(t, SupervisorCause::Tracking(err));
+                s.tracking_reset_time = Some(t);
+                s.hodnn.reset_weights();
+                for (i, filter) in s.reference.iter_mut().enumerate() {
+                    filter.reset_to_moving(m.y[i], s.hodnn.x_hat[2 + i]);
+                }
+            }
         }
-        state.next_sample += 1;
-    }
-
-    /// The state after the sample due now, without changing `self`.
-    pub fn tentative(&self, m: &Measurement) -> ControllerState {
-        let mut s = (*self.state).clone();
-        Self::sample(&self.params, self.start_time, &mut s, m);
-        s
-    }
-
-    /// Computes the sample due now for `m` without committing it (an output read before the
-    /// step: u_k from the present y_k); the next [`SampledController::advance`] with
-    /// `prepared` commits it. Returns the tentative state.
-    pub fn prepare(&mut self, m: &Measurement) -> &ControllerState {
-        self.pending.clone_from(&self.state);
-        Self::sample(&self.params, self.start_time, &mut self.pending, m);
-        self.pending_ready = true;
-        &self.pending
-    }
-
-    /// The tentative state made by the last [`SampledController::prepare`], if it is still
-    /// to be committed.
-    pub fn prepared(&self) -> Option<&ControllerState> {
-        self.pending_ready.then_some(&*self.pending)
-    }
-
-    /// Drops the tentative state (the measurement or the parameters changed).
-    pub fn discard_prepared(&mut self) {
-        self.pending_ready = false;
-    }
-
-    /// Installs a tentative state (restoring an FMU state).
-    pub fn restore_prepared(&mut self, state: Option<ControllerState>) {
-        self.pending_ready = state.is_some();
-        if let Some(s) = state {
-            *self.pending = s;
+        s.last_correction = Some(t);
+        s.correction_due = false;
+        if s.reference_clamped_time.is_none() && p.reference.passes_limit(&m.command) {
+            s.reference_clamped_time = Some(t);
+        }
+        if p.output_timing == OutputTiming::Delayed {
+            let (reference, reference5) =
+                Self::reference_at(p, start, &mut s.reference, t, &m.command);
+            let dt_u = (t + h - s.last_update).max(ts);
+            s.pending_u = Self::control(p, s, &reference, &reference5, dt_u, t, report);
         }
     }
 
-    /// The most sample instants one call of [`SampledController::advance`] runs.
-    pub const MAX_SAMPLES_PER_STEP: f64 = 1e7;
-
-    /// Whether a step of `h` has at most [`Self::MAX_SAMPLES_PER_STEP`] sample instants.
-    pub fn step_is_tractable(&self, h: f64) -> bool {
-        h / self.params.sample_period <= Self::MAX_SAMPLES_PER_STEP
-    }
-
-    /// Runs every sample instant in [t, t + h) with the measurement held, then holds u.
-    /// With `prepared`, the first sample is the one [`SampledController::prepare`] made for the
-    /// same measurement at t (if it is still there). If a sample yields a non-finite u, the
+    /// One communication step [t, t + h) with the measurement `m` set at t (see the module
+    /// documentation). If the control law yields a non-finite u (the supervisor off), the
     /// committed state does not change and the cause is returned.
     pub fn advance(
         &mut self,
         t: f64,
         h: f64,
         m: &Measurement,
-        prepared: bool,
-    ) -> Result<(), SampleFailure> {
-        if !(prepared && self.pending_ready) {
-            self.pending.clone_from(&self.state);
+    ) -> Result<StepReport, SampleFailure> {
+        let p = &self.params;
+        let ts = p.sample_period;
+        let start = self.start_time;
+        self.pending.clone_from(&self.state);
+        let s = &mut *self.pending;
+        let mut report = StepReport::default();
+        // 1. The sample instant t.
+        if s.correction_due {
+            Self::sample_instant(p, start, s, t, h, m, &mut report);
         }
-        self.pending_ready = false;
-        if let Some(f) = self.failure(&self.pending) {
-            return Err(f);
+        // 2. The prediction over the step with the u held, and the reference.
+        if p.law == ControlLaw::Hodnn {
+            s.hodnn.predict(h, ts);
         }
-        let end = t + h - 1e-6 * self.params.sample_period;
-        while self.sample_time(self.pending.next_sample) < end {
-            Self::sample(&self.params, self.start_time, &mut self.pending, m);
-            if let Some(f) = self.failure(&self.pending) {
-                return Err(f);
+        Self::set_reference_input(p, start, &mut s.reference, t, &m.command);
+        for filter in s.reference.iter_mut() {
+            filter.advance(h);
+        }
+        let end = t + h;
+        // 3. A sample due at t + h: u for t + h.
+        if end >= start + s.next_sample as f64 * ts - 1e-6 * ts {
+            let dt_u = end - s.last_update;
+            let raw = match p.output_timing {
+                OutputTiming::Predicted => {
+                    let (reference, reference5) =
+                        Self::reference_at(p, start, &mut s.reference, end, &m.command);
+                    Self::control(p, s, &reference, &reference5, dt_u, end, &mut report)
+                }
+                OutputTiming::Delayed => s.pending_u,
+            };
+            let mut saturated = false;
+            for (out, r) in s.output.iter_mut().zip(raw) {
+                let u = r.clamp(-p.u_max, p.u_max);
+                saturated |= u.abs() >= p.u_max;
+                *out = u;
             }
+            if !s.output.iter().all(|u| u.is_finite()) {
+                let cause = match p.law {
+                    ControlLaw::Hodnn => s.hodnn.failure_cause(),
+                    ControlLaw::Pd => "the PD law".to_string(),
+                };
+                return Err(SampleFailure { time: end, cause });
+            }
+            if p.law == ControlLaw::Hodnn {
+                s.hodnn.hold(s.output);
+            }
+            s.saturated = saturated;
+            s.samples += 1;
+            s.saturated_samples += saturated as u64;
+            s.last_update = end;
+            s.next_sample = ((end - start) / ts + 1e-6).floor() as u64 + 1;
+            s.correction_due = true;
+        }
+        for i in 0..2 {
+            s.theta_d[i] = s.reference[i].output();
+        }
+        if report.actions > 0 {
+            s.supervisor_actions += report.actions as u64;
+            s.supervisor_last_time = report.first.map(|f| f.0);
         }
         std::mem::swap(&mut self.state, &mut self.pending);
-        Ok(())
-    }
-
-    /// The cause, if the last sample of `state` produced a non-finite u.
-    fn failure(&self, state: &ControllerState) -> Option<SampleFailure> {
-        if state.output.iter().all(|u| u.is_finite()) {
-            return None;
-        }
-        let cause = match self.params.law {
-            ControlLaw::Hodnn => state.hodnn.failure_cause(),
-            ControlLaw::Pd => "the PD law".to_string(),
-        };
-        Some(SampleFailure {
-            time: self.sample_time(state.next_sample.saturating_sub(1)),
-            cause,
-        })
+        Ok(report)
     }
 
     /// The fraction of samples so far with |u| at the limit.
@@ -328,8 +476,7 @@ impl SampledController {
     }
 }
 
-/// The committed state only: a tentative one is the caller's to keep
-/// ([`SampledController::prepared`], [`SampledController::restore_prepared`]).
+/// The parameters, the start time and the committed state.
 impl flexible_joint_common::codec::Codec for SampledController {
     fn encode(&self, out: &mut Vec<u8>) {
         self.params.encode(out);
@@ -347,99 +494,9 @@ impl flexible_joint_common::codec::Codec for SampledController {
             start_time,
             pending: state.clone(),
             state,
-            pending_ready: false,
         })
     }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn still(y: [f64; 2]) -> Measurement {
-        Measurement {
-            y,
-            command: [0.0; 2],
-        }
-    }
-
-    #[test]
-    fn one_sample_per_period_whatever_the_step() {
-        let mut a = SampledController::new(ControllerParams::default_configuration());
-        let mut b = a.clone();
-        let m = still([0.1, -0.2]);
-        for k in 0..100 {
-            a.advance(k as f64 * 0.001, 0.001, &m, false).unwrap();
-        }
-        for k in 0..20 {
-            b.advance(k as f64 * 0.005, 0.005, &m, false).unwrap();
-        }
-        assert_eq!(a.state.samples, 100);
-        assert_eq!(a.state, b.state);
-    }
-
-    #[test]
-    fn a_tentative_sample_equals_the_committed_one() {
-        let mut a = SampledController::new(ControllerParams::default_configuration());
-        let mut b = a.clone();
-        let m = still([0.3, 0.1]);
-        let tentative = a.tentative(&m);
-        assert_eq!(a.prepare(&m), &tentative);
-        a.advance(0.0, 0.001, &m, true).unwrap();
-        b.advance(0.0, 0.001, &m, false).unwrap();
-        assert_eq!(a.state, b.state);
-        assert_eq!(*a.state, tentative);
-        assert!(
-            a.prepared().is_none(),
-            "a commit consumes the tentative sample"
-        );
-        // A second sample; then a tentative sample that is discarded is not committed.
-        let m2 = still([0.2, 0.05]);
-        a.prepare(&m2);
-        a.advance(0.001, 0.001, &m2, true).unwrap();
-        b.advance(0.001, 0.001, &m2, false).unwrap();
-        assert_eq!(a.state, b.state);
-        a.prepare(&still([5.0, 5.0]));
-        a.discard_prepared();
-        a.advance(0.002, 0.001, &m2, true).unwrap();
-        b.advance(0.002, 0.001, &m2, false).unwrap();
-        assert_eq!(a.state, b.state);
-    }
-
-    #[test]
-    fn output_is_saturated_at_u_max() {
-        let mut p = ControllerParams::default_configuration();
-        p.u_max = 0.5;
-        let mut c = SampledController::new(p);
-        c.advance(0.0, 0.001, &still([-5.0, 5.0]), false).unwrap();
-        assert_eq!(c.state.output, [0.5, -0.5]);
-        assert!(c.state.saturated);
-        assert_eq!(c.saturation_fraction(), 1.0);
-    }
-
-    #[test]
-    fn the_alarm_is_raised_once_with_its_time() {
-        let mut p = ControllerParams::default_configuration();
-        p.error_threshold = 0.5;
-        let mut c = SampledController::new(p);
-        c.advance(0.0, 0.003, &still([0.0, 0.0]), false).unwrap();
-        assert!(!c.state.alarm);
-        c.advance(0.003, 0.002, &still([0.0, 2.0]), false).unwrap();
-        assert!(c.state.alarm);
-        assert_eq!(c.state.alarm_time, Some(0.003));
-    }
-
-    #[test]
-    fn external_command_is_tracked_with_unit_gain() {
-        let mut p = ControllerParams::default_configuration();
-        p.reference.source = ReferenceSource::External;
-        let mut c = SampledController::new(p);
-        let m = Measurement {
-            y: [0.0; 2],
-            command: [0.7, -0.2],
-        };
-        c.advance(0.0, 10.0, &m, false).unwrap();
-        assert!((c.state.theta_d[0] - 0.7).abs() < 1e-4);
-        assert!((c.state.theta_d[1] + 0.2).abs() < 1e-4);
-    }
-}
+mod tests;

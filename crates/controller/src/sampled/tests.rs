@@ -1,0 +1,318 @@
+//! The timing of the sampled controller, and each bound its supervisor keeps.
+
+use super::*;
+
+fn still(y: [f64; 2]) -> Measurement {
+    Measurement {
+        y,
+        command: [0.0; 2],
+    }
+}
+
+fn default_controller() -> SampledController {
+    SampledController::new(ControllerParams::default_configuration())
+}
+
+#[test]
+fn steps_shorter_than_the_sample_period_hold_u_between_samples() {
+    let mut a = default_controller();
+    let mut b = a.clone();
+    let m = still([0.1, -0.2]);
+    for k in 0..100 {
+        a.advance(k as f64 * 0.001, 0.001, &m).unwrap();
+    }
+    let mut last = b.state.output;
+    for k in 0..400 {
+        b.advance(k as f64 * 0.00025, 0.00025, &m).unwrap();
+        // u changes only when a sample instant is reached, at the end of every 4th step.
+        if k % 4 != 3 {
+            assert_eq!(b.state.output, last, "step {k}");
+        }
+        last = b.state.output;
+    }
+    assert_eq!((a.state.samples, b.state.samples), (100, 100));
+    // The same samples; the predictions differ only by their RK4 substeps (rounding level).
+    for i in 0..2 {
+        assert!((a.state.output[i] - b.state.output[i]).abs() < 1e-6);
+    }
+}
+
+#[test]
+fn a_step_of_several_sample_periods_is_one_control_period() {
+    let mut c = default_controller();
+    let m = still([0.1, -0.2]);
+    for k in 0..10 {
+        c.advance(k as f64 * 0.004, 0.004, &m).unwrap();
+    }
+    assert_eq!(c.state.samples, 10, "one u per step, held over it");
+    assert!(c.step_is_served(0.004));
+    assert!(!c.step_is_served(0.0041));
+    assert_eq!(c.longest_step(), 0.004);
+}
+
+#[test]
+fn u_is_computed_for_the_end_of_the_step_and_u_at_the_start_is_zero() {
+    let mut c = default_controller();
+    assert_eq!(c.state.output, [0.0; 2]);
+    c.advance(0.0, 0.001, &still([-1.0, 0.0])).unwrap();
+    assert!(
+        c.state.output[0] > 0.0,
+        "a negative link angle asks for positive torque"
+    );
+    assert_eq!(c.state.last_update, 0.001);
+}
+
+#[test]
+fn the_u_put_out_at_an_instant_is_fixed_before_its_measurement_arrives() {
+    // u(t + h) is computed at the end of the step from t: whatever y(t + h) turns out to be,
+    // the u the plant holds from t + h on is the same, so the master's call order cannot
+    // change the loop. The measurement at t + h acts on u(t + 2h).
+    let mut a = default_controller();
+    let mut b = a.clone();
+    a.advance(0.0, 0.001, &still([0.1, 0.0])).unwrap();
+    b.advance(0.0, 0.001, &still([0.1, 0.0])).unwrap();
+    assert_eq!(a.state.output, b.state.output);
+    a.advance(0.001, 0.001, &still([0.1, 0.0])).unwrap();
+    b.advance(0.001, 0.001, &still([0.3, -0.2])).unwrap();
+    assert_ne!(a.state.output, b.state.output);
+}
+
+/// A controller after one step, its supervisor on.
+fn started() -> (SampledController, Measurement) {
+    let mut c = default_controller();
+    let m = still([0.1, -0.2]);
+    c.advance(0.0, 0.001, &m).unwrap();
+    (c, m)
+}
+
+#[test]
+fn a_non_finite_observer_state_is_reinitialised_from_y() {
+    let (mut c, m) = started();
+    c.state.hodnn.x_hat[2] = f64::NAN;
+    let r = c.advance(0.001, 0.001, &m).unwrap();
+    assert_eq!(r.actions, 1);
+    assert!(matches!(
+        r.first,
+        Some((t, SupervisorCause::NonFinite)) if t == 0.001
+    ));
+    assert!(c.state.hodnn.x_hat.iter().all(|v| v.is_finite()));
+    assert!(c.state.output.iter().all(|v| v.is_finite()));
+    assert_eq!(c.state.supervisor_actions, 1);
+    assert_eq!(c.state.supervisor_last_time, Some(0.001));
+}
+
+#[test]
+fn the_innovation_stays_within_its_limit() {
+    let (mut c, m) = started();
+    let limit = c.params.hodnn.supervisor.innovation_limit;
+    c.state.hodnn.x_hat[0] = m.y[0] + 1.5 * limit;
+    let r = c.advance(0.001, 0.001, &m).unwrap();
+    assert!(matches!(r.first, Some((_, SupervisorCause::Innovation(v))) if v > limit));
+    assert!((c.state.hodnn.x_hat[0] - m.y[0]).abs() < limit);
+    // A small innovation corrects the observer, and the supervisor leaves it (a large one
+    // inside the limit moves the estimated rates: the high-gain correction of (7)).
+    let (mut c, m) = started();
+    c.state.hodnn.x_hat[0] = m.y[0] + 2e-5 * limit;
+    let r = c.advance(0.001, 0.001, &m).unwrap();
+    assert_eq!(r.actions, 0, "{r:?}");
+}
+
+#[test]
+fn the_estimated_rates_stay_within_their_limit() {
+    let (mut c, m) = started();
+    let limit = c.params.hodnn.supervisor.rate_limit;
+    c.state.hodnn.x_hat[6] = 2.0 * limit; // a motor rate
+    let r = c.advance(0.001, 0.001, &m).unwrap();
+    assert!(matches!(r.first, Some((_, SupervisorCause::Rate(v))) if v > limit));
+    let rates = [2, 3, 6, 7].map(|k| c.state.hodnn.x_hat[k].abs());
+    assert!(rates.iter().all(|r| *r < limit), "{rates:?}");
+}
+
+#[test]
+fn a_singular_observer_jacobian_reinitialises_the_observer() {
+    let (mut c, m) = started();
+    // ĝ1 singular makes the ζ̇ block of ∂Ĥ/∂x̂ singular.
+    c.state.hodnn.identifier.theta_g[0] = [[1.0, 2.0], [0.5, 1.0]];
+    let r = c.advance(0.001, 0.001, &m).unwrap();
+    assert!(r.actions >= 1);
+    assert_eq!(
+        r.first.map(|f| f.1),
+        Some(SupervisorCause::SingularJacobian)
+    );
+    assert!(c.state.hodnn.x_hat.iter().all(|v| v.is_finite()));
+}
+
+#[test]
+fn no_finite_control_falls_back_to_the_initial_weights_then_to_zero_torque() {
+    let (mut c, m) = started();
+    // Adapted weights that make the law blow up: the fallbacks restore θ(0).
+    c.state.hodnn.identifier.theta_g[3] = [[f64::NAN, 0.0], [0.0, f64::NAN]];
+    let r = c.advance(0.001, 0.001, &m).unwrap();
+    assert!(r.actions >= 1, "{r:?}");
+    assert!(c.state.output.iter().all(|v| v.is_finite()));
+    // θg4 back at θg4(0), moved only by this control's own adaptation step.
+    let (g, g0) = (
+        c.state.hodnn.identifier.theta_g[3],
+        c.params.hodnn.identifier.theta_g[3],
+    );
+    for o in 0..2 {
+        for q in 0..2 {
+            assert!((g[o][q] - g0[o][q]).abs() < 1e-3, "{g:?}");
+        }
+    }
+    // A law with no finite value even at θ(0): u = 0, never a non-finite output.
+    let mut p = ControllerParams::default_configuration();
+    p.hodnn.identifier.theta_g[3] = [[0.0; 2]; 2]; // ĝ4 singular: u = -ĝ4⁻¹(...) has no value
+    let mut c = SampledController::new(p);
+    let r = c.advance(0.0, 0.001, &still([0.1, -0.2])).unwrap();
+    assert_eq!(r.actions, 3, "{r:?}");
+    assert_eq!(c.state.output, [0.0; 2]);
+}
+
+#[test]
+fn without_the_supervisor_a_failure_is_reported_and_nothing_changes() {
+    let mut p = ControllerParams::default_configuration();
+    p.hodnn.supervisor.enabled = false;
+    p.hodnn.identifier.theta_g[3] = [[0.0; 2]; 2];
+    let mut c = SampledController::new(p);
+    let before = c.state.clone();
+    let f = c.advance(0.0, 0.001, &still([0.1, -0.2])).unwrap_err();
+    assert!(f.cause.contains("g^4 is singular"), "{}", f.cause);
+    assert_eq!(f.time, 0.001);
+    assert_eq!(c.state, before);
+}
+
+#[test]
+fn the_tracking_error_stays_within_its_limit_through_restarts() {
+    let (mut c, _) = started();
+    let limit = c.params.hodnn.supervisor.error_limit;
+    c.state.hodnn.identifier.theta_h2[0][0] += 3.0; // adapted weights the restart undoes
+                                                    // The arm and the observer agree (no innovation); only the reference is far away.
+    let m = still([0.1 + 2.0 * limit, -0.2]);
+    c.state.hodnn.x_hat[0] = m.y[0];
+    let r = c.advance(0.001, 0.001, &m).unwrap();
+    assert!(matches!(r.first, Some((_, SupervisorCause::Tracking(e))) if e > limit));
+    // θh back at θh(0) (moved only by this control's own adaptation step).
+    let w = c.state.hodnn.identifier.theta_h2[0][0];
+    assert!(w.abs() < 1e-3, "{w}");
+    // The reference restarted from the arm: the error is inside the limit again.
+    assert!((m.y[0] - c.state.theta_d[0]).abs() < limit);
+    // The holdoff: no second restart within it.
+    let m = still([0.1 + 4.0 * limit, -0.2]);
+    c.state.hodnn.x_hat[0] = m.y[0];
+    let r = c.advance(0.002, 0.001, &m).unwrap();
+    assert!(!matches!(r.first, Some((_, SupervisorCause::Tracking(_)))));
+}
+
+#[test]
+fn the_theta_h_weights_stay_within_their_box() {
+    let mut c = default_controller();
+    let bound = c.params.hodnn.adaptation.theta_h_bound;
+    assert!(bound > 0.0);
+    c.params.hodnn.adaptation.gamma_h = 1e6; // adaptation that would run far out
+    c.params.hodnn.supervisor.error_limit = 0.0;
+    c.params.hodnn.adaptation.pause_saturated = false;
+    c.initialize(0.0);
+    for k in 0..50 {
+        let m = still([0.3 * (k as f64 * 0.1).sin(), -0.2]);
+        c.advance(k as f64 * 0.001, 0.001, &m).unwrap();
+    }
+    let id = &c.state.hodnn.identifier;
+    let id0 = &c.params.hodnn.identifier;
+    for o in 0..2 {
+        for k in 0..9 {
+            assert!((id.theta_h2[o][k] - id0.theta_h2[o][k]).abs() <= bound + 1e-12);
+        }
+        for k in 0..4 {
+            assert!((id.theta_h4[o][k] - id0.theta_h4[o][k]).abs() <= bound + 1e-12);
+        }
+    }
+    assert!(
+        id.theta_h2.iter().flatten().any(|w| w.abs() > 0.5 * bound),
+        "the test drives the weights to the box"
+    );
+}
+
+#[test]
+fn the_identifier_output_stays_near_the_measurement() {
+    let (mut c, m) = started();
+    let limit = c.params.hodnn.supervisor.innovation_limit;
+    c.state.hodnn.xi[0] = m.y[0] + 3.0 * limit;
+    let resyncs = c.state.hodnn.xi_resets;
+    c.advance(0.001, 0.001, &m).unwrap();
+    assert_eq!(c.state.hodnn.xi_resets, resyncs + 1);
+    assert!((c.state.hodnn.xi[0] - m.y[0]).abs() < limit);
+}
+
+#[test]
+fn the_reference_stays_within_its_limit_and_starts_at_the_arm() {
+    let mut p = ControllerParams::default_configuration();
+    p.reference.source = ReferenceSource::External;
+    let limit = p.reference.limit;
+    let mut c = SampledController::new(p);
+    let m = Measurement {
+        y: [0.5, -0.3],
+        command: [8.0, -6.0],
+    };
+    c.advance(0.0, 0.001, &m).unwrap();
+    assert!(
+        (c.state.theta_d[0] - 0.5).abs() < 1e-3,
+        "{:?}",
+        c.state.theta_d
+    );
+    assert_eq!(c.state.reference_clamped_time, Some(0.0));
+    for k in 1..10_000 {
+        let y = c.state.theta_d;
+        c.advance(k as f64 * 0.001, 0.001, &Measurement { y, ..m })
+            .unwrap();
+    }
+    assert!(c.state.theta_d[0] <= limit + 1e-12 && c.state.theta_d[1] >= -limit - 1e-12);
+    assert!(
+        (c.state.theta_d[0] - limit).abs() < 1e-2,
+        "{:?}",
+        c.state.theta_d
+    );
+}
+
+#[test]
+fn output_is_saturated_at_u_max() {
+    let mut p = ControllerParams::default_configuration();
+    p.u_max = 0.5;
+    p.hodnn.supervisor.error_limit = 0.0;
+    p.reference.init_from_y = false;
+    let mut c = SampledController::new(p);
+    c.advance(0.0, 0.001, &still([-5.0, 5.0])).unwrap();
+    assert_eq!(c.state.output, [0.5, -0.5]);
+    assert!(c.state.saturated);
+    assert_eq!(c.saturation_fraction(), 1.0);
+}
+
+#[test]
+fn the_alarm_is_raised_once_with_its_time() {
+    let mut p = ControllerParams::default_configuration();
+    p.error_threshold = 0.5;
+    p.hodnn.supervisor.error_limit = 0.0;
+    let mut c = SampledController::new(p);
+    c.advance(0.0, 0.003, &still([0.0, 0.0])).unwrap();
+    assert!(!c.state.alarm);
+    c.advance(0.003, 0.002, &still([0.0, 2.0])).unwrap();
+    assert!(c.state.alarm);
+    assert_eq!(c.state.alarm_time, Some(0.003));
+}
+
+#[test]
+fn external_command_is_tracked_with_unit_gain() {
+    let mut p = ControllerParams::default_configuration();
+    p.reference.source = ReferenceSource::External;
+    p.hodnn.supervisor.error_limit = 0.0;
+    let mut c = SampledController::new(p);
+    let m = Measurement {
+        y: [0.0; 2],
+        command: [0.7, -0.2],
+    };
+    for k in 0..2500 {
+        c.advance(k as f64 * 0.004, 0.004, &m).unwrap();
+    }
+    assert!((c.state.theta_d[0] - 0.7).abs() < 1e-4);
+    assert!((c.state.theta_d[1] + 0.2).abs() < 1e-4);
+}
