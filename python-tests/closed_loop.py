@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fmusim import Slave, fmu_path
+from fmusim import Slave, Slave3, fmu_path
 
 PLANT_OUT = ["theta1", "theta2", "tau1", "tau2", "T1", "T2", "f21", "f22", "payload_scale"]
 CTRL_OUT = ["u1", "u2", "theta_d1", "theta_d2"]
@@ -63,14 +63,17 @@ def schedule(stop, step=0.001, steps=None):
 
 
 def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, command=None,
-             order="gauss-seidel", steps=None, fmus=None):
+             order="gauss-seidel", steps=None, fmus=None, version=2):
     """Runs the loop; `command(t) -> (r1, r2)` feeds the controller's external command; `fmus`
-    = (plant .fmu, controller .fmu) paths instead of dist/."""
+    = (plant .fmu, controller .fmu) paths instead of dist/; `version` 2 or 3: the FMI 2.0 FMUs
+    of dist/ or the FMI 3.0 FMUs of dist/fmi3/."""
     if order not in ("gauss-seidel", "jacobi"):
         raise ValueError(f"order {order!r}: gauss-seidel or jacobi")
-    plant_fmu, ctrl_fmu = fmus or (fmu_path("FlexibleJointPlant"), fmu_path("FlexibleJointController"))
-    plant = Slave(plant_fmu, instance_name="plant")
-    ctrl = Slave(ctrl_fmu, instance_name="controller")
+    plant_fmu, ctrl_fmu = fmus or (fmu_path("FlexibleJointPlant", version),
+                                   fmu_path("FlexibleJointController", version))
+    kind = Slave if version == 2 else Slave3
+    plant = kind(plant_fmu, instance_name="plant")
+    ctrl = kind(ctrl_fmu, instance_name="controller")
     extra = [n for n in OPTIONAL_CTRL_OUT if n in ctrl.vr]
     columns = ["time"] + PLANT_OUT + CTRL_OUT + extra
     rows = []
@@ -95,8 +98,8 @@ def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, c
             if h is None:
                 break
             try:
-                ctrl.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-                plant.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+                ctrl.do_step(t, h)
+                plant.do_step(t, h)
             except Exception as e:  # a failed step ends the run; the outputs so far are finite
                 why = [m[2] for m in plant.messages + ctrl.messages if m[0] >= 2]
                 status = f"stopped at t = {t:.3f}: {why[-1] if why else e}"
@@ -111,21 +114,29 @@ def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, c
 DIVERGED = 2 * math.pi  # rad: a tracking error beyond one turn of a link counts as divergence
 
 
-def metrics(run: Run, settle=2.0, u_max=15.0):
-    """The figures of merit (error = theta_i - theta_di of the plant's link angles). `diverged`:
-    the run stopped early, or a link got more than one turn (2 pi rad) away from its reference."""
+def metrics(run: Run, settle=2.0, u_max=15.0, since=None):
+    """The figures of merit (error = theta_i - theta_di of the plant's link angles), over the run
+    or from `since` on. `diverged`: the run stopped early, or a link got more than one turn
+    (2 pi rad) away from its reference. `mean_du` is per communication point (per sample at
+    1 ms steps); `du_per_ms` is the same change per millisecond of simulated time, comparable
+    across communication steps."""
     t = run["time"]
+    keep = t >= since if since is not None else np.ones(len(t), bool)
     out = {"status": run.status, "end_time": float(t[-1])}
     worst = max(float(np.max(np.abs(run[f"theta{j}"] - run[f"theta_d{j}"]))) for j in (1, 2))
     out["diverged"] = run.status != "finished" or worst > DIVERGED
     for j in (1, 2):
-        e = run[f"theta{j}"] - run[f"theta_d{j}"]
-        u = run[f"u{j}"]
+        e = (run[f"theta{j}"] - run[f"theta_d{j}"])[keep]
+        u = run[f"u{j}"][keep]
+        tk = t[keep]
         out[f"rms{j}"] = float(np.sqrt(np.mean(e ** 2)))
-        late = e[t >= settle]
+        late = e[tk >= settle]
         out[f"max_after_settle{j}"] = float(np.max(np.abs(late))) if late.size else math.nan
         out[f"saturated{j}"] = float(np.mean(np.abs(u) >= u_max))
-        out[f"mean_du{j}"] = float(np.mean(np.abs(np.diff(u)))) if u.size > 1 else 0.0
+        du = np.abs(np.diff(u))
+        out[f"mean_du{j}"] = float(np.mean(du)) if u.size > 1 else 0.0
+        span = float(tk[-1] - tk[0]) if tk.size > 1 else 0.0
+        out[f"du_per_ms{j}"] = float(np.sum(du)) / (span / 1e-3) if span > 0 else 0.0
     return out
 
 

@@ -1,7 +1,8 @@
-"""A thin, strict wrapper around fmpy's FMU2Slave for the tests and the tools/ scripts.
+"""A thin, strict wrapper around fmpy's FMU2Slave and FMU3Slave for the tests and the tools/
+scripts: the same interface over both versions of the standard.
 
 It loads an FMU with a logger that keeps every message, maps variable names to value
-references, and raises fmpy's FMICallException on any status above fmi2Warning.
+references, and raises fmpy's FMICallException on any status above Warning.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from fmpy.fmi2 import (
     fmi2CallbackFunctions,
     fmi2CallbackLoggerTYPE,
 )
+from fmpy.fmi3 import FMU3Slave, fmi3LogMessageCallback
 from fmpy.logging import addLoggerProxy
 
 REPO = Path(__file__).resolve().parent.parent
@@ -59,8 +61,9 @@ def reset_logger_proxy():
     _callbacks(0)
 
 
-def fmu_path(model: str) -> Path:
-    path = DIST / f"{model}.fmu"
+def fmu_path(model: str, version: int = 2) -> Path:
+    """dist/<model>.fmu (FMI 2.0) or dist/fmi3/<model>.fmu (FMI 3.0)."""
+    path = (DIST if version == 2 else DIST / "fmi3") / f"{model}.fmu"
     if not path.is_file():
         raise FileNotFoundError(f"{path} is missing: run `cargo run --release -p fmu-pack` first")
     return path
@@ -116,8 +119,11 @@ class Slave:
         return self.fmu.getReal([self.vr[n] for n in names])
 
     def step(self, h):
-        self.fmu.doStep(currentCommunicationPoint=self.time, communicationStepSize=h)
+        self.do_step(self.time, h)
         self.time += h
+
+    def do_step(self, t, h):
+        self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
 
     def errors(self):
         return [m for m in self.messages if m[0] >= 3]
@@ -127,3 +133,72 @@ class Slave:
         _MESSAGES.pop(self.env_id, None)
         if self.own_dir:
             shutil.rmtree(self.unzip_dir, ignore_errors=True)
+
+
+class Slave3(Slave):
+    """One FMI 3.0 instance, with the interface of [`Slave`]. FMI 3.0 calls the logger only
+    with logging on (2.3: "If loggingOn == fmi3False ... the logMessage callback function is
+    not called"), so the instance is created with `loggingOn=True` unless told otherwise; each
+    instance has its own callback (fmpy passes no instance environment in 3.0)."""
+
+    version = 3
+    TYPES = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean"}
+
+    def __init__(self, path, instance_name="instance", logging_on=True, unzip_dir=None):
+        self.path = Path(path)
+        self.md = read_model_description(str(self.path))
+        self.variables = {v.name: v for v in self.md.modelVariables}
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.own_dir = unzip_dir is None
+        self.unzip_dir = unzip_dir or extract(str(self.path))
+        self.messages: list[tuple[int, str, str]] = []
+        self.env_id = None
+
+        def log(_env, status, category, message):
+            self.messages.append((status, (category or b"").decode(), message.decode()))
+
+        self._log = log
+        self.fmu = FMU3Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.unzip_dir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=instance_name,
+        )
+        self.fmu.instantiate(loggingOn=logging_on, logMessage=log)
+        self.time = 0.0
+
+    def set(self, **values):
+        for name, value in values.items():
+            var = self.variables[name]
+            kind = self.TYPES.get(var.type)
+            if kind == "Real":
+                self.fmu.setFloat64([var.valueReference], [float(value)])
+            elif kind == "Integer":
+                self.fmu.setInt32([var.valueReference], [int(value)])
+            elif kind == "Boolean":
+                self.fmu.setBoolean([var.valueReference], [bool(value)])
+            else:
+                raise TypeError(name)
+
+    def initialize(self, start_time=0.0, stop_time=None, **parameters):
+        self.set(**parameters)
+        self.fmu.enterInitializationMode(startTime=start_time, stopTime=stop_time)
+        self.fmu.exitInitializationMode()
+        self.time = start_time
+
+    def get(self, *names):
+        return self.fmu.getFloat64([self.vr[n] for n in names])
+
+    def do_step(self, t, h):
+        return self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+
+    def free(self):
+        self.fmu.freeInstance()
+        if self.own_dir:
+            shutil.rmtree(self.unzip_dir, ignore_errors=True)
+
+
+def slave(model, version=2, **kw):
+    """A [`Slave`] (FMI 2.0) or [`Slave3`] (FMI 3.0) of dist's `model`."""
+    return (Slave if version == 2 else Slave3)(fmu_path(model, version), **kw)
+

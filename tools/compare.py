@@ -5,6 +5,9 @@ Each configuration is a list of parameter sets (parameters/*.ssv) applied on top
 scenario; each runs with the arctan term of d_a1, d_a4 as printed (x1) and as x0.01.
 
     .venv/bin/python tools/compare.py [--stop 40] [--config NAME=parameters/DIR/A.ssv[+DIR/B.ssv] ...]
+                                      [--write]
+
+With --write (and the default configurations) the table goes into README.md, block `compare`.
 """
 
 import argparse
@@ -31,7 +34,7 @@ def row(name, reading, m):
 
     if m["status"] != "finished":
         cause = m["status"].split("fmi2DoStep: ", 1)[-1].split(";")[0].split(" (largest")[0]
-        return (f"| {name} | {reading} | no: {m['status'].split(':')[0]}: {cause} | — | — | — | — |")
+        return (f"| {name} | {reading} | no: {m['status'].split(':')[0]}: fmi2Discard, {cause} | — | — | — | — |")
     else:
         finished = "no (error > 2π rad)" if m["diverged"] else "yes"
     return (f"| {name} | {reading} | {finished} | {pair('rms', '.4f')} | {pair('max_after_settle', '.3f')} | "
@@ -44,18 +47,26 @@ def main():
     ap.add_argument("--config", action="append", default=[],
                     help="NAME=parameters/DIR/A.ssv[+DIR/B.ssv]; repeatable (default: default, paper-literal, "
                          "paper-literal with g = I, PD baseline)")
+    ap.add_argument("--write", action="store_true", help="write the table into README.md (block compare)")
     args = ap.parse_args()
     configs = [(name, paths.split("+")) for name, paths in (c.split("=", 1) for c in args.config)]
     configs = configs or DEFAULT_CONFIGS
-    print("| controller | arctan term | 40 s without divergence | RMS error (rad) j1 / j2 | "
-          "max error after 2 s (rad) | samples at ±u_max | mean abs(u_k − u_(k−1)) (N·m) |")
-    print("|---|---|---|---|---|---|---|")
+    lines = ["| controller | arctan term | 40 s without divergence | RMS error (rad) j1 / j2 | "
+             "max error after 2 s (rad) | samples at ±u_max | mean abs(u_k − u_(k−1)) (N·m) |",
+             "|---|---|---|---|---|---|---|"]
+    print("\n".join(lines))
     for name, paths in configs:
         plant, controller = load_parameter_sets(paths)
         for reading, gain in (("×0.01", 0.01), ("as printed", 1.0)):
             p = dict(plant, **{"disturbance.atan_gain": gain})
             run = simulate(stop=args.stop, plant_params=p, controller_params=controller)
-            print(row(name, reading, metrics(run)), flush=True)
+            lines.append(row(name, reading, metrics(run)))
+            print(lines[-1], flush=True)
+    if args.write:
+        sys.path.insert(0, str(REPO / "tools"))
+        from blocks import write_block
+
+        write_block(REPO / "README.md", "compare", "\n".join(lines))
 
 
 if __name__ == "__main__":

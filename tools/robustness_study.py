@@ -17,8 +17,12 @@ see nothing of this checkout, run the study as well.
 
     .venv/bin/python tools/robustness_study.py [--runs 500] [--stop 40] [--workers 2]
                                                [--master fmpy|native] [--scheduler tcp://host:8786]
-                                               [--out out/robustness]
+                                               [--set controller.NAME=VALUE ...]
+                                               [--out out/robustness] [--write]
                                                [--replot out/robustness/robustness.csv]
+
+--write copies the CSV and the PNG to docs/figures/ and writes the summary into README.md (block
+`robustness`). --set changes a start value of every run (for measuring a mechanism reverted).
 """
 
 import argparse
@@ -32,7 +36,9 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parent
-BARS = {"rms": 0.02, "max_after_settle": 0.10, "saturated": 0.05, "mean_du": 0.05}
+# Twice these are "within" (issue 3's headline bars); abs(du) per millisecond, so that runs with
+# different communication steps compare (at 1 ms it is the change per sample).
+BARS = {"rms": 0.02, "max_after_settle": 0.10, "saturated": 0.05, "du_per_ms": 0.05}
 # The communication steps a run draws from (s); "0.0005:0.002" is a step drawn anew every step.
 STEPS = ["0.00025", "0.0005", "0.001", "0.002", "0.004", "0.0005:0.002"]
 # The plant's physical constants, varied by one factor each within +-30 %. A tuple is varied
@@ -139,40 +145,60 @@ def unpack(shipped):
     return where
 
 
-def run_case(case, stop, master, shipped):
-    """One closed-loop run (executes on a Dask worker)."""
-    import json
-    import subprocess
-
-    where = unpack(shipped)
-    if master == "native":
-        command = [str(where / "fmu-cosim"), "--dist", str(where), "--stop", str(stop), "--metrics",
-                   "--order", case["order"], "--step", case["step"], "--step-seed", str(case["step_seed"])]
-        for fmu in ("plant", "controller"):
-            for name, value in case[fmu].items():
-                command += ["--set", f"{fmu}.{name}={value}"]
-        done = subprocess.run(command, capture_output=True, text=True)
-        lines = done.stdout.strip().splitlines()
-        if not lines or not lines[-1].startswith("{"):
-            raise RuntimeError(f"fmu-cosim failed: {done.stderr[-2000:]}")
-        m = json.loads(lines[-1])
-    else:
-        from closed_loop import metrics, simulate
-
-        step = case["step"]
-        steps = (*map(float, step.split(":")), case["step_seed"]) if ":" in step else None
-        run = simulate(stop=stop, plant_params=case["plant"], controller_params=case["controller"],
-                       order=case["order"], step=float(step.split(":")[0]), steps=steps,
-                       fmus=(where / "FlexibleJointPlant.fmu", where / "FlexibleJointController.fmu"))
-        m = metrics(run)
+def case_row(case, m):
+    """The CSV row of a run: its draws and its figures of merit."""
     row = {"run": case["run"], "order": case["order"], "step": case["step"], "step_seed": case["step_seed"],
            **case["plant"], **case["controller"]}
-    row.update({k: m[k] for k in m if k != "status"})
+    row.update({k: m[k] for k in m if k not in ("status", "case")})
     row["status"] = m["status"]
     within = not m["diverged"] and all(
         m[f"{key}{j}"] <= 2 * bar for key, bar in BARS.items() for j in (1, 2))
     row["within_2x_bars"] = within
     return row
+
+
+def case_options(case):
+    """The fmu-cosim options of a case."""
+    words = ["--order", case["order"], "--step", case["step"], "--step-seed", str(case["step_seed"])]
+    for fmu in ("plant", "controller"):
+        for name, value in case[fmu].items():
+            text = str(value).lower() if isinstance(value, bool) else repr(value)
+            words += ["--set", f"{fmu}.{name}={text}"]
+    return words
+
+
+def run_cases(cases, stop, master, shipped):
+    """A batch of closed-loop runs (executes on a Dask worker): with the native master, one
+    fmu-cosim process for the batch (`--cases`: the FMUs loaded once, reset between runs)."""
+    import json
+    import os
+    import subprocess
+    import tempfile
+
+    where = unpack(shipped)
+    if master == "native":
+        with tempfile.NamedTemporaryFile("w", suffix=".cases", delete=False) as f:
+            f.write("\n".join(" ".join(case_options(c)) for c in cases) + "\n")
+        try:
+            done = subprocess.run([str(where / "fmu-cosim"), "--dist", str(where), "--stop", str(stop),
+                                   "--cases", f.name], capture_output=True, text=True)
+        finally:
+            os.unlink(f.name)
+        results = [json.loads(line) for line in done.stdout.splitlines() if line.startswith("{")]
+        if len(results) != len(cases):
+            raise RuntimeError(f"fmu-cosim ran {len(results)} of {len(cases)} cases: {done.stderr[-2000:]}")
+        return [case_row(c, m) for c, m in zip(cases, results)]
+    from closed_loop import metrics, simulate
+
+    rows = []
+    for case in cases:
+        step = case["step"]
+        steps = (*map(float, step.split(":")), case["step_seed"]) if ":" in step else None
+        run = simulate(stop=stop, plant_params=case["plant"], controller_params=case["controller"],
+                       order=case["order"], step=float(step.split(":")[0]), steps=steps,
+                       fmus=(where / "FlexibleJointPlant.fmu", where / "FlexibleJointController.fmu"))
+        rows.append(case_row(case, metrics(run)))
+    return rows
 
 
 def plot(rows, path):
@@ -234,7 +260,7 @@ def summary(rows):
                    f"amplitude {r['reference.amplitude']:.1f}, period {r['reference.period']:.1f} s; "
                    f"RMS {r['rms1']:.4f}/{r['rms2']:.4f}, max {r['max_after_settle1']:.3f}/"
                    f"{r['max_after_settle2']:.3f}, at limit {r['saturated1']:.3f}/{r['saturated2']:.3f}, "
-                   f"mean du {r['mean_du1']:.3f}/{r['mean_du2']:.3f}")
+                   f"abs(du) per ms {r['du_per_ms1']:.3f}/{r['du_per_ms2']:.3f}")
     return out
 
 
@@ -246,9 +272,15 @@ def main():
     ap.add_argument("--master", choices=["fmpy", "native"], default="fmpy",
                     help="the master of each run: fmpy's FMU2Slave loop or the native fmu-cosim")
     ap.add_argument("--workers", type=int, default=2, help="workers of the local cluster")
+    ap.add_argument("--batch", type=int, default=20,
+                    help="runs per task with the native master (one fmu-cosim process each)")
     ap.add_argument("--scheduler", help="address of an existing Dask scheduler (default: a local cluster)")
     ap.add_argument("--out", type=Path, default=REPO / "out" / "robustness")
     ap.add_argument("--replot", type=Path, help="only redraw the PNG from this CSV of an earlier study")
+    ap.add_argument("--set", action="append", default=[], metavar="FMU.NAME=VALUE",
+                    help="a start value for every run, e.g. controller.supervisor.enabled=false")
+    ap.add_argument("--write", action="store_true",
+                    help="copy the CSV and PNG to docs/figures/ and write the README summary")
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     if args.replot:
@@ -262,9 +294,9 @@ def main():
     from dask.distributed import Client, LocalCluster, as_completed
     from tqdm import tqdm
 
-    # run_case and unpack travel by value, so a worker needs nothing of this file either.
-    if run_case.__module__ != "__main__":
-        cloudpickle.register_pickle_by_value(sys.modules[run_case.__module__])
+    # run_cases and unpack travel by value, so a worker needs nothing of this file either.
+    if run_cases.__module__ != "__main__":
+        cloudpickle.register_pickle_by_value(sys.modules[run_cases.__module__])
     if args.scheduler:
         client = Client(args.scheduler)
         cluster = None
@@ -274,12 +306,23 @@ def main():
         client = Client(cluster)
     try:
         cases = draw_cases(args.runs, args.seed, nominal_plant())
+        for assignment in args.set:
+            target, rest = assignment.split(".", 1)
+            name, value = rest.split("=", 1)
+            value = {"true": True, "false": False}.get(value, value)
+            for case in cases:
+                case[target][name] = value if isinstance(value, bool) else float(value)
         shipped = client.scatter(payload(args.master), broadcast=True)
-        futures = client.map(run_case, cases, stop=args.stop, master=args.master, shipped=shipped,
+        batch = args.batch if args.master == "native" else 1
+        batches = [cases[k:k + batch] for k in range(0, len(cases), batch)]
+        futures = client.map(run_cases, batches, stop=args.stop, master=args.master, shipped=shipped,
                              pure=False)
         rows = []
-        for future in tqdm(as_completed(futures), total=len(futures), desc="closed-loop runs"):
-            rows.append(future.result())
+        with tqdm(total=len(cases), desc="closed-loop runs") as progress:
+            for future in as_completed(futures):
+                done = future.result()
+                rows.extend(done)
+                progress.update(len(done))
     finally:
         client.close()
         if cluster is not None:
@@ -295,6 +338,34 @@ def main():
     print("\n".join(summary(rows)))
     print(f"wrote {csv_path}")
     print(f"wrote {png_path}")
+    if args.write:
+        import shutil
+
+        sys.path.insert(0, str(HERE))
+        from blocks import write_block
+
+        figures = REPO / "docs" / "figures"
+        shutil.copy(csv_path, figures / "robustness.csv")
+        shutil.copy(png_path, figures / "robustness.png")
+        write_block(REPO / "README.md", "robustness", readme_summary(rows, args))
+
+
+def readme_summary(rows, args):
+    """The README paragraph of a study."""
+    failures = [r for r in rows if not r["within_2x_bars"]]
+    diverged = [r for r in rows if r["diverged"]]
+    jacobi = sum(r["order"] == "jacobi" for r in rows)
+    changes = f" with {', '.join(args.set)}" if args.set else ""
+    return (
+        f"{len(rows)} runs of {args.stop:g} s (`.venv/bin/python tools/robustness_study.py --master "
+        f"{args.master} --runs {len(rows)} --write`{changes}, on Dask): the payload factor 1–4 with random "
+        "windows, the disturbance gains, the noise seed, the reference amplitude 4–12 and period 10–30 s, "
+        f"every physical constant of the plant ±{SPREAD:.0%} (link inertias, springs, rotor inertias, "
+        f"friction, damping; the controller unchanged), {jacobi} runs under the Jacobi order and each with a "
+        "communication step drawn from 0.25, 0.5, 1, 2, 4 ms or random in [0.5, 2] ms. "
+        f"**{len(rows) - len(failures)} runs stay within twice the headline bars of issue 3, "
+        f"{len(failures)} do not, {len(diverged)} of them diverge** (a link more than a turn from its "
+        "reference). The CSV of every run is `docs/figures/robustness.csv`.\n")
 
 
 if __name__ == "__main__":

@@ -1,8 +1,9 @@
 """One controller configuration, unchanged, on scenarios other than Fig. 3's, against twice the
 headline bars of issue 3 (RMS 0.02 rad, max 0.10 rad after 2 s, 5 % of samples at the limit,
-mean |du| 0.05 N.m per sample). Prints a Markdown table.
+mean |du| 0.05 N.m per sample). Prints a Markdown table; with --write (and no --parameters) it
+goes into README.md, block `scenarios`. The masters and communication steps are tools/masters.py's.
 
-    .venv/bin/python tools/scenarios.py [--parameters parameters/COMPONENT/FILE.ssv] [--stop 40]
+    .venv/bin/python tools/scenarios.py [--parameters parameters/COMPONENT/FILE.ssv] [--stop 40] [--write]
 """
 
 import argparse
@@ -24,8 +25,6 @@ SCENARIOS = [
     ("external command 0.8 sin(0.5 t), -0.6 sin(0.3 t)", {}, {"reference.source": 1},
      lambda t: (0.8 * math.sin(0.5 * t), -0.6 * math.sin(0.3 * t)), 0.001),
     ("communication step 2 ms, sample_period 2 ms", {}, {"sample_period": 0.002}, None, 0.002),
-    ("communication step 0.5 ms (controller samples at 1 ms)", {}, {}, None, 0.0005),
-    ("communication step 2 ms, sample_period left at 1 ms (misuse: the FMU warns)", {}, {}, None, 0.002),
 ]
 
 
@@ -33,19 +32,27 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--parameters", type=Path, action="append", default=[])
     ap.add_argument("--stop", type=float, default=40.0)
+    ap.add_argument("--write", action="store_true", help="write the table into README.md (block scenarios)")
     args = ap.parse_args()
     base_plant, base_controller = load_parameter_sets(args.parameters)
     base_plant = dict({"disturbance.atan_gain": 0.01}, **base_plant)
-    print("| scenario | RMS (rad) j1 / j2 | max after 2 s (rad) | at ±u_max | mean abs(du) (N·m) | within 2× the headline bars |")
-    print("|---|---|---|---|---|---|")
+    lines = ["| scenario | RMS (rad) j1 / j2 | max after 2 s (rad) | at ±u_max | mean abs(du) (N·m) | within 2× the headline bars |",
+             "|---|---|---|---|---|---|"]
+    print("\n".join(lines))
     for name, plant, controller, command, step in SCENARIOS:
         run = simulate(stop=args.stop, step=step, plant_params=dict(base_plant, **plant),
                        controller_params=dict(base_controller, **controller), command=command)
         m = metrics(run)
         ok = not m["diverged"] and all(m[f"{k}{j}"] <= 2 * bar for k, bar in BARS.items() for j in (1, 2))
         pair = lambda k, f: " / ".join(format(m[f"{k}{j}"], f) for j in (1, 2))  # noqa: E731
-        print(f"| {name} | {pair('rms', '.4f')} | {pair('max_after_settle', '.3f')} | "
-              f"{pair('saturated', '.1%')} | {pair('mean_du', '.4f')} | {'yes' if ok else 'no'} |", flush=True)
+        lines.append(f"| {name} | {pair('rms', '.4f')} | {pair('max_after_settle', '.3f')} | "
+                     f"{pair('saturated', '.1%')} | {pair('mean_du', '.4f')} | {'yes' if ok else 'no'} |")
+        print(lines[-1], flush=True)
+    if args.write:
+        sys.path.insert(0, str(Path(__file__).resolve().parent))
+        from blocks import write_block
+
+        write_block(Path(__file__).resolve().parent.parent / "README.md", "scenarios", "\n".join(lines))
 
 
 if __name__ == "__main__":

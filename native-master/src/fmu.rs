@@ -56,6 +56,8 @@ pub struct Functions {
     pub terminate: Fmi2TerminateFn,
     pub free_instance: Fmi2FreeInstanceFn,
     pub get_real: Fmi2GetRealFn,
+    pub get_integer: Fmi2GetIntegerFn,
+    pub reset: Fmi2ResetFn,
     pub set_real: Fmi2SetRealFn,
     pub set_integer: Fmi2SetIntegerFn,
     pub set_boolean: Fmi2SetBooleanFn,
@@ -186,6 +188,8 @@ impl Fmu {
             terminate: symbol!("fmi2Terminate", Fmi2TerminateFn),
             free_instance: symbol!("fmi2FreeInstance", Fmi2FreeInstanceFn),
             get_real: symbol!("fmi2GetReal", Fmi2GetRealFn),
+            get_integer: symbol!("fmi2GetInteger", Fmi2GetIntegerFn),
+            reset: symbol!("fmi2Reset", Fmi2ResetFn),
             set_real: symbol!("fmi2SetReal", Fmi2SetRealFn),
             set_integer: symbol!("fmi2SetInteger", Fmi2SetIntegerFn),
             set_boolean: symbol!("fmi2SetBoolean", Fmi2SetBooleanFn),
@@ -252,6 +256,11 @@ impl Fmu {
                 flexible_joint_fmu::Fmi2::status_name(status)
             ))
         }
+    }
+
+    /// Whether the FMU declares `name`.
+    pub fn has(&self, name: &str) -> bool {
+        self.variables.contains_key(name)
     }
 
     pub fn vr(&self, name: &str) -> Result<u32, String> {

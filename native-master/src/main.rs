@@ -42,11 +42,16 @@ struct Outcome {
     failure: Option<String>,
 }
 
-/// Loads, instantiates and initializes both FMUs with the options' start values.
-fn start(o: &Options) -> Result<(Fmu, Fmu), String> {
+/// Loads and instantiates both FMUs.
+fn load(o: &Options) -> Result<(Fmu, Fmu), String> {
     let plant = Fmu::load(&o.dist.join("FlexibleJointPlant.fmu"), "plant")?;
     let ctrl = Fmu::load(&o.dist.join("FlexibleJointController.fmu"), "controller")?;
-    for fmu in [&plant, &ctrl] {
+    Ok((plant, ctrl))
+}
+
+/// Sets up and initializes both FMUs with the options' start values.
+fn initialize(plant: &Fmu, ctrl: &Fmu, o: &Options) -> Result<(), String> {
+    for fmu in [plant, ctrl] {
         unsafe {
             fmu.check(
                 "fmi2SetupExperiment",
@@ -55,10 +60,10 @@ fn start(o: &Options) -> Result<(Fmu, Fmu), String> {
         }
     }
     for (target, name, value) in &o.sets {
-        let fmu = if target == "plant" { &plant } else { &ctrl };
+        let fmu = if target == "plant" { plant } else { ctrl };
         fmu.set(name, value)?;
     }
-    for fmu in [&plant, &ctrl] {
+    for fmu in [plant, ctrl] {
         unsafe {
             fmu.check(
                 "fmi2EnterInitializationMode",
@@ -70,13 +75,23 @@ fn start(o: &Options) -> Result<(Fmu, Fmu), String> {
             )?;
         }
     }
-    Ok((plant, ctrl))
+    Ok(())
 }
 
-/// One closed-loop run. `rows` receives every communication point (with `--csv`) as the run
-/// goes, so a run that fails keeps the points up to the failure.
-fn run(o: &Options, rows: &mut Vec<[f64; 7]>) -> Result<Outcome, String> {
-    let (plant, ctrl) = start(o)?;
+/// One closed-loop run on loaded FMUs, which it leaves reset for the next. `rows` receives
+/// every communication point (with `--csv`) as the run goes, so a run that fails keeps the
+/// points up to the failure; `quiet` keeps the FMUs' messages to itself.
+fn run(
+    plant: &Fmu,
+    ctrl: &Fmu,
+    o: &Options,
+    rows: &mut Vec<[f64; 7]>,
+    quiet: bool,
+) -> Result<Outcome, String> {
+    for fmu in [plant, ctrl] {
+        fmu.messages.borrow_mut().clear();
+    }
+    initialize(plant, ctrl, o)?;
     let y_vr = [plant.vr("theta1")?, plant.vr("theta2")?];
     let u_in = [plant.vr("u1")?, plant.vr("u2")?];
     let y_in = [ctrl.vr("y1")?, ctrl.vr("y2")?];
@@ -99,7 +114,7 @@ fn run(o: &Options, rows: &mut Vec<[f64; 7]>) -> Result<Outcome, String> {
         )
     };
     let mut u_max = [0.0];
-    get(&ctrl, &[ctrl.vr("u_max")?], &mut u_max)?;
+    get(ctrl, &[ctrl.vr("u_max")?], &mut u_max)?;
     let mut metrics = Metrics::new(u_max[0]);
     let mut schedule = Schedule::new(o.steps, o.stop);
     let n = schedule.len_hint();
@@ -120,18 +135,18 @@ fn run(o: &Options, rows: &mut Vec<[f64; 7]>) -> Result<Outcome, String> {
         }
         let mut y = [0.0; 2];
         let mut c = [0.0; 4];
-        get(&plant, &y_vr, &mut y)?;
+        get(plant, &y_vr, &mut y)?;
         match o.order {
             Order::GaussSeidel => {
-                set(&ctrl, &y_in, &y)?;
-                get(&ctrl, &c_out, &mut c)?;
+                set(ctrl, &y_in, &y)?;
+                get(ctrl, &c_out, &mut c)?;
             }
             Order::Jacobi => {
-                get(&ctrl, &c_out, &mut c)?;
-                set(&ctrl, &y_in, &y)?;
+                get(ctrl, &c_out, &mut c)?;
+                set(ctrl, &y_in, &y)?;
             }
         }
-        set(&plant, &u_in, &c[..2])?;
+        set(plant, &u_in, &c[..2])?;
         metrics.add(t, y, [c[0], c[1]], [c[2], c[3]]);
         if o.csv.is_some() {
             rows.push([t, y[0], y[1], c[0], c[1], c[2], c[3]]);
@@ -165,14 +180,32 @@ fn run(o: &Options, rows: &mut Vec<[f64; 7]>) -> Result<Outcome, String> {
             per_step * 1e6
         );
     }
-    for fmu in [&plant, &ctrl] {
+    let mut actions = None;
+    if ctrl.has("supervisor_actions") {
+        let vr = [ctrl.vr("supervisor_actions")?];
+        let mut n = [0];
+        unsafe {
+            ctrl.check(
+                "fmi2GetInteger",
+                (ctrl.functions.get_integer)(ctrl.component, vr.as_ptr(), 1, n.as_mut_ptr()),
+            )?;
+        }
+        actions = Some(n[0]);
+    }
+    metrics.supervisor_actions = actions;
+    for fmu in [plant, ctrl] {
         if failure.is_none() {
             unsafe {
                 fmu.check("fmi2Terminate", (fmu.functions.terminate)(fmu.component))?;
             }
         }
-        for (status, text) in fmu.messages.borrow().iter() {
-            eprintln!("{} [{}]: {text}", fmu.name, fmu::status_name(*status));
+        if !quiet {
+            for (status, text) in fmu.messages.borrow().iter() {
+                eprintln!("{} [{}]: {text}", fmu.name, fmu::status_name(*status));
+            }
+        }
+        unsafe {
+            fmu.check("fmi2Reset", (fmu.functions.reset)(fmu.component))?;
         }
     }
     Ok(Outcome {
@@ -180,6 +213,29 @@ fn run(o: &Options, rows: &mut Vec<[f64; 7]>) -> Result<Outcome, String> {
         metrics,
         failure,
     })
+}
+
+/// `--cases FILE`: every line a run, the FMUs loaded once; one JSON line of figures per run.
+fn run_cases(o: &Options, path: &std::path::Path) -> Result<(), String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let (plant, ctrl) = load(o)?;
+    let mut rows = Vec::new();
+    let out = std::io::stdout();
+    for (k, line) in text.lines().enumerate() {
+        if line.trim().is_empty() {
+            continue;
+        }
+        let words = line.split_whitespace().map(String::from);
+        let case = options::parse_onto(o.clone(), words)
+            .map_err(|e| format!("{}:{}: {e}", path.display(), k + 1))?
+            .ok_or(format!("{}:{}: --help in a case", path.display(), k + 1))?;
+        let outcome = run(&plant, &ctrl, &case, &mut rows, true)?;
+        let status = outcome.failure.as_deref().unwrap_or("finished");
+        let json = outcome.metrics.json(status);
+        let mut lock = out.lock();
+        writeln!(lock, "{{\"case\": {k}, {}", &json[1..]).map_err(|e| e.to_string())?;
+    }
+    Ok(())
 }
 
 fn write_csv(path: &std::path::Path, rows: &[[f64; 7]]) -> std::io::Result<()> {
@@ -204,11 +260,27 @@ fn main() -> std::process::ExitCode {
             return std::process::ExitCode::from(2);
         }
     };
+    if let Some(path) = &o.cases {
+        return match run_cases(&o, path) {
+            Ok(()) => std::process::ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("fmu-cosim: error: {e}");
+                std::process::ExitCode::FAILURE
+            }
+        };
+    }
+    let (plant, ctrl) = match load(&o) {
+        Ok(fmus) => fmus,
+        Err(e) => {
+            eprintln!("fmu-cosim: error: {e}");
+            return std::process::ExitCode::FAILURE;
+        }
+    };
     let mut best = f64::INFINITY;
     let mut rows = Vec::new();
     let mut last = None;
     for _ in 0..o.repeat.max(1) {
-        match run(&o, &mut rows) {
+        match run(&plant, &ctrl, &o, &mut rows, false) {
             Ok(outcome) => {
                 best = best.min(outcome.wall);
                 let failed = outcome.failure.is_some();

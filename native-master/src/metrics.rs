@@ -20,7 +20,10 @@ pub struct Metrics {
     saturated: [u64; 2],
     sum_du: [f64; 2],
     last_u: Option<[f64; 2]>,
+    start_time: Option<f64>,
     end_time: f64,
+    /// The controller's `supervisor_actions` at the end, if it has that output.
+    pub supervisor_actions: Option<i32>,
 }
 
 impl Metrics {
@@ -34,13 +37,16 @@ impl Metrics {
             saturated: [0; 2],
             sum_du: [0.0; 2],
             last_u: None,
+            start_time: None,
             end_time: 0.0,
+            supervisor_actions: None,
         }
     }
 
     /// One communication point: the link angles, the controller's u and reference.
     pub fn add(&mut self, t: f64, theta: [f64; 2], u: [f64; 2], theta_d: [f64; 2]) {
         self.points += 1;
+        self.start_time.get_or_insert(t);
         self.end_time = t;
         for j in 0..2 {
             let e = theta[j] - theta_d[j];
@@ -66,6 +72,7 @@ impl Metrics {
     /// The figures as one JSON object; `status` is "finished" or why the run stopped.
     pub fn json(&self, status: &str) -> String {
         let n = self.points.max(1) as f64;
+        let span_ms = (self.end_time - self.start_time.unwrap_or(0.0)) / 1e-3;
         let number = |x: f64| {
             if x.is_finite() {
                 format!("{x:e}")
@@ -87,12 +94,16 @@ impl Metrics {
                 0.0
             };
             s.push_str(&format!(
-                ", \"rms{k}\": {}, \"max_after_settle{k}\": {}, \"saturated{k}\": {}, \"mean_du{k}\": {}",
+                ", \"rms{k}\": {}, \"max_after_settle{k}\": {}, \"saturated{k}\": {}, \"mean_du{k}\": {}, \"du_per_ms{k}\": {}",
                 number((self.squared_error[j] / n).sqrt()),
                 number(self.max_after_settle[j]),
                 number(self.saturated[j] as f64 / n),
-                number(du)
+                number(du),
+                number(if span_ms > 0.0 { self.sum_du[j] / span_ms } else { 0.0 })
             ));
+        }
+        if let Some(n) = self.supervisor_actions {
+            s.push_str(&format!(", \"supervisor_actions\": {n}"));
         }
         s.push('}');
         s

@@ -24,6 +24,7 @@ pub enum Steps {
     Random { low: f64, high: f64, seed: u64 },
 }
 
+#[derive(Clone)]
 pub struct Options {
     pub dist: PathBuf,
     pub stop: f64,
@@ -34,6 +35,9 @@ pub struct Options {
     pub metrics: bool,
     pub repeat: usize,
     pub profile: bool,
+    /// A file of runs, one per line (options as on the command line, applied after these):
+    /// the FMUs are loaded once, and each run prints its figures of merit as a JSON line.
+    pub cases: Option<PathBuf>,
 }
 
 pub const USAGE: &str = "\
@@ -56,6 +60,9 @@ Usage: fmu-cosim [--dist DIR] [--stop SECONDS] [--step SECONDS | --step LOW:HIGH
   --csv FILE     write time, theta1, theta2, u1, u2, theta_d1, theta_d2 at every communication point
   --metrics      print the figures of merit as one JSON object (the keys of closed_loop.metrics in
                  python-tests), also for a run that fails
+  --cases FILE   one run per line of FILE (options as above, applied after the command line's:
+                 --order, --step, --step-seed, --set, --parameters); the FMUs are loaded once and
+                 reset between runs; each run prints its figures of merit as one JSON line
   --repeat N     run N times and report the fastest (for timing)
   --profile      print the cost per step and the resident set size at every tenth of the run";
 
@@ -69,7 +76,7 @@ fn positive(what: &str, text: &str) -> Result<f64, String> {
 
 /// The options, or None for --help.
 pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Option<Options>, String> {
-    let mut o = Options {
+    let o = Options {
         dist: PathBuf::from("dist"),
         stop: 40.0,
         steps: Steps::Fixed(0.001),
@@ -79,8 +86,20 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Option<Options>, 
         metrics: false,
         repeat: 1,
         profile: false,
+        cases: None,
     };
-    let mut step_seed = 1;
+    parse_onto(o, args)
+}
+
+/// The options `args` change in `o` (a case of `--cases` starts from the command line's).
+pub fn parse_onto(
+    mut o: Options,
+    args: impl IntoIterator<Item = String>,
+) -> Result<Option<Options>, String> {
+    let mut step_seed = match o.steps {
+        Steps::Random { seed, .. } => seed,
+        Steps::Fixed(_) => 1,
+    };
     let mut args = args.into_iter();
     while let Some(a) = args.next() {
         let mut value = || args.next().ok_or(format!("{a} needs a value"));
@@ -114,6 +133,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Option<Options>, 
             "--repeat" => o.repeat = value()?.parse().map_err(|e| format!("--repeat: {e}"))?,
             "--csv" => o.csv = Some(PathBuf::from(value()?)),
             "--metrics" => o.metrics = true,
+            "--cases" => o.cases = Some(PathBuf::from(value()?)),
             "--profile" => o.profile = true,
             "--parameters" => {
                 let path = PathBuf::from(value()?);
