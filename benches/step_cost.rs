@@ -1,7 +1,8 @@
 //! Per-step costs: one controller sample and one 1 ms plant step in plain Rust, and the
-//! controller FMU's `fmi2DoStep` through its exported C ABI, in the Fig. 3 closed loop (the
-//! plant in plain Rust; the plant FMU's `fmi2DoStep` is `benches/plant_step_cost.rs`).
-//! Prints the median, the interquartile range and the extremes of the time per call over
+//! controller FMU's `fmi2DoStep` and `fmi3DoStep` through their exported C ABIs, in the Fig. 3
+//! closed loop (the plant in plain Rust; the plant FMU's step is `benches/plant_step_cost.rs`),
+//! the two versions measured in alternating batches so that the host's load falls on both
+//! alike. Prints the median, the interquartile range and the extremes of the time per call over
 //! batches of calls.
 //!
 //! cargo bench --bench step_cost
@@ -10,8 +11,14 @@ mod api {
     pub use controller_fmi2::fmi2_api::*;
     pub use flexible_joint_fmu::md::flexible_joint_controller as md;
 }
+mod api3 {
+    pub use controller_fmi3::fmi3_api::*;
+    pub use flexible_joint_fmu::md::flexible_joint_controller as md;
+}
 #[path = "../tests/common/mod.rs"]
 mod common;
+#[path = "../tests/common3/mod.rs"]
+mod common3;
 #[path = "timing.rs"]
 mod timing;
 
@@ -55,44 +62,87 @@ fn models() {
     });
 }
 
+/// One closed loop around a controller FMU behind its C ABI: `set_y`, `step` (timed) and
+/// `get_u` are that version's calls.
+struct Loop<S, D, G> {
+    plant: Plant,
+    t: f64,
+    set_y: S,
+    step: D,
+    get_u: G,
+}
+
+impl<S: FnMut([f64; 2]), D: FnMut(f64), G: FnMut() -> [f64; 2]> Loop<S, D, G> {
+    /// One closed-loop step; returns the time of the controller's step (its sample is
+    /// computed there).
+    fn run(&mut self) -> f64 {
+        let x = self.plant.state();
+        (self.set_y)([x[0], x[1]]);
+        let start = Instant::now();
+        (self.step)(self.t);
+        let elapsed = start.elapsed().as_secs_f64();
+        self.plant.set_input((self.get_u)());
+        self.plant.step(0.001).expect("the plant steps");
+        self.t += 0.001;
+        elapsed
+    }
+}
+
 fn through_the_c_abi() {
+    let mut pp = PlantParams::paper();
+    pp.disturbance.atan_gain = 0.01;
     let log: &'static common::Log = Box::leak(Box::new(std::sync::Mutex::new(Vec::new())));
     let c = common::instantiate(log);
     common::initialize(c, &[]);
-    let mut pp = PlantParams::paper();
-    pp.disturbance.atan_gain = 0.01;
-    let mut plant = Plant::new(pp);
-    let mut t = 0.0;
-    let mut u = [0.0; 2];
-    // One closed-loop step; returns the time of the controller's fmi2DoStep (its sample is
-    // computed there: u is read after it).
-    let mut step = || -> f64 {
-        unsafe {
-            let x = plant.state();
-            let y = [x[0], x[1]];
+    let mut v2 = Loop {
+        plant: Plant::new(pp.clone()),
+        t: 0.0,
+        set_y: |y: [f64; 2]| unsafe {
             fmi2SetReal(c, [vr::Y1, vr::Y2].as_ptr(), 2, y.as_ptr());
-            let start = Instant::now();
+        },
+        step: |t| unsafe {
             fmi2DoStep(c, t, 0.001, 1);
-            let end = Instant::now();
+        },
+        get_u: || unsafe {
+            let mut u = [0.0; 2];
             fmi2GetReal(c, [vr::U1, vr::U2].as_ptr(), 2, u.as_mut_ptr());
-            plant.set_input(u);
-            plant.step(0.001).expect("the plant steps");
-            t += 0.001;
-            (end - start).as_secs_f64()
-        }
+            u
+        },
     };
-    let mut samples: Vec<f64> = Vec::with_capacity(BATCHES);
+    let log3: &'static common3::Log = Box::leak(Box::new(std::sync::Mutex::new(Vec::new())));
+    let c3 = common3::instantiate(log3);
+    common3::initialize(c3, &[]);
+    let mut v3 = Loop {
+        plant: Plant::new(pp),
+        t: 0.0,
+        set_y: |y: [f64; 2]| unsafe {
+            api3::fmi3SetFloat64(c3, [vr::Y1, vr::Y2].as_ptr(), 2, y.as_ptr(), 2);
+        },
+        step: |t| {
+            common3::do_step(c3, t, 0.001);
+        },
+        get_u: || unsafe {
+            let mut u = [0.0; 2];
+            api3::fmi3GetFloat64(c3, [vr::U1, vr::U2].as_ptr(), 2, u.as_mut_ptr(), 2);
+            u
+        },
+    };
     for _ in 0..PER_BATCH {
-        step();
+        v2.run();
+        v3.run();
     }
+    let (mut s2, mut s3) = (Vec::with_capacity(BATCHES), Vec::with_capacity(BATCHES));
     for _ in 0..BATCHES {
-        let total: f64 = (0..PER_BATCH).map(|_| step()).sum();
-        samples.push(total / PER_BATCH as f64 * 1e6);
+        let total: f64 = (0..PER_BATCH).map(|_| v2.run()).sum();
+        s2.push(total / PER_BATCH as f64 * 1e6);
+        let total: f64 = (0..PER_BATCH).map(|_| v3.run()).sum();
+        s3.push(total / PER_BATCH as f64 * 1e6);
     }
-    report("fmi2DoStep, controller (one 1 ms sample, C ABI)", samples);
+    report("fmi2DoStep, controller (one 1 ms sample, C ABI)", s2);
+    report("fmi3DoStep, controller (one 1 ms sample, C ABI)", s3);
     // Per-call latency of the controller's step over 40 s of the loop (40 000 calls): the tail
     // matters in a real-time loop, not only the median.
-    let mut calls: Vec<f64> = (0..40_000).map(|_| step() * 1e6).collect();
+    let mut calls: Vec<f64> = (0..40_000).map(|_| v2.run() * 1e6).collect();
     calls.sort_by(|a, b| a.total_cmp(b));
     let q = |p: f64| calls[((calls.len() - 1) as f64 * p).round() as usize];
     println!(
@@ -103,7 +153,10 @@ fn through_the_c_abi() {
         q(0.999),
         calls[calls.len() - 1]
     );
-    unsafe { fmi2FreeInstance(c) };
+    unsafe {
+        fmi2FreeInstance(c);
+        api3::fmi3FreeInstance(c3);
+    }
 }
 
 /// How the cost grows: with the plant's RK4 substeps per 1 ms step, and with the number of
@@ -130,7 +183,7 @@ fn growth() {
         let mut t = 0.0f64;
         let mut k = 0u64;
         measure(
-            &format!("controller advance of {samples} ms ({samples} sample(s))"),
+            &format!("controller advance of {samples} ms (one control period)"),
             || {
                 // A slow sine as the measurement, no plant: every sample does real work; the
                 // controller starts again every 2 s (open loop, it would drift away).

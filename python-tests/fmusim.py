@@ -70,7 +70,12 @@ def fmu_path(model: str, version: int = 2) -> Path:
 
 
 class Slave:
-    """One FMU instance. `messages` collects (status, category, text) of every log call."""
+    """One FMI 2.0 instance. `messages` collects (status, category, text) of every log call.
+    The methods below `set` are the same for [`Slave3`], so that a test runs on both versions."""
+
+    version = 2
+    NAMES = {"GetReal": "fmi2GetReal", "SetReal": "fmi2SetReal", "GetInteger": "fmi2GetInteger",
+             "SetInteger": "fmi2SetInteger", "DoStep": "fmi2DoStep", "SetDebugLogging": "fmi2SetDebugLogging"}
 
     def __init__(self, path, instance_name="instance", logging_on=False, unzip_dir=None):
         self.path = Path(path)
@@ -128,6 +133,35 @@ class Slave:
     def errors(self):
         return [m for m in self.messages if m[0] >= 3]
 
+    # -- the same calls in either version -----------------------------------------------------
+    def name(self, function):
+        """The standard's name of `function` ("GetReal" -> fmi2GetReal or fmi3GetFloat64)."""
+        return self.NAMES[function]
+
+    def get_real(self, vrs):
+        return self.fmu.getReal(vrs)
+
+    def set_real(self, vrs, values):
+        self.fmu.setReal(vrs, values)
+
+    def get_integer(self, vrs):
+        return self.fmu.getInteger(vrs)
+
+    def set_integer(self, vrs, values):
+        self.fmu.setInteger(vrs, values)
+
+    def setup(self, start_time=0.0, stop_time=None):
+        """The experiment's times and initialization mode."""
+        self.fmu.setupExperiment(startTime=start_time, stopTime=stop_time)
+        self.fmu.enterInitializationMode()
+
+    def save_state(self):
+        """The FMU state, serialized."""
+        return self.fmu.serializeFMUstate(self.fmu.getFMUstate())
+
+    def restore_state(self, blob):
+        self.fmu.setFMUstate(self.fmu.deSerializeFMUstate(blob))
+
     def free(self):
         self.fmu.freeInstance()
         _MESSAGES.pop(self.env_id, None)
@@ -143,6 +177,8 @@ class Slave3(Slave):
 
     version = 3
     TYPES = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean"}
+    NAMES = {"GetReal": "fmi3GetFloat64", "SetReal": "fmi3SetFloat64", "GetInteger": "fmi3GetInt32",
+             "SetInteger": "fmi3SetInt32", "DoStep": "fmi3DoStep", "SetDebugLogging": "fmi3SetDebugLogging"}
 
     def __init__(self, path, instance_name="instance", logging_on=True, unzip_dir=None):
         self.path = Path(path)
@@ -191,6 +227,27 @@ class Slave3(Slave):
 
     def do_step(self, t, h):
         return self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+
+    def get_real(self, vrs):
+        return self.fmu.getFloat64(vrs)
+
+    def set_real(self, vrs, values):
+        self.fmu.setFloat64(vrs, values)
+
+    def get_integer(self, vrs):
+        return self.fmu.getInt32(vrs)
+
+    def set_integer(self, vrs, values):
+        self.fmu.setInt32(vrs, values)
+
+    def setup(self, start_time=0.0, stop_time=None):
+        self.fmu.enterInitializationMode(startTime=start_time, stopTime=stop_time)
+
+    def save_state(self):
+        return self.fmu.serializeFMUState(self.fmu.getFMUState())
+
+    def restore_state(self, blob):
+        self.fmu.setFMUState(self.fmu.deserializeFMUState(blob))
 
     def free(self):
         self.fmu.freeInstance()

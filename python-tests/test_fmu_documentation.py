@@ -44,9 +44,10 @@ class Cells(HTMLParser):
             self.cell += data
 
 
+@pytest.mark.parametrize("version", [2, 3])
 @pytest.mark.parametrize("model", ["FlexibleJointPlant", "FlexibleJointController"])
-def test_the_fmu_documents_itself(model):
-    with zipfile.ZipFile(fmu_path(model)) as z:
+def test_the_fmu_documents_itself(model, version):
+    with zipfile.ZipFile(fmu_path(model, version)) as z:
         html = z.read("documentation/index.html").decode()
         names = z.namelist()
     parser = Cells()
@@ -57,13 +58,15 @@ def test_the_fmu_documents_itself(model):
     for image in parser.images:
         assert f"documentation/{image}" in names
     assert parser.images
-    md = read_model_description(str(fmu_path(model)))
-    assert md.guid in html
-    rows = {r[0]: r for r in parser.rows if r and r[0] in {v.name for v in md.modelVariables}}
-    for v in md.modelVariables:
+    md = read_model_description(str(fmu_path(model, version)))
+    assert md.guid in html  # the GUID, or the FMI 3.0 instantiation token
+    assert f"FMI {version}.0 Co-Simulation FMU" in html
+    variables = [v for v in md.modelVariables if v.causality != "independent"]
+    rows = {r[0]: r for r in parser.rows if r and r[0] in {v.name for v in variables}}
+    for v in variables:
         assert v.name in rows, v.name
         name, causality, typ, unit, start, description = rows[v.name]
-        assert unit == (v.unit or "") and description == v.description, v.name
+        assert unit == (v.unit or "") and description == v.description and typ == v.type, v.name
         if v.start is None:
             assert start == "", v.name
         elif v.type == "Boolean":
@@ -71,6 +74,6 @@ def test_the_fmu_documents_itself(model):
         elif v.start is not None:
             assert float(start) == pytest.approx(float(v.start)), v.name
     if model == "FlexibleJointController":
-        for d in range(1, 11):
+        for d in range(1, 19):
             assert any(r and r[0] == f"D{d}" for r in parser.rows), f"deviation D{d}"
         assert re.search(r"diverges", html)

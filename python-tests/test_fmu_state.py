@@ -1,6 +1,6 @@
-"""FMU state of both FMUs through fmpy: the Fig. 3 closed loop restored at t = 10 s continues
-bit-identically (plant noise, controller weights, filters and sample clock included), also from
-bytes written by another process; bad bytes are refused."""
+"""FMU state of both FMUs through fmpy, in FMI 2.0 and FMI 3.0: the Fig. 3 closed loop restored
+at t = 10 s continues bit-identically (plant noise, controller weights, filters and sample clock
+included), also from bytes written by another process; bad bytes are refused."""
 
 import subprocess
 import sys
@@ -10,18 +10,21 @@ import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 
-from fmusim import Slave, fmu_path
+from fmusim import slave
 
 H = 0.001
 HERE = Path(__file__).resolve().parent
 
 
-class Loop:
-    """Plant + controller, the master order of closed_loop.py."""
+VERSIONS = pytest.mark.parametrize("version", [2, 3], ids=["fmi2", "fmi3"])
 
-    def __init__(self):
-        self.plant = Slave(fmu_path("FlexibleJointPlant"), instance_name="plant")
-        self.ctrl = Slave(fmu_path("FlexibleJointController"), instance_name="controller")
+
+class Loop:
+    """Plant + controller of FMI `version`, the master order of closed_loop.py."""
+
+    def __init__(self, version=2):
+        self.plant = slave("FlexibleJointPlant", version, instance_name="plant")
+        self.ctrl = slave("FlexibleJointController", version, instance_name="controller")
         self.plant.initialize(**{"disturbance.atan_gain": 0.01})
         self.ctrl.initialize()
         self.t = 0.0
@@ -34,18 +37,18 @@ class Loop:
             u = self.ctrl.get("u1", "u2")
             self.plant.set(u1=u[0], u2=u[1])
             for s in (self.ctrl, self.plant):
-                s.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=H)
+                s.do_step(self.t, H)
             self.t += H
             out.append(y + u)
         return np.array(out)
 
     def save(self):
-        return [s.fmu.serializeFMUstate(s.fmu.getFMUstate()) for s in (self.plant, self.ctrl)], self.t
+        return [s.save_state() for s in (self.plant, self.ctrl)], self.t
 
     def restore(self, saved):
         blobs, t = saved
         for s, blob in zip((self.plant, self.ctrl), blobs):
-            s.fmu.setFMUstate(s.fmu.deSerializeFMUstate(blob))
+            s.restore_state(blob)
         self.t = t
 
     def free(self):
@@ -53,8 +56,9 @@ class Loop:
         self.ctrl.free()
 
 
-def test_restore_at_10_s_is_bit_identical_in_process():
-    loop = Loop()
+@VERSIONS
+def test_restore_at_10_s_is_bit_identical_in_process(version):
+    loop = Loop(version)
     try:
         loop.run(10000)
         saved = loop.save()
@@ -71,7 +75,7 @@ WRITER = r"""
 import sys
 sys.path.insert(0, sys.argv[1])
 from test_fmu_state import Loop
-loop = Loop()
+loop = Loop(int(sys.argv[3]))
 loop.run(10000)
 (blobs, t) = loop.save()
 for name, blob in zip(("plant", "controller"), blobs):
@@ -80,15 +84,17 @@ loop.free()
 """
 
 
-def test_restore_from_bytes_written_by_another_process(tmp_path):
-    subprocess.run([sys.executable, "-c", WRITER, str(HERE), str(tmp_path / "state")], check=True)
+@VERSIONS
+def test_restore_from_bytes_written_by_another_process(tmp_path, version):
+    subprocess.run([sys.executable, "-c", WRITER, str(HERE), str(tmp_path / "state"), str(version)],
+                   check=True)
     blobs = [(tmp_path / f"state.{n}").read_bytes() for n in ("plant", "controller")]
-    loop = Loop()
+    loop = Loop(version)
     try:
         loop.run(10000)
         saved_t = loop.t
         reference = loop.run(500)
-        fresh = Loop()
+        fresh = Loop(version)
         try:
             fresh.restore((blobs, saved_t))
             assert np.array_equal(fresh.run(500), reference)
@@ -98,14 +104,21 @@ def test_restore_from_bytes_written_by_another_process(tmp_path):
         loop.free()
 
 
-def test_a_state_of_the_other_fmu_is_refused():
-    loop = Loop()
+@VERSIONS
+def test_a_state_of_the_other_fmu_or_version_is_refused(version):
+    loop, other = Loop(version), Loop(5 - version)
     try:
         loop.run(10)
         (plant_blob, _), _ = loop.save()
+        (other_version_blob, _), _ = other.save()
         with pytest.raises(FMICallException):
-            loop.ctrl.fmu.deSerializeFMUstate(plant_blob)
+            loop.ctrl.restore_state(plant_blob)
         assert "belongs to the FMU" in loop.ctrl.errors()[-1][2]
-        loop.run(10)  # still usable
+        with pytest.raises(FMICallException):
+            loop.plant.restore_state(other_version_blob)  # the same model, the other standard
+        assert "belongs to the FMU" in loop.plant.errors()[-1][2]
+        if version == 2:
+            loop.run(10)  # still usable (FMI 3.0: the errors terminated the instances)
     finally:
         loop.free()
+        other.free()

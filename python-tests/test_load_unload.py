@@ -1,5 +1,5 @@
-"""fmpy loads, instantiates, frees and unloads (dlclose) each FMU 200 times in one process:
-no crash, and the resident set size does not grow.
+"""fmpy loads, instantiates, frees and unloads (dlclose) each FMU, FMI 2.0 and FMI 3.0, 200 times
+in one process: no crash, and the resident set size does not grow.
 
 The process itself needs a warm-up before its RSS settles (Python's and the allocator's caches
 fill: about 2 MiB over the first few hundred cycles, whichever FMU comes first), so a
@@ -11,9 +11,9 @@ import shutil
 import pytest
 from fmpy import extract
 
-from fmusim import Slave, fmu_path
+from fmusim import Slave, Slave3, fmu_path
 
-MODELS = ["FlexibleJointPlant", "FlexibleJointController"]
+MODELS = [(m, v) for v in (2, 3) for m in ["FlexibleJointPlant", "FlexibleJointController"]]
 
 
 def rss_kib():
@@ -25,18 +25,20 @@ def rss_kib():
 
 
 def cycles(model, unzip, n):
+    name, version = model
+    kind = Slave if version == 2 else Slave3
     for i in range(n):
-        s = Slave(fmu_path(model), instance_name=f"cycle{i}", unzip_dir=unzip)
+        s = kind(fmu_path(name, version), instance_name=f"cycle{i}", unzip_dir=unzip)
         s.initialize()
         for _ in range(5):
             s.step(0.001)
         s.fmu.terminate()
-        s.free()  # fmi2FreeInstance, then fmpy dlcloses the library
+        s.free()  # FreeInstance, then fmpy dlcloses the library
 
 
 @pytest.fixture(scope="module")
 def unzipped():
-    dirs = {m: extract(str(fmu_path(m))) for m in MODELS}
+    dirs = {m: extract(str(fmu_path(*m))) for m in MODELS}
     for m in MODELS:
         cycles(m, dirs[m], 300)
     yield dirs
@@ -44,7 +46,7 @@ def unzipped():
         shutil.rmtree(d, ignore_errors=True)
 
 
-@pytest.mark.parametrize("model", MODELS)
+@pytest.mark.parametrize("model", MODELS, ids=[f"{m}-fmi{v}" for m, v in MODELS])
 def test_200_load_instantiate_free_unload_cycles(model, unzipped):
     gc.collect()
     before = rss_kib()

@@ -43,19 +43,21 @@ def last_error(s):
 MODELS = [PLANT, "FlexibleJointController"]
 
 
+@pytest.mark.parametrize("version", [2, 3])
 @pytest.mark.parametrize("model", MODELS)
-def test_fmpy_validate_finds_no_problems(model):
-    assert validate_fmu(str(fmu_path(model))) == []
+def test_fmpy_validate_finds_no_problems(model, version):
+    assert validate_fmu(str(fmu_path(model, version))) == []
 
 
+@pytest.mark.parametrize("version", [2, 3])
 @pytest.mark.parametrize("model", MODELS)
-def test_fmutool_check_passes(model):
+def test_fmutool_check_passes(model, version):
     fmutool = Path(sys.executable).with_name("fmutool")
-    r = subprocess.run([str(fmutool), "-input", str(fmu_path(model)), "-check"],
+    r = subprocess.run([str(fmutool), "-input", str(fmu_path(model, version)), "-check"],
                        capture_output=True, text=True)
     out = r.stdout + r.stderr
     assert r.returncode == 0, out
-    assert "compliant with FMI-2.0" in out and "No semantic error" in out
+    assert f"compliant with FMI-{version}.0" in out and "No semantic error" in out
 
 
 def test_model_description_is_complete():
@@ -99,14 +101,16 @@ def test_guid_is_the_fingerprint_compiled_into_the_binary(tmp_path):
 
 # -- simulation ---------------------------------------------------------------------------------
 
-def test_simulate_fmu_with_an_input_signal():
+@pytest.mark.parametrize("version", [2, 3])
+def test_simulate_fmu_with_an_input_signal(version):
     signal = np.array([(0.0, 0.0, 0.0), (0.5, 0.0, 0.0), (0.5, 0.8, -0.6), (2.0, 0.8, -0.6)],
                       dtype=[("time", np.float64), ("u1", np.float64), ("u2", np.float64)])
     messages = []
-    res = simulate_fmu(str(fmu_path(PLANT)), stop_time=2.0, output_interval=0.001, input=signal,
-                       output=["theta1", "theta2", "tau1", "T1"],
+    res = simulate_fmu(str(fmu_path(PLANT, version)), stop_time=2.0, output_interval=0.001, input=signal,
+                       output=["theta1", "theta2", "tau1", "T1"], debug_logging=True,
                        logger=lambda *a: messages.append(a), start_values={"disturbance.enabled": False})
-    assert [m for m in messages if m[2] >= 1] == []
+    status = 2 if version == 2 else 1  # the logger's arguments: (env, name, status, ...) or (env, status, ...)
+    assert [m for m in messages if m[status] >= 1] == []
     t, th1 = res["time"], res["theta1"]
     assert abs(t[-1] - 2.0) < 1e-9
     assert np.all(np.isfinite(th1))
@@ -182,166 +186,6 @@ def test_libcosimpy_runs_it(capfd):
     s.free()
     err = capfd.readouterr().err.lower()
     assert "[error]" not in err and "[warning]" not in err, err
-
-
-def test_reset_returns_to_start_values(plant):
-    plant.initialize(**{"initial.theta1": 0.2})
-    plant.set(u1=1.0)
-    for _ in range(100):
-        plant.step(0.001)
-    assert plant.get("theta1")[0] != 0.2
-    plant.fmu.reset()
-    plant.fmu.setupExperiment(startTime=0.0)
-    plant.fmu.enterInitializationMode()
-    plant.fmu.exitInitializationMode()
-    plant.time = 0.0
-    assert plant.get("theta1", "u1", "theta2") == [0.0, 0.0, 0.0]
-
-
-# -- bad input: fmi2Error with a message naming function, variable and value; still usable -------
-
-def test_unknown_value_reference(plant):
-    plant.initialize()
-    expect(ERROR, plant.fmu.getReal, [9999])
-    msg = last_error(plant)
-    assert "fmi2GetReal" in msg and "9999" in msg
-    assert plant.get("theta1") == [0.0]  # still usable
-
-
-def test_type_mismatch(plant):
-    plant.initialize()
-    expect(ERROR, plant.fmu.getInteger, [plant.vr["theta1"]])
-    assert "fmi2GetInteger" in last_error(plant) and "'theta1'" in last_error(plant)
-
-
-@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
-def test_non_finite_input_is_refused_and_not_applied(plant, bad):
-    plant.initialize()
-    plant.set(u1=0.5)
-    expect(ERROR, plant.fmu.setReal, [plant.vr["u2"], plant.vr["u1"]], [0.1, bad])
-    msg = last_error(plant)
-    assert "fmi2SetReal" in msg and "'u1'" in msg and str(bad).lower() in msg.lower()
-    plant.step(0.001)
-    assert plant.get("u1", "u2") == [0.5, 0.0]  # nothing of the refused call was applied
-
-
-def test_out_of_range_parameter(plant):
-    expect(ERROR, plant.fmu.setReal, [plant.vr["noise.std"]], [-1.0])
-    assert "'noise.std'" in last_error(plant) and "-1" in last_error(plant)
-    expect(ERROR, plant.fmu.setInteger, [plant.vr["payload.count"]], [-3])
-    plant.initialize()
-
-
-def test_outputs_and_fixed_parameters_cannot_be_set_in_step_mode(plant):
-    plant.initialize()
-    expect(ERROR, plant.fmu.setReal, [plant.vr["theta1"]], [1.0])
-    assert "output" in last_error(plant)
-    expect(ERROR, plant.fmu.setReal, [plant.vr["K1[1]"]], [1.0])
-    assert "fixed parameter" in last_error(plant) and "'K1[1]'" in last_error(plant)
-    plant.step(0.001)
-
-
-@pytest.mark.parametrize("h", [0.0, -0.001, math.nan, math.inf])
-def test_bad_step_size(plant, h):
-    plant.initialize()
-    expect(ERROR, plant.fmu.doStep, 0.0, h)
-    assert "fmi2DoStep" in last_error(plant) and "communicationStepSize" in last_error(plant)
-    plant.step(0.001)
-
-
-def test_communication_point_must_be_the_fmu_time(plant):
-    plant.initialize()
-    plant.step(0.001)
-    expect(ERROR, plant.fmu.doStep, 0.5, 0.001)
-    msg = last_error(plant)
-    assert "currentCommunicationPoint" in msg and "0.5" in msg and "0.001" in msg
-    plant.step(0.001)
-
-
-def test_step_past_the_stop_time(plant):
-    plant.initialize(stop_time=0.002)
-    plant.step(0.001)
-    expect(ERROR, plant.fmu.doStep, 0.001, 0.01)
-    assert "stop time" in last_error(plant)
-    plant.step(0.001)  # up to the stop time exactly is fine
-
-
-def test_illegal_call_sequences(plant):
-    expect(ERROR, plant.fmu.doStep, 0.0, 0.001)
-    assert "illegal call sequence" in last_error(plant) and "instantiated" in last_error(plant)
-    expect(ERROR, plant.fmu.exitInitializationMode)
-    expect(ERROR, plant.fmu.getReal, [0])
-    expect(ERROR, plant.fmu.terminate)
-    plant.initialize()
-    expect(ERROR, plant.fmu.enterInitializationMode)
-    plant.step(0.001)
-    before = plant.get("theta1")
-    plant.fmu.terminate()
-    expect(ERROR, plant.fmu.doStep, 0.001, 0.001)
-    assert "terminated" in last_error(plant)
-    assert plant.get("theta1") == before  # gettable after terminate
-
-
-def test_debug_logging_categories(plant):
-    plant.fmu.setDebugLogging(True, ["logEvents"])
-    expect(ERROR, plant.fmu.setDebugLogging, True, ["noSuchCategory"])
-    assert "noSuchCategory" in last_error(plant) and "logStatusError" in last_error(plant)
-    plant.initialize()
-    assert any(m[1] == "logEvents" and "initialized" in m[2] for m in plant.messages)
-
-
-def test_unsupported_functions_say_so(plant):
-    plant.initialize()
-    f = plant.fmu._functions
-    for name, args in [("fmi2CancelStep", ()),
-                       ("fmi2GetRealOutputDerivatives", (None, 0, None, None)),
-                       ("fmi2SetRealInputDerivatives", (None, 0, None, None)),
-                       ("fmi2GetDirectionalDerivative", (None, 0, None, 0, None, None))]:
-        assert f[name](plant.fmu.component, *args) == ERROR, name
-        assert name in last_error(plant)
-    plant.step(0.001)
-
-
-def test_null_pointers_are_refused(plant):
-    plant.initialize()
-    f = plant.fmu._functions
-    assert f["fmi2GetReal"](plant.fmu.component, None, 2, None) == ERROR
-    assert "NULL" in last_error(plant) and "fmi2GetReal" in last_error(plant)
-    assert f["fmi2SetReal"](plant.fmu.component, None, 1, None) == ERROR
-    assert f["fmi2DoStep"](None, 0.0, 0.001, 1) == ERROR  # NULL component
-    assert f["fmi2GetReal"](plant.fmu.component, None, 0, None) == 0  # nothing asked, nothing read
-    value = c_double()
-    assert f["fmi2GetRealStatus"](plant.fmu.component, 2, byref(value)) == 0
-    assert f["fmi2GetRealStatus"](plant.fmu.component, 2, None) == ERROR
-    plant.step(0.001)
-
-
-def test_divergence_is_a_discard_never_nan(plant):
-    plant.initialize(**{"deadzone.enabled": False, "backlash.enabled": False})
-    plant.step(0.001)
-    before = plant.get("theta1", "dtheta5")
-    plant.set(u1=1e307)
-    expect(DISCARD, plant.fmu.doStep, plant.time, 0.001)
-    msg = [m for m in plant.messages if m[0] == DISCARD][-1][2]
-    assert "non-finite" in msg and "t = 0.001" in msg
-    assert plant.get("theta1", "dtheta5") == before
-    terminated = c_int()
-    f = plant.fmu._functions
-    assert f["fmi2GetBooleanStatus"](plant.fmu.component, 3, byref(terminated)) == 0
-    assert terminated.value == 1  # a master stops instead of retrying
-    expect(ERROR, plant.fmu.doStep, plant.time, 0.001)  # stepFailed: no more steps
-    plant.fmu.terminate()
-
-
-def test_simulate_fmu_stops_cleanly_on_a_failed_step():
-    messages = []
-    signal = np.array([(0.0, 1e307, 0.0), (1.0, 1e307, 0.0)],
-                      dtype=[("time", np.float64), ("u1", np.float64), ("u2", np.float64)])
-    res = simulate_fmu(str(fmu_path(PLANT)), stop_time=1.0, output_interval=0.001, input=signal,
-                       output=["theta1"], logger=lambda *a: messages.append(a),
-                       start_values={"deadzone.enabled": False, "backlash.enabled": False})
-    assert np.all(np.isfinite(res["theta1"]))
-    assert any(m[2] == DISCARD for m in messages)
 
 
 def test_the_bench_pass_through_fmu_is_valid_and_passes_through():

@@ -22,6 +22,8 @@ pub mod logger;
 pub mod standard;
 pub mod state;
 pub mod status;
+#[cfg(test)]
+mod test_models;
 
 #[doc(hidden)]
 pub mod bindings_check;

@@ -1,13 +1,23 @@
-//! The API fuzzer (tests/fuzz) on the FlexibleJointController FMU.
+//! The API fuzzer (tests/fuzz), FMI 2.0 and FMI 3.0, on the FlexibleJointController FMU.
 
 mod api {
     pub use controller_fmi2::fmi2_api::*;
     pub use flexible_joint_fmu::md::flexible_joint_controller as md;
 }
+mod api3 {
+    pub use controller_fmi3::fmi3_api::*;
+    pub use flexible_joint_fmu::md::flexible_joint_controller as md;
+}
 mod common;
+mod common3;
 mod fuzz;
 
 #[test]
-fn random_calls_never_crash_hang_or_leak_non_finite_numbers() {
-    fuzz::run();
+fn random_fmi2_calls_never_crash_hang_or_leak_non_finite_numbers() {
+    fuzz::run::<fuzz::fmi2::Fmi2Api>();
+}
+
+#[test]
+fn random_fmi3_calls_never_crash_hang_or_leak_non_finite_numbers() {
+    fuzz::run::<fuzz::fmi3::Fmi3Api>();
 }

@@ -1,13 +1,23 @@
-//! The API fuzzer (tests/fuzz) on the FlexibleJointPlant FMU.
+//! The API fuzzer (tests/fuzz), FMI 2.0 and FMI 3.0, on the FlexibleJointPlant FMU.
 
 mod api {
     pub use flexible_joint_fmu::md::flexible_joint_plant as md;
     pub use plant_fmi2::fmi2_api::*;
 }
+mod api3 {
+    pub use flexible_joint_fmu::md::flexible_joint_plant as md;
+    pub use plant_fmi3::fmi3_api::*;
+}
 mod common;
+mod common3;
 mod fuzz;
 
 #[test]
-fn random_calls_never_crash_hang_or_leak_non_finite_numbers() {
-    fuzz::run();
+fn random_fmi2_calls_never_crash_hang_or_leak_non_finite_numbers() {
+    fuzz::run::<fuzz::fmi2::Fmi2Api>();
+}
+
+#[test]
+fn random_fmi3_calls_never_crash_hang_or_leak_non_finite_numbers() {
+    fuzz::run::<fuzz::fmi3::Fmi3Api>();
 }

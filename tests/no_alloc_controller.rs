@@ -1,13 +1,19 @@
-//! The success paths of the controller FMU's fmi2DoStep, fmi2GetReal and fmi2SetReal allocate
-//! nothing: a counting global allocator sees zero allocations over 2000 closed-loop steps
-//! through its exported C API, the plant in plain Rust.
+//! The success paths of the controller FMU's step, get and set functions allocate nothing, in
+//! FMI 2.0 and FMI 3.0: a counting global allocator sees zero allocations over 2000 closed-loop
+//! steps through its exported C API (FMI 3.0: communication steps of 0.25 to 4 ms), the plant
+//! in plain Rust.
 
 mod alloc_counter;
 mod api {
     pub use controller_fmi2::fmi2_api::*;
     pub use flexible_joint_fmu::md::flexible_joint_controller as md;
 }
+mod api3 {
+    pub use controller_fmi3::fmi3_api::*;
+    pub use flexible_joint_fmu::md::flexible_joint_controller as md;
+}
 mod common;
+mod common3;
 
 use alloc_counter::{allocations_of, SERIAL};
 use api::md::vr;
@@ -58,5 +64,51 @@ fn do_step_get_real_and_set_real_do_not_allocate() {
     });
     unsafe { fmi2FreeInstance(c) };
     assert_eq!(steps, 2000);
+    assert_eq!(allocations, 0, "allocations on the success path");
+}
+
+#[test]
+fn fmi3_do_step_get_and_set_do_not_allocate_at_any_step() {
+    use api3::*;
+    use flexible_joint_fmu::fmi3::*;
+    let _serial = SERIAL.lock().unwrap();
+    let log: &'static common3::Log = Box::leak(Box::new(std::sync::Mutex::new(Vec::new())));
+    let c = common3::instantiate(log);
+    common3::initialize(c, &[(vr::ERROR_THRESHOLD, 100.0)]);
+    let mut plant = Plant::new(PlantParams::paper());
+    let steps_cycle = [0.001, 0.002, 0.0005, 0.004, 0.00025];
+    let mut t = 0.0;
+    let (steps, allocations) = allocations_of(|| unsafe {
+        let mut steps = 0;
+        for k in 0..2000 {
+            let h = steps_cycle[k % steps_cycle.len()];
+            let x = plant.state();
+            let y = [x[0], x[1]];
+            let mut u = [0.0; 2];
+            let mut alarm = [false];
+            assert_eq!(
+                fmi3GetFloat64(c, [vr::U1, vr::U2].as_ptr(), 2, u.as_mut_ptr(), 2),
+                Fmi3Status::Ok
+            );
+            assert_eq!(
+                fmi3SetFloat64(c, [vr::Y1, vr::Y2].as_ptr(), 2, y.as_ptr(), 2),
+                Fmi3Status::Ok
+            );
+            fmi3GetBoolean(c, [vr::TRACKING_ALARM].as_ptr(), 1, alarm.as_mut_ptr(), 1);
+            let (status, _) = common3::do_step(c, t, h);
+            assert_eq!(status, Fmi3Status::Ok);
+            plant.set_input(u);
+            plant.step(h).unwrap();
+            t += h;
+            steps += 1;
+        }
+        steps
+    });
+    unsafe { fmi3FreeInstance(c) };
+    assert_eq!(steps, 2000);
+    assert!(
+        log.lock().unwrap().iter().all(|m| m.0 == 0),
+        "no warning in the run"
+    );
     assert_eq!(allocations, 0, "allocations on the success path");
 }

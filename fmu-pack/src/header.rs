@@ -97,6 +97,18 @@ pub fn write_header(out: &Path, version: u8) -> Result<PathBuf, String> {
         config.export.rename.insert(ours.into(), theirs.into());
         config.export.exclude.push(ours.into());
     }
+    if version == 3 {
+        // The callbacks are `Option<fn>` (a C function pointer that may be NULL): cbindgen
+        // names the monomorph `Option_<callback>`, which is the standard's callback type.
+        for &(ours, theirs) in &FMI3_RENAMES {
+            if ours.ends_with("Callback") {
+                let option = format!("Option_{ours}");
+                config.export.rename.insert(option.clone(), theirs.into());
+                config.export.exclude.push(option);
+            }
+        }
+        config.style = cbindgen::Style::Type;
+    }
     cbindgen::Builder::new()
         .with_config(config)
         .with_src(root.join(&abi_path))

@@ -89,12 +89,15 @@ pub fn fail<T>(msg: String) -> Result<T, String> {
     Err(msg)
 }
 
-/// Unpacks an .fmu into a fresh temporary directory.
+/// Unpacks an .fmu into a fresh temporary directory (one per load: two versions of the same
+/// model can be loaded side by side, each its own library).
 fn unpack(fmu: &Path) -> Result<TempDir, String> {
+    static LOADS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let load = LOADS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{}: {e}", fmu.display()))?;
     let stem = fmu.file_stem().unwrap_or_default().to_string_lossy();
-    let dir = std::env::temp_dir().join(format!("fmu-cosim-{}-{stem}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("fmu-cosim-{}-{load}-{stem}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     zip.extract(&dir)
         .map_err(|e| format!("{}: {e}", fmu.display()))?;

@@ -13,6 +13,7 @@
 //!     [--set plant.NAME=VALUE ...] [--set controller.NAME=VALUE ...] [--csv FILE] [--metrics]
 //! ```
 
+mod cost;
 mod fmu;
 mod metrics;
 mod options;
@@ -43,14 +44,14 @@ struct Outcome {
 }
 
 /// Loads and instantiates both FMUs.
-fn load(o: &Options) -> Result<(Fmu, Fmu), String> {
+pub(crate) fn load(o: &Options) -> Result<(Fmu, Fmu), String> {
     let plant = Fmu::load(&o.dist.join("FlexibleJointPlant.fmu"), "plant")?;
     let ctrl = Fmu::load(&o.dist.join("FlexibleJointController.fmu"), "controller")?;
     Ok((plant, ctrl))
 }
 
 /// Sets up and initializes both FMUs with the options' start values.
-fn initialize(plant: &Fmu, ctrl: &Fmu, o: &Options) -> Result<(), String> {
+pub(crate) fn initialize(plant: &Fmu, ctrl: &Fmu, o: &Options) -> Result<(), String> {
     for fmu in [plant, ctrl] {
         unsafe {
             fmu.check(
@@ -260,6 +261,15 @@ fn main() -> std::process::ExitCode {
             return std::process::ExitCode::from(2);
         }
     };
+    if let Some(other) = &o.compare_cost {
+        return match cost::compare(&o, other) {
+            Ok(()) => std::process::ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("fmu-cosim: error: {e}");
+                std::process::ExitCode::FAILURE
+            }
+        };
+    }
     if let Some(path) = &o.cases {
         return match run_cases(&o, path) {
             Ok(()) => std::process::ExitCode::SUCCESS,

@@ -38,6 +38,8 @@ pub struct Options {
     /// A file of runs, one per line (options as on the command line, applied after these):
     /// the FMUs are loaded once, and each run prints its figures of merit as a JSON line.
     pub cases: Option<PathBuf>,
+    /// Another build's dist/ whose controller step cost is compared with this one's.
+    pub compare_cost: Option<PathBuf>,
 }
 
 pub const USAGE: &str = "\
@@ -46,7 +48,7 @@ fmu-cosim: co-simulate FlexibleJointPlant.fmu and FlexibleJointController.fmu na
 Usage: fmu-cosim [--dist DIR] [--stop SECONDS] [--step SECONDS | --step LOW:HIGH [--step-seed N]]
                  [--order gauss-seidel|jacobi] [--parameters FILE.ssv]...
                  [--set plant.NAME=VALUE]... [--set controller.NAME=VALUE]... [--csv FILE]
-                 [--metrics] [--repeat N] [--profile]
+                 [--metrics] [--cases FILE] [--compare-cost OTHER_DIST] [--repeat N] [--profile]
 
   --dist DIR     where the .fmu files are (default: dist)
   --stop         simulated time (default 40)
@@ -63,6 +65,10 @@ Usage: fmu-cosim [--dist DIR] [--stop SECONDS] [--step SECONDS | --step LOW:HIGH
   --cases FILE   one run per line of FILE (options as above, applied after the command line's:
                  --order, --step, --step-seed, --set, --parameters); the FMUs are loaded once and
                  reset between runs; each run prints its figures of merit as one JSON line
+  --compare-cost OTHER_DIST
+                 the controller's fmi2DoStep of this dist and of OTHER_DIST (another build), each in
+                 its own closed loop, timed in alternating batches in one run; prints both medians
+                 and their ratio
   --repeat N     run N times and report the fastest (for timing)
   --profile      print the cost per step and the resident set size at every tenth of the run";
 
@@ -87,6 +93,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Option<Options>, 
         repeat: 1,
         profile: false,
         cases: None,
+        compare_cost: None,
     };
     parse_onto(o, args)
 }
@@ -134,6 +141,7 @@ pub fn parse_onto(
             "--csv" => o.csv = Some(PathBuf::from(value()?)),
             "--metrics" => o.metrics = true,
             "--cases" => o.cases = Some(PathBuf::from(value()?)),
+            "--compare-cost" => o.compare_cost = Some(PathBuf::from(value()?)),
             "--profile" => o.profile = true,
             "--parameters" => {
                 let path = PathBuf::from(value()?);

@@ -63,3 +63,5 @@ pub type Fmi3UnlockPreemptionCallback = unsafe extern "C" fn();
 pub mod abi;
 mod export_macro;
 pub mod exports;
+#[cfg(test)]
+mod tests;

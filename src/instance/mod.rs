@@ -118,13 +118,17 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
     pub(crate) fn description(&self) -> &'static ModelDescription {
         M::description()
     }
-    /// Logs `message` prefixed by the function name and returns `status`.
+    /// Logs `message` prefixed by the function name and returns `status`; an Error moves an
+    /// FMI 3.0 instance to Terminated ([`Standard::ERROR_TERMINATES`]).
     pub(crate) fn refuse(
         &self,
         status: Status,
         function: &str,
         message: std::fmt::Arguments,
     ) -> Status {
+        if V::ERROR_TERMINATES && status == Status::Error && self.state.get() != State::Fatal {
+            self.state.set(State::Terminated);
+        }
         if self.logger.is_enabled(Category::for_status(status)) {
             self.logger.log(
                 status,
