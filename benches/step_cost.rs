@@ -160,7 +160,8 @@ fn through_the_c_abi() {
 }
 
 /// How the cost grows: with the plant's RK4 substeps per 1 ms step, and with the number of
-/// controller samples in one communication step (the HODNN law, 1 ms samples).
+/// controller samples in one communication step (the HODNN law, 1 ms samples; 4 ms is the
+/// longest step the FMU serves, `max_communication_step`).
 fn growth() {
     let mut pp = PlantParams::paper();
     pp.disturbance.atan_gain = 0.01;
@@ -176,7 +177,7 @@ fn growth() {
             },
         );
     }
-    for samples in [1u32, 2, 5, 10] {
+    for samples in [1u32, 2, 4] {
         let h = 0.001 * samples as f64;
         let start = SampledController::new(ControllerParams::default_configuration());
         let mut c = start.clone();

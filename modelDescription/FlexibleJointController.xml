@@ -243,11 +243,11 @@
 
     <!-- The link-angle PD baseline (control_law = 1), not in the paper. -->
     <Struct field="pd" type="PdGains">
-      <Real name="pd.kp" size="2" unit="N.m/rad" start="0.1 0.2"
+      <Real name="pd.kp" size="2" unit="N.m/rad" start="0.1 0.1"
             description="PD baseline (control_law = 1): proportional gain of joint {I}"/>
-      <Real name="pd.kd" size="2" unit="N.m.s/rad" start="0.3 0.06"
+      <Real name="pd.kd" size="2" unit="N.m.s/rad" start="0.3 0.1"
             description="PD baseline: derivative gain of joint {I}"/>
-      <Real name="pd.derivative_time_constant" unit="s" start="0.01" min="0"
+      <Real name="pd.derivative_time_constant" unit="s" start="0.002" min="0"
             description="PD baseline: time constant of the filter on the differenced link angle"/>
     </Struct>
   </Parameters>

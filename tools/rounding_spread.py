@@ -11,7 +11,10 @@ of 1e-12 instead of 0. It prints each run's figures, their min / median / max, a
 difference between any run and the default, with the backlash on (Section IV) and off.
 
     cargo run --release -p fmu-pack && cargo build --release -p fmu-cosim
-    .venv/bin/python tools/rounding_spread.py [--stop 40]
+    .venv/bin/python tools/rounding_spread.py [--stop 40] [--write]
+
+With --write, the summary table goes into docs/performance.md between the markers
+`<!-- spread: begin -->` and `<!-- spread: end -->`.
 """
 
 import argparse
@@ -27,6 +30,9 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "python-tests"))
 
 from closed_loop import Run, metrics  # noqa: E402
+
+sys.path.append(str(REPO / "tools"))
+from blocks import write_block  # noqa: E402
 
 COLUMNS = ["time", "theta1", "theta2", "u1", "u2", "theta_d1", "theta_d2"]  # fmu-cosim --csv
 COSIM = REPO / "target" / "release" / "fmu-cosim"
@@ -88,14 +94,38 @@ def report(title, rows):
               f"max {max(values):6.2f} mrad")
 
 
+def summary(on, off):
+    """The Markdown table of docs/performance.md: min / median / max over the runs, and the default."""
+    lines = ["| figure (mrad) | min | median | max | default |", "|---|---|---|---|---|"]
+    for title, pair in (("RMS error, joint 1 / 2", ("rms1", "rms2")),
+                        ("max error after 2 s, joint 1 / 2", ("max_after_settle1", "max_after_settle2"))):
+        cells = []
+        for pick in (min, statistics.median, max, lambda v: v[0]):
+            cells.append(" / ".join(f"{pick([f[k] * 1e3 for _, f, _ in on]):.2f}" for k in pair))
+        lines.append(f"| {title} | " + " | ".join(cells) + " |")
+    spread_off = max(d for _, _, d in off)
+    f = off[0][1]
+    lines.append(f"| the same with the backlash off: RMS; max after 2 s | {f['rms1'] * 1e3:.2f} / "
+                 f"{f['rms2'] * 1e3:.2f}; {f['max_after_settle1'] * 1e3:.2f} / {f['max_after_settle2'] * 1e3:.2f} "
+                 f"(default; largest difference between runs {spread_off:.1e} rad) | | | |")
+    return "\n".join(lines)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--stop", type=float, default=40.0)
+    ap.add_argument("--write", action="store_true", help="write the summary into docs/performance.md")
     args = ap.parse_args()
     if not COSIM.is_file():
         sys.exit(f"{COSIM} is missing: cargo build --release -p fmu-cosim")
-    report(f"Headline scenario (arctan x0.01), {args.stop:g} s, backlash on (Section IV)", study([], args.stop))
-    report(f"The same with the backlash off (T = tau), {args.stop:g} s", study(BACKLASH_OFF, args.stop))
+    on = study([], args.stop)
+    report(f"Headline scenario (arctan x0.01), {args.stop:g} s, backlash on (Section IV)", on)
+    off = study(BACKLASH_OFF, args.stop)
+    report(f"The same with the backlash off (T = tau), {args.stop:g} s", off)
+    text = summary(on, off)
+    print("\n" + text)
+    if args.write:
+        write_block(REPO / "docs" / "performance.md", "spread", text)
 
 
 if __name__ == "__main__":

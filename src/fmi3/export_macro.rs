@@ -138,13 +138,7 @@ macro_rules! export_fmi3 {
                 x::exit_initialization_mode::<M>(instance)
             }
             const _: Fmi3ExitInitializationModeFn = fmi3ExitInitializationMode;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterEventMode(
-                instance: Fmi3Instance,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3EnterEventMode", NO_EVENT_MODE)
-            }
-            const _: Fmi3EnterEventModeFn = fmi3EnterEventMode;
+            $crate::fmi3_unsupported!(fmi3EnterEventMode() => NO_EVENT_MODE, Fmi3EnterEventModeFn);
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Terminate(
                 instance: Fmi3Instance,
@@ -159,26 +153,7 @@ macro_rules! export_fmi3 {
                 x::reset::<M>(instance)
             }
             const _: Fmi3ResetFn = fmi3Reset;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetFloat32(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *mut Fmi3Float32,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3GetFloat32",
-                    "Float32",
-                    false,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3GetFloat32Fn = fmi3GetFloat32;
+            $crate::fmi3_absent_type!(get fmi3GetFloat32, Fmi3Float32, "Float32", Fmi3GetFloat32Fn);
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFloat64(
                 instance: Fmi3Instance,
@@ -190,86 +165,10 @@ macro_rules! export_fmi3 {
                 x::get_float64::<M>(instance, value_references, n_value_references, values, n_values)
             }
             const _: Fmi3GetFloat64Fn = fmi3GetFloat64;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt8(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *mut Fmi3Int8,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3GetInt8",
-                    "Int8",
-                    false,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3GetInt8Fn = fmi3GetInt8;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt8(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *mut Fmi3UInt8,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3GetUInt8",
-                    "UInt8",
-                    false,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3GetUInt8Fn = fmi3GetUInt8;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt16(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *mut Fmi3Int16,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3GetInt16",
-                    "Int16",
-                    false,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3GetInt16Fn = fmi3GetInt16;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt16(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *mut Fmi3UInt16,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3GetUInt16",
-                    "UInt16",
-                    false,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3GetUInt16Fn = fmi3GetUInt16;
+            $crate::fmi3_absent_type!(get fmi3GetInt8, Fmi3Int8, "Int8", Fmi3GetInt8Fn);
+            $crate::fmi3_absent_type!(get fmi3GetUInt8, Fmi3UInt8, "UInt8", Fmi3GetUInt8Fn);
+            $crate::fmi3_absent_type!(get fmi3GetInt16, Fmi3Int16, "Int16", Fmi3GetInt16Fn);
+            $crate::fmi3_absent_type!(get fmi3GetUInt16, Fmi3UInt16, "UInt16", Fmi3GetUInt16Fn);
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetInt32(
                 instance: Fmi3Instance,
@@ -281,66 +180,9 @@ macro_rules! export_fmi3 {
                 x::get_int32::<M>(instance, value_references, n_value_references, values, n_values)
             }
             const _: Fmi3GetInt32Fn = fmi3GetInt32;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt32(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *mut Fmi3UInt32,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3GetUInt32",
-                    "UInt32",
-                    false,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3GetUInt32Fn = fmi3GetUInt32;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt64(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *mut Fmi3Int64,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3GetInt64",
-                    "Int64",
-                    false,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3GetInt64Fn = fmi3GetInt64;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt64(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *mut Fmi3UInt64,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3GetUInt64",
-                    "UInt64",
-                    false,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3GetUInt64Fn = fmi3GetUInt64;
+            $crate::fmi3_absent_type!(get fmi3GetUInt32, Fmi3UInt32, "UInt32", Fmi3GetUInt32Fn);
+            $crate::fmi3_absent_type!(get fmi3GetInt64, Fmi3Int64, "Int64", Fmi3GetInt64Fn);
+            $crate::fmi3_absent_type!(get fmi3GetUInt64, Fmi3UInt64, "UInt64", Fmi3GetUInt64Fn);
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetBoolean(
                 instance: Fmi3Instance,
@@ -352,26 +194,7 @@ macro_rules! export_fmi3 {
                 x::get_boolean::<M>(instance, value_references, n_value_references, values, n_values)
             }
             const _: Fmi3GetBooleanFn = fmi3GetBoolean;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetString(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *mut Fmi3String,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3GetString",
-                    "String",
-                    false,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3GetStringFn = fmi3GetString;
+            $crate::fmi3_absent_type!(get fmi3GetString, Fmi3String, "String", Fmi3GetStringFn);
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetBinary(
                 instance: Fmi3Instance,
@@ -412,26 +235,7 @@ macro_rules! export_fmi3 {
                 )
             }
             const _: Fmi3GetClockFn = fmi3GetClock;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetFloat32(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *const Fmi3Float32,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3SetFloat32",
-                    "Float32",
-                    true,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3SetFloat32Fn = fmi3SetFloat32;
+            $crate::fmi3_absent_type!(set fmi3SetFloat32, Fmi3Float32, "Float32", Fmi3SetFloat32Fn);
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetFloat64(
                 instance: Fmi3Instance,
@@ -443,86 +247,10 @@ macro_rules! export_fmi3 {
                 x::set_float64::<M>(instance, value_references, n_value_references, values, n_values)
             }
             const _: Fmi3SetFloat64Fn = fmi3SetFloat64;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt8(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *const Fmi3Int8,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3SetInt8",
-                    "Int8",
-                    true,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3SetInt8Fn = fmi3SetInt8;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt8(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *const Fmi3UInt8,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3SetUInt8",
-                    "UInt8",
-                    true,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3SetUInt8Fn = fmi3SetUInt8;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt16(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *const Fmi3Int16,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3SetInt16",
-                    "Int16",
-                    true,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3SetInt16Fn = fmi3SetInt16;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt16(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *const Fmi3UInt16,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3SetUInt16",
-                    "UInt16",
-                    true,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3SetUInt16Fn = fmi3SetUInt16;
+            $crate::fmi3_absent_type!(set fmi3SetInt8, Fmi3Int8, "Int8", Fmi3SetInt8Fn);
+            $crate::fmi3_absent_type!(set fmi3SetUInt8, Fmi3UInt8, "UInt8", Fmi3SetUInt8Fn);
+            $crate::fmi3_absent_type!(set fmi3SetInt16, Fmi3Int16, "Int16", Fmi3SetInt16Fn);
+            $crate::fmi3_absent_type!(set fmi3SetUInt16, Fmi3UInt16, "UInt16", Fmi3SetUInt16Fn);
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetInt32(
                 instance: Fmi3Instance,
@@ -534,66 +262,9 @@ macro_rules! export_fmi3 {
                 x::set_int32::<M>(instance, value_references, n_value_references, values, n_values)
             }
             const _: Fmi3SetInt32Fn = fmi3SetInt32;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt32(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *const Fmi3UInt32,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3SetUInt32",
-                    "UInt32",
-                    true,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3SetUInt32Fn = fmi3SetUInt32;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt64(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *const Fmi3Int64,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3SetInt64",
-                    "Int64",
-                    true,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3SetInt64Fn = fmi3SetInt64;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt64(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *const Fmi3UInt64,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3SetUInt64",
-                    "UInt64",
-                    true,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3SetUInt64Fn = fmi3SetUInt64;
+            $crate::fmi3_absent_type!(set fmi3SetUInt32, Fmi3UInt32, "UInt32", Fmi3SetUInt32Fn);
+            $crate::fmi3_absent_type!(set fmi3SetInt64, Fmi3Int64, "Int64", Fmi3SetInt64Fn);
+            $crate::fmi3_absent_type!(set fmi3SetUInt64, Fmi3UInt64, "UInt64", Fmi3SetUInt64Fn);
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetBoolean(
                 instance: Fmi3Instance,
@@ -605,26 +276,7 @@ macro_rules! export_fmi3 {
                 x::set_boolean::<M>(instance, value_references, n_value_references, values, n_values)
             }
             const _: Fmi3SetBooleanFn = fmi3SetBoolean;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetString(
-                instance: Fmi3Instance,
-                value_references: *const Fmi3ValueReference,
-                n_value_references: size_t,
-                values: *const Fmi3String,
-                n_values: size_t,
-            ) -> Fmi3Status {
-                x::no_variables_of_type::<M>(
-                    instance,
-                    "fmi3SetString",
-                    "String",
-                    true,
-                    value_references,
-                    n_value_references,
-                    !values.is_null(),
-                    Some(n_values),
-                )
-            }
-            const _: Fmi3SetStringFn = fmi3SetString;
+            $crate::fmi3_absent_type!(set fmi3SetString, Fmi3String, "String", Fmi3SetStringFn);
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetBinary(
                 instance: Fmi3Instance,
@@ -665,28 +317,24 @@ macro_rules! export_fmi3 {
                 )
             }
             const _: Fmi3SetClockFn = fmi3SetClock;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
-                instance: Fmi3Instance,
-                _value_reference: Fmi3ValueReference,
-                _n_dependencies: *mut size_t,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetNumberOfVariableDependencies", NO_DEPENDENCIES)
-            }
-            const _: Fmi3GetNumberOfVariableDependenciesFn = fmi3GetNumberOfVariableDependencies;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetVariableDependencies(
-                instance: Fmi3Instance,
-                _dependent: Fmi3ValueReference,
-                _element_indices_of_dependent: *mut size_t,
-                _independents: *mut Fmi3ValueReference,
-                _element_indices_of_independents: *mut size_t,
-                _dependency_kinds: *mut Fmi3DependencyKind,
-                _n_dependencies: size_t,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetVariableDependencies", NO_DEPENDENCIES)
-            }
-            const _: Fmi3GetVariableDependenciesFn = fmi3GetVariableDependencies;
+            $crate::fmi3_unsupported!(
+                fmi3GetNumberOfVariableDependencies(
+                    _value_reference: Fmi3ValueReference,
+                    _n_dependencies: *mut size_t
+                ) => NO_DEPENDENCIES,
+                Fmi3GetNumberOfVariableDependenciesFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3GetVariableDependencies(
+                    _dependent: Fmi3ValueReference,
+                    _element_indices_of_dependent: *mut size_t,
+                    _independents: *mut Fmi3ValueReference,
+                    _element_indices_of_independents: *mut size_t,
+                    _dependency_kinds: *mut Fmi3DependencyKind,
+                    _n_dependencies: size_t
+                ) => NO_DEPENDENCIES,
+                Fmi3GetVariableDependenciesFn
+            );
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFMUState(
                 instance: Fmi3Instance,
@@ -740,261 +388,214 @@ macro_rules! export_fmi3 {
                 x::deserialize_fmu_state::<M>(instance, serialized_state, size, fmu_state)
             }
             const _: Fmi3DeserializeFmuStateFn = fmi3DeserializeFMUState;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-                instance: Fmi3Instance,
-                _unknowns: *const Fmi3ValueReference,
-                _n_unknowns: size_t,
-                _knowns: *const Fmi3ValueReference,
-                _n_knowns: size_t,
-                _seed: *const Fmi3Float64,
-                _n_seed: size_t,
-                _sensitivity: *mut Fmi3Float64,
-                _n_sensitivity: size_t,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetDirectionalDerivative", "providesDirectionalDerivatives is false")
-            }
-            const _: Fmi3GetDirectionalDerivativeFn = fmi3GetDirectionalDerivative;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-                instance: Fmi3Instance,
-                _unknowns: *const Fmi3ValueReference,
-                _n_unknowns: size_t,
-                _knowns: *const Fmi3ValueReference,
-                _n_knowns: size_t,
-                _seed: *const Fmi3Float64,
-                _n_seed: size_t,
-                _sensitivity: *mut Fmi3Float64,
-                _n_sensitivity: size_t,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetAdjointDerivative", "providesAdjointDerivatives is false")
-            }
-            const _: Fmi3GetAdjointDerivativeFn = fmi3GetAdjointDerivative;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterConfigurationMode(
-                instance: Fmi3Instance,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3EnterConfigurationMode", NO_STRUCTURAL_PARAMETERS)
-            }
-            const _: Fmi3EnterConfigurationModeFn = fmi3EnterConfigurationMode;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3ExitConfigurationMode(
-                instance: Fmi3Instance,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3ExitConfigurationMode", NO_STRUCTURAL_PARAMETERS)
-            }
-            const _: Fmi3ExitConfigurationModeFn = fmi3ExitConfigurationMode;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetIntervalDecimal(
-                instance: Fmi3Instance,
-                _value_references: *const Fmi3ValueReference,
-                _n_value_references: size_t,
-                _intervals: *mut Fmi3Float64,
-                _qualifiers: *mut Fmi3IntervalQualifier,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetIntervalDecimal", NO_CLOCKS)
-            }
-            const _: Fmi3GetIntervalDecimalFn = fmi3GetIntervalDecimal;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetIntervalFraction(
-                instance: Fmi3Instance,
-                _value_references: *const Fmi3ValueReference,
-                _n_value_references: size_t,
-                _counters: *mut Fmi3UInt64,
-                _resolutions: *mut Fmi3UInt64,
-                _qualifiers: *mut Fmi3IntervalQualifier,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetIntervalFraction", NO_CLOCKS)
-            }
-            const _: Fmi3GetIntervalFractionFn = fmi3GetIntervalFraction;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetShiftDecimal(
-                instance: Fmi3Instance,
-                _value_references: *const Fmi3ValueReference,
-                _n_value_references: size_t,
-                _shifts: *mut Fmi3Float64,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetShiftDecimal", NO_CLOCKS)
-            }
-            const _: Fmi3GetShiftDecimalFn = fmi3GetShiftDecimal;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetShiftFraction(
-                instance: Fmi3Instance,
-                _value_references: *const Fmi3ValueReference,
-                _n_value_references: size_t,
-                _counters: *mut Fmi3UInt64,
-                _resolutions: *mut Fmi3UInt64,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetShiftFraction", NO_CLOCKS)
-            }
-            const _: Fmi3GetShiftFractionFn = fmi3GetShiftFraction;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetIntervalDecimal(
-                instance: Fmi3Instance,
-                _value_references: *const Fmi3ValueReference,
-                _n_value_references: size_t,
-                _intervals: *const Fmi3Float64,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3SetIntervalDecimal", NO_CLOCKS)
-            }
-            const _: Fmi3SetIntervalDecimalFn = fmi3SetIntervalDecimal;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetIntervalFraction(
-                instance: Fmi3Instance,
-                _value_references: *const Fmi3ValueReference,
-                _n_value_references: size_t,
-                _counters: *const Fmi3UInt64,
-                _resolutions: *const Fmi3UInt64,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3SetIntervalFraction", NO_CLOCKS)
-            }
-            const _: Fmi3SetIntervalFractionFn = fmi3SetIntervalFraction;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetShiftDecimal(
-                instance: Fmi3Instance,
-                _value_references: *const Fmi3ValueReference,
-                _n_value_references: size_t,
-                _shifts: *const Fmi3Float64,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3SetShiftDecimal", NO_CLOCKS)
-            }
-            const _: Fmi3SetShiftDecimalFn = fmi3SetShiftDecimal;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetShiftFraction(
-                instance: Fmi3Instance,
-                _value_references: *const Fmi3ValueReference,
-                _n_value_references: size_t,
-                _counters: *const Fmi3UInt64,
-                _resolutions: *const Fmi3UInt64,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3SetShiftFraction", NO_CLOCKS)
-            }
-            const _: Fmi3SetShiftFractionFn = fmi3SetShiftFraction;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(
-                instance: Fmi3Instance,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3EvaluateDiscreteStates", "providesEvaluateDiscreteStates is false")
-            }
-            const _: Fmi3EvaluateDiscreteStatesFn = fmi3EvaluateDiscreteStates;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
-                instance: Fmi3Instance,
-                _discrete_states_need_update: *mut Fmi3Boolean,
-                _terminate_simulation: *mut Fmi3Boolean,
-                _nominals_of_continuous_states_changed: *mut Fmi3Boolean,
-                _values_of_continuous_states_changed: *mut Fmi3Boolean,
-                _next_event_time_defined: *mut Fmi3Boolean,
-                _next_event_time: *mut Fmi3Float64,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3UpdateDiscreteStates", NO_EVENT_MODE)
-            }
-            const _: Fmi3UpdateDiscreteStatesFn = fmi3UpdateDiscreteStates;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(
-                instance: Fmi3Instance,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3EnterContinuousTimeMode", CO_SIMULATION_ONLY)
-            }
-            const _: Fmi3EnterContinuousTimeModeFn = fmi3EnterContinuousTimeMode;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
-                instance: Fmi3Instance,
-                _no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
-                _enter_event_mode: *mut Fmi3Boolean,
-                _terminate_simulation: *mut Fmi3Boolean,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3CompletedIntegratorStep", CO_SIMULATION_ONLY)
-            }
-            const _: Fmi3CompletedIntegratorStepFn = fmi3CompletedIntegratorStep;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetTime(
-                instance: Fmi3Instance,
-                _time: Fmi3Float64,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3SetTime", CO_SIMULATION_ONLY)
-            }
-            const _: Fmi3SetTimeFn = fmi3SetTime;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetContinuousStates(
-                instance: Fmi3Instance,
-                _continuous_states: *const Fmi3Float64,
-                _n_continuous_states: size_t,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3SetContinuousStates", CO_SIMULATION_ONLY)
-            }
-            const _: Fmi3SetContinuousStatesFn = fmi3SetContinuousStates;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
-                instance: Fmi3Instance,
-                _derivatives: *mut Fmi3Float64,
-                _n_continuous_states: size_t,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetContinuousStateDerivatives", CO_SIMULATION_ONLY)
-            }
-            const _: Fmi3GetContinuousStateDerivativesFn = fmi3GetContinuousStateDerivatives;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetEventIndicators(
-                instance: Fmi3Instance,
-                _event_indicators: *mut Fmi3Float64,
-                _n_event_indicators: size_t,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetEventIndicators", CO_SIMULATION_ONLY)
-            }
-            const _: Fmi3GetEventIndicatorsFn = fmi3GetEventIndicators;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetContinuousStates(
-                instance: Fmi3Instance,
-                _continuous_states: *mut Fmi3Float64,
-                _n_continuous_states: size_t,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetContinuousStates", CO_SIMULATION_ONLY)
-            }
-            const _: Fmi3GetContinuousStatesFn = fmi3GetContinuousStates;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
-                instance: Fmi3Instance,
-                _nominals: *mut Fmi3Float64,
-                _n_continuous_states: size_t,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetNominalsOfContinuousStates", CO_SIMULATION_ONLY)
-            }
-            const _: Fmi3GetNominalsOfContinuousStatesFn = fmi3GetNominalsOfContinuousStates;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
-                instance: Fmi3Instance,
-                _n_event_indicators: *mut size_t,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetNumberOfEventIndicators", CO_SIMULATION_ONLY)
-            }
-            const _: Fmi3GetNumberOfEventIndicatorsFn = fmi3GetNumberOfEventIndicators;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
-                instance: Fmi3Instance,
-                _n_continuous_states: *mut size_t,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetNumberOfContinuousStates", CO_SIMULATION_ONLY)
-            }
-            const _: Fmi3GetNumberOfContinuousStatesFn = fmi3GetNumberOfContinuousStates;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterStepMode(
-                instance: Fmi3Instance,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3EnterStepMode", "hasEventMode is false: Step Mode is entered by fmi3ExitInitializationMode")
-            }
-            const _: Fmi3EnterStepModeFn = fmi3EnterStepMode;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetOutputDerivatives(
-                instance: Fmi3Instance,
-                _value_references: *const Fmi3ValueReference,
-                _n_value_references: size_t,
-                _orders: *const Fmi3Int32,
-                _values: *mut Fmi3Float64,
-                _n_values: size_t,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3GetOutputDerivatives", "maxOutputDerivativeOrder is 0")
-            }
-            const _: Fmi3GetOutputDerivativesFn = fmi3GetOutputDerivatives;
+            $crate::fmi3_unsupported!(
+                fmi3GetDirectionalDerivative(
+                    _unknowns: *const Fmi3ValueReference,
+                    _n_unknowns: size_t,
+                    _knowns: *const Fmi3ValueReference,
+                    _n_knowns: size_t,
+                    _seed: *const Fmi3Float64,
+                    _n_seed: size_t,
+                    _sensitivity: *mut Fmi3Float64,
+                    _n_sensitivity: size_t
+                ) => "providesDirectionalDerivatives is false",
+                Fmi3GetDirectionalDerivativeFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3GetAdjointDerivative(
+                    _unknowns: *const Fmi3ValueReference,
+                    _n_unknowns: size_t,
+                    _knowns: *const Fmi3ValueReference,
+                    _n_knowns: size_t,
+                    _seed: *const Fmi3Float64,
+                    _n_seed: size_t,
+                    _sensitivity: *mut Fmi3Float64,
+                    _n_sensitivity: size_t
+                ) => "providesAdjointDerivatives is false",
+                Fmi3GetAdjointDerivativeFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3EnterConfigurationMode(
+
+                ) => NO_STRUCTURAL_PARAMETERS,
+                Fmi3EnterConfigurationModeFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3ExitConfigurationMode(
+
+                ) => NO_STRUCTURAL_PARAMETERS,
+                Fmi3ExitConfigurationModeFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3GetIntervalDecimal(
+                    _value_references: *const Fmi3ValueReference,
+                    _n_value_references: size_t,
+                    _intervals: *mut Fmi3Float64,
+                    _qualifiers: *mut Fmi3IntervalQualifier
+                ) => NO_CLOCKS,
+                Fmi3GetIntervalDecimalFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3GetIntervalFraction(
+                    _value_references: *const Fmi3ValueReference,
+                    _n_value_references: size_t,
+                    _counters: *mut Fmi3UInt64,
+                    _resolutions: *mut Fmi3UInt64,
+                    _qualifiers: *mut Fmi3IntervalQualifier
+                ) => NO_CLOCKS,
+                Fmi3GetIntervalFractionFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3GetShiftDecimal(
+                    _value_references: *const Fmi3ValueReference,
+                    _n_value_references: size_t,
+                    _shifts: *mut Fmi3Float64
+                ) => NO_CLOCKS,
+                Fmi3GetShiftDecimalFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3GetShiftFraction(
+                    _value_references: *const Fmi3ValueReference,
+                    _n_value_references: size_t,
+                    _counters: *mut Fmi3UInt64,
+                    _resolutions: *mut Fmi3UInt64
+                ) => NO_CLOCKS,
+                Fmi3GetShiftFractionFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3SetIntervalDecimal(
+                    _value_references: *const Fmi3ValueReference,
+                    _n_value_references: size_t,
+                    _intervals: *const Fmi3Float64
+                ) => NO_CLOCKS,
+                Fmi3SetIntervalDecimalFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3SetIntervalFraction(
+                    _value_references: *const Fmi3ValueReference,
+                    _n_value_references: size_t,
+                    _counters: *const Fmi3UInt64,
+                    _resolutions: *const Fmi3UInt64
+                ) => NO_CLOCKS,
+                Fmi3SetIntervalFractionFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3SetShiftDecimal(
+                    _value_references: *const Fmi3ValueReference,
+                    _n_value_references: size_t,
+                    _shifts: *const Fmi3Float64
+                ) => NO_CLOCKS,
+                Fmi3SetShiftDecimalFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3SetShiftFraction(
+                    _value_references: *const Fmi3ValueReference,
+                    _n_value_references: size_t,
+                    _counters: *const Fmi3UInt64,
+                    _resolutions: *const Fmi3UInt64
+                ) => NO_CLOCKS,
+                Fmi3SetShiftFractionFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3EvaluateDiscreteStates(
+
+                ) => "providesEvaluateDiscreteStates is false",
+                Fmi3EvaluateDiscreteStatesFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3UpdateDiscreteStates(
+                    _discrete_states_need_update: *mut Fmi3Boolean,
+                    _terminate_simulation: *mut Fmi3Boolean,
+                    _nominals_of_continuous_states_changed: *mut Fmi3Boolean,
+                    _values_of_continuous_states_changed: *mut Fmi3Boolean,
+                    _next_event_time_defined: *mut Fmi3Boolean,
+                    _next_event_time: *mut Fmi3Float64
+                ) => NO_EVENT_MODE,
+                Fmi3UpdateDiscreteStatesFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3EnterContinuousTimeMode(
+
+                ) => CO_SIMULATION_ONLY,
+                Fmi3EnterContinuousTimeModeFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3CompletedIntegratorStep(
+                    _no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
+                    _enter_event_mode: *mut Fmi3Boolean,
+                    _terminate_simulation: *mut Fmi3Boolean
+                ) => CO_SIMULATION_ONLY,
+                Fmi3CompletedIntegratorStepFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3SetTime(
+                    _time: Fmi3Float64
+                ) => CO_SIMULATION_ONLY,
+                Fmi3SetTimeFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3SetContinuousStates(
+                    _continuous_states: *const Fmi3Float64,
+                    _n_continuous_states: size_t
+                ) => CO_SIMULATION_ONLY,
+                Fmi3SetContinuousStatesFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3GetContinuousStateDerivatives(
+                    _derivatives: *mut Fmi3Float64,
+                    _n_continuous_states: size_t
+                ) => CO_SIMULATION_ONLY,
+                Fmi3GetContinuousStateDerivativesFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3GetEventIndicators(
+                    _event_indicators: *mut Fmi3Float64,
+                    _n_event_indicators: size_t
+                ) => CO_SIMULATION_ONLY,
+                Fmi3GetEventIndicatorsFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3GetContinuousStates(
+                    _continuous_states: *mut Fmi3Float64,
+                    _n_continuous_states: size_t
+                ) => CO_SIMULATION_ONLY,
+                Fmi3GetContinuousStatesFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3GetNominalsOfContinuousStates(
+                    _nominals: *mut Fmi3Float64,
+                    _n_continuous_states: size_t
+                ) => CO_SIMULATION_ONLY,
+                Fmi3GetNominalsOfContinuousStatesFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3GetNumberOfEventIndicators(
+                    _n_event_indicators: *mut size_t
+                ) => CO_SIMULATION_ONLY,
+                Fmi3GetNumberOfEventIndicatorsFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3GetNumberOfContinuousStates(
+                    _n_continuous_states: *mut size_t
+                ) => CO_SIMULATION_ONLY,
+                Fmi3GetNumberOfContinuousStatesFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3EnterStepMode(
+
+                ) => "hasEventMode is false: Step Mode is entered by fmi3ExitInitializationMode",
+                Fmi3EnterStepModeFn
+            );
+            $crate::fmi3_unsupported!(
+                fmi3GetOutputDerivatives(
+                    _value_references: *const Fmi3ValueReference,
+                    _n_value_references: size_t,
+                    _orders: *const Fmi3Int32,
+                    _values: *mut Fmi3Float64,
+                    _n_values: size_t
+                ) => "maxOutputDerivativeOrder is 0",
+                Fmi3GetOutputDerivativesFn
+            );
             #[no_mangle]
             pub unsafe extern "C" fn fmi3DoStep(
                 instance: Fmi3Instance,
@@ -1019,15 +620,13 @@ macro_rules! export_fmi3 {
                 )
             }
             const _: Fmi3DoStepFn = fmi3DoStep;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3ActivateModelPartition(
-                instance: Fmi3Instance,
-                _clock_reference: Fmi3ValueReference,
-                _activation_time: Fmi3Float64,
-            ) -> Fmi3Status {
-                x::unsupported::<M>(instance, "fmi3ActivateModelPartition", "this FMU implements Co-Simulation only: no Scheduled Execution")
-            }
-            const _: Fmi3ActivateModelPartitionFn = fmi3ActivateModelPartition;
+            $crate::fmi3_unsupported!(
+                fmi3ActivateModelPartition(
+                    _clock_reference: Fmi3ValueReference,
+                    _activation_time: Fmi3Float64
+                ) => "this FMU implements Co-Simulation only: no Scheduled Execution",
+                Fmi3ActivateModelPartitionFn
+            );
         }
     };
 }

@@ -61,6 +61,7 @@ pub type Fmi3LockPreemptionCallback = unsafe extern "C" fn();
 pub type Fmi3UnlockPreemptionCallback = unsafe extern "C" fn();
 
 pub mod abi;
+mod export_helpers;
 mod export_macro;
 pub mod exports;
 #[cfg(test)]

@@ -1,0 +1,146 @@
+"""The per-step costs of both FMUs in both FMI versions, the per-call tail of the controller, and
+the native closed loop's real-time factor, on this machine (named from /proc/cpuinfo and lscpu).
+Prints a Markdown table and, with --write, puts it into README.md and docs/performance.md between
+the markers `<!-- cost: begin -->` and `<!-- cost: end -->`, and the table of
+`observer.jacobian_period` (speed and figures of the native loop) into docs/performance.md
+(`<!-- jacobian-period: ... -->`). With --before DIST (the dist/ of
+another build) it also times that build's controller against this one's in one run, alternating
+batches (`fmu-cosim --compare-cost`).
+
+    .venv/bin/python tools/cost.py [--before OTHER_DIST] [--write]
+
+Timings move with the host's load: the load average at the start is printed with the figures, and
+a before/after comparison is only made inside one run.
+"""
+
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parent
+sys.path.append(str(HERE))
+
+from blocks import write_block  # noqa: E402
+
+COSIM = REPO / "target" / "release" / "fmu-cosim"
+STAT = re.compile(r"^(?P<name>.+?)\s+median\s+(?P<median>[\d.]+) us\s+IQR\s+(?P<lo>[\d.]+) \.\.\s+(?P<hi>[\d.]+)")
+TAIL = re.compile(r"p50\s+(?P<p50>[\d.]+) us\s+p99\s+(?P<p99>[\d.]+)\s+p99\.9\s+(?P<p999>[\d.]+)\s+max\s+(?P<max>[\d.]+)")
+
+
+def machine() -> str:
+    cpuinfo = Path("/proc/cpuinfo").read_text()
+    model = re.search(r"^model name\s*:\s*(.+)$", cpuinfo, re.M).group(1).strip()
+    mhz = re.search(r"^cpu MHz\s*:\s*([\d.]+)", cpuinfo, re.M)
+    family = re.search(r"^cpu family\s*:\s*(\d+)", cpuinfo, re.M).group(1)
+    number = re.search(r"^model\s*:\s*(\d+)", cpuinfo, re.M).group(1)
+    lscpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+    hypervisor = re.search(r"Hypervisor vendor:\s*(.+)", lscpu)
+    clock = f", {float(mhz.group(1)) / 1000:.2f} GHz" if mhz else ""
+    virtual = f", virtual ({hypervisor.group(1).strip()})" if hypervisor else ""
+    return (f"{model} (family {family}, model {number}{clock}), {os.cpu_count()} cores{virtual}; "
+            f"load average {os.getloadavg()[0]:.2f} at the start")
+
+
+def bench(name: str) -> list[str]:
+    out = subprocess.run(["cargo", "bench", "-q", "--bench", name], cwd=REPO, check=True,
+                         capture_output=True, text=True).stdout
+    print(out, end="")
+    return out.splitlines()
+
+
+def stat(lines: list[str], prefix: str) -> str:
+    for line in lines:
+        m = STAT.match(line)
+        if m and m["name"].startswith(prefix):
+            return f"{float(m['median']):.2f} µs (IQR {float(m['lo']):.2f}–{float(m['hi']):.2f})"
+    raise SystemExit(f"no line '{prefix}' in the benchmark's output")
+
+
+def jacobian_period() -> str:
+    """What `observer.jacobian_period` buys: the native loop's speed and figures for 1, 2, 5, 10."""
+    lines = ["| `jacobian_period` | real-time factor (fastest of 3) | RMS (rad) j1 / j2 | "
+             "max after 2 s (rad) | mean abs(du) (N·m) |", "|---|---|---|---|---|"]
+    for period in (1, 2, 5, 10):
+        base = [str(COSIM), "--set", "plant.disturbance.atan_gain=0.01",
+                "--set", f"controller.observer.jacobian_period={period}"]
+        speed = subprocess.run(base + ["--repeat", "3"], cwd=REPO, check=True, capture_output=True,
+                               text=True).stdout.strip().splitlines()[-1]
+        out = subprocess.run(base + ["--metrics"], cwd=REPO, check=True, capture_output=True,
+                             text=True).stdout.strip().splitlines()[-1]
+        f = json.loads(out)
+        label = f"{period} (default)" if period == 1 else str(period)
+        factor = re.search(r"factor (\d+)", speed)[1]
+        lines.append(f"| {label} | {factor} | {f['rms1']:.4f} / {f['rms2']:.4f} | "
+                     f"{f['max_after_settle1']:.4f} / {f['max_after_settle2']:.4f} | "
+                     f"{f['mean_du1']:.4f} / {f['mean_du2']:.4f} |")
+    return "\n".join(lines)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--before", help="the dist/ of another build, timed against this one")
+    ap.add_argument("--write", action="store_true", help="write the block into README.md and docs/performance.md")
+    args = ap.parse_args()
+    where = machine()
+    subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack"], cwd=REPO, check=True)
+    subprocess.run(["cargo", "build", "--release", "-q", "-p", "fmu-cosim"], cwd=REPO, check=True)
+    controller = bench("step_cost")
+    plant = bench("plant_step_cost")
+    rows = [
+        ("controller `fmi2DoStep`, one 1 ms sample, C ABI (median of 40 batches of 500)",
+         stat(controller, "fmi2DoStep, controller (one"), "`cargo bench --bench step_cost`"),
+        ("controller `fmi3DoStep`, the same, batches alternating with 2.0's",
+         stat(controller, "fmi3DoStep, controller (one"), "`cargo bench --bench step_cost`"),
+        ("plant `fmi2DoStep` of 1 ms (one RK4 substep), C ABI",
+         stat(plant, "fmi2DoStep, plant"), "`cargo bench --bench plant_step_cost`"),
+        ("plant `fmi3DoStep` of 1 ms, batches alternating with 2.0's",
+         stat(plant, "fmi3DoStep, plant"), "`cargo bench --bench plant_step_cost`"),
+        ("controller, one control period over a 1 / 2 / 4 ms step, plain Rust (medians)",
+         " / ".join(stat(controller, f"controller advance of {ms} ms").split(" (")[0] for ms in (1, 2, 4)),
+         "`cargo bench --bench step_cost`"),
+        ("plant, one 1 ms step in 1 / 2 / 4 / 8 RK4 substeps (`solver.max_substep`), plain Rust (medians)",
+         " / ".join(stat(controller, f"plant step of 1 ms, {n} RK4").split(" (")[0] for n in (1, 2, 4, 8)),
+         "`cargo bench --bench step_cost`"),
+    ]
+    tail = next(TAIL.search(line) for line in controller if "per call" in line and TAIL.search(line))
+    rows.append(("controller `fmi2DoStep` per call, 40 000 calls: p50 / p99 / p99.9 / max",
+                 f"{float(tail['p50']):.2f} / {float(tail['p99']):.2f} / {float(tail['p999']):.1f} / "
+                 f"{float(tail['max']):.0f} µs", "`cargo bench --bench step_cost`"))
+    loop = subprocess.run([str(COSIM), "--repeat", "5", "--set", "plant.disturbance.atan_gain=0.01"],
+                          cwd=REPO, check=True, capture_output=True, text=True).stdout.strip().splitlines()[-1]
+    print(loop)
+    m = re.search(r"in ([\d.]+) s of wall time.*factor (\d+)", loop)
+    rows.append(("40 s Fig. 3 closed loop, native master, both FMI 2.0 FMUs `dlopen`ed (fastest of 5)",
+                 f"{float(m[1]):.3f} s: {m[2]}× real time",
+                 "`cargo run --release -p fmu-cosim -- --repeat 5 --set plant.disturbance.atan_gain=0.01`"))
+    if args.before:
+        out = subprocess.run([str(COSIM), "--compare-cost", args.before], cwd=REPO, check=True,
+                             capture_output=True, text=True).stdout
+        print(out, end="")
+        medians = re.findall(r"median ([\d.]+) us", out)
+        ratio = re.search(r"ratio of the medians.*: ([\d.]+)", out)[1]
+        rows.append((f"controller per step (set y, get u, `fmi2DoStep`): this build / `{args.before}`, "
+                     "alternating batches in one run",
+                     f"{float(medians[0]):.2f} / {float(medians[1]):.2f} µs: ratio {float(ratio):.3f}",
+                     f"`target/release/fmu-cosim --compare-cost {args.before}`"))
+    table = [f"Machine: {where}. Written by `.venv/bin/python tools/cost.py --write`"
+             + (f" --before {args.before}" if args.before else "") + ".", "",
+             "| what | measured | command |", "|---|---|---|"]
+    table += [f"| {what} | {value} | {command} |" for what, value, command in rows]
+    text = "\n".join(table)
+    print(text)
+    period = jacobian_period()
+    print(period)
+    if args.write:
+        write_block(REPO / "README.md", "cost", text)
+        write_block(REPO / "docs" / "performance.md", "cost", text)
+        write_block(REPO / "docs" / "performance.md", "jacobian-period", period)
+
+
+if __name__ == "__main__":
+    main()
