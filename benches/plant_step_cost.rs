@@ -4,14 +4,7 @@
 //!
 //! cargo bench --bench plant_step_cost
 
-mod api {
-    pub use flexible_joint_fmu::md::flexible_joint_plant as md;
-    pub use plant_fmi2::fmi2_api::*;
-}
-mod api3 {
-    pub use flexible_joint_fmu::md::flexible_joint_plant as md;
-    pub use plant_fmi3::fmi3_api::*;
-}
+include!("../tests/apis/plant.rs");
 #[path = "../tests/common/mod.rs"]
 mod common;
 #[path = "../tests/common3/mod.rs"]
@@ -23,7 +16,7 @@ use api::md::vr;
 use api::*;
 use flexible_joint_controller::{ControllerParams, SampledController};
 use std::time::Instant;
-use timing::{report, BATCHES, PER_BATCH};
+use timing::{alternate, report};
 
 /// One closed loop around a plant FMU behind its C ABI: `get_y`, `set_u` and `step` (timed) are
 /// that version's calls.
@@ -90,17 +83,7 @@ fn main() {
             common3::do_step(p3, t, 0.001);
         },
     };
-    for _ in 0..PER_BATCH {
-        v2.run();
-        v3.run();
-    }
-    let (mut s2, mut s3) = (Vec::with_capacity(BATCHES), Vec::with_capacity(BATCHES));
-    for _ in 0..BATCHES {
-        let total: f64 = (0..PER_BATCH).map(|_| v2.run()).sum();
-        s2.push(total / PER_BATCH as f64 * 1e6);
-        let total: f64 = (0..PER_BATCH).map(|_| v3.run()).sum();
-        s3.push(total / PER_BATCH as f64 * 1e6);
-    }
+    let (s2, s3) = alternate(|| v2.run(), || v3.run());
     report("fmi2DoStep, plant (1 ms, C ABI)", s2);
     report("fmi3DoStep, plant (1 ms, C ABI)", s3);
     unsafe {

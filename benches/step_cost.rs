@@ -7,14 +7,7 @@
 //!
 //! cargo bench --bench step_cost
 
-mod api {
-    pub use controller_fmi2::fmi2_api::*;
-    pub use flexible_joint_fmu::md::flexible_joint_controller as md;
-}
-mod api3 {
-    pub use controller_fmi3::fmi3_api::*;
-    pub use flexible_joint_fmu::md::flexible_joint_controller as md;
-}
+include!("../tests/apis/controller.rs");
 #[path = "../tests/common/mod.rs"]
 mod common;
 #[path = "../tests/common3/mod.rs"]
@@ -28,7 +21,7 @@ use flexible_joint_controller::{ControlLaw, ControllerParams, Measurement, Sampl
 use flexible_joint_plant::{Plant, PlantParams};
 use std::hint::black_box;
 use std::time::Instant;
-use timing::{measure, report, BATCHES, PER_BATCH};
+use timing::{alternate, measure, report, BATCHES, PER_BATCH};
 
 /// The closed loop in plain Rust: the plant moves, so every sample is a real one.
 fn models() {
@@ -127,17 +120,7 @@ fn through_the_c_abi() {
             u
         },
     };
-    for _ in 0..PER_BATCH {
-        v2.run();
-        v3.run();
-    }
-    let (mut s2, mut s3) = (Vec::with_capacity(BATCHES), Vec::with_capacity(BATCHES));
-    for _ in 0..BATCHES {
-        let total: f64 = (0..PER_BATCH).map(|_| v2.run()).sum();
-        s2.push(total / PER_BATCH as f64 * 1e6);
-        let total: f64 = (0..PER_BATCH).map(|_| v3.run()).sum();
-        s3.push(total / PER_BATCH as f64 * 1e6);
-    }
+    let (s2, s3) = alternate(|| v2.run(), || v3.run());
     report("fmi2DoStep, controller (one 1 ms sample, C ABI)", s2);
     report("fmi3DoStep, controller (one 1 ms sample, C ABI)", s3);
     // Per-call latency of the controller's step over 40 s of the loop (40 000 calls): the tail

@@ -36,3 +36,24 @@ pub fn report(name: &str, mut per_call: Vec<f64>) {
         per_call[per_call.len() - 1]
     );
 }
+
+/// Times two timed calls (each returns the seconds of the part it times) in alternating batches
+/// after a warm-up, so that the host's load falls on both alike; returns the time per call of
+/// each batch (µs), first and second.
+pub fn alternate(
+    mut first: impl FnMut() -> f64,
+    mut second: impl FnMut() -> f64,
+) -> (Vec<f64>, Vec<f64>) {
+    for _ in 0..PER_BATCH {
+        first();
+        second();
+    }
+    let (mut a, mut b) = (Vec::with_capacity(BATCHES), Vec::with_capacity(BATCHES));
+    for _ in 0..BATCHES {
+        let total: f64 = (0..PER_BATCH).map(|_| first()).sum();
+        a.push(total / PER_BATCH as f64 * 1e6);
+        let total: f64 = (0..PER_BATCH).map(|_| second()).sum();
+        b.push(total / PER_BATCH as f64 * 1e6);
+    }
+    (a, b)
+}

@@ -132,3 +132,18 @@ def test_a_signature_drift_would_fail_the_check(tmp_path):
     (tmp_path / "include" / "flexible_joint_fmi2.h").write_text(drifted)
     r = compile_against_standard(tmp_path / "include", tmp_path)
     assert r.returncode != 0 and "p_fmi2DoStep" in r.stderr
+
+
+def test_the_fmi3_signatures_in_rust_are_what_the_generator_writes_from_the_standard():
+    """src/fmi3/abi.rs is generated from the standard's fmi3FunctionTypes.h by tools/fmi3_abi.py
+    (75 types); the committed file must be its output, and a changed signature in the header must
+    change the output."""
+    import sys
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
+    import fmi3_abi
+    written = fmi3_abi.render(fmi3_abi.header().read_text())
+    assert written == fmi3_abi.TARGET.read_text(), "src/fmi3/abi.rs is stale: run tools/fmi3_abi.py"
+    assert written.count("pub type Fmi3") == len(FMI3) == 75
+    drifted = fmi3_abi.header().read_text().replace("fmi3Float64 communicationStepSize",
+                                                    "fmi3Float32 communicationStepSize")
+    assert "communication_step_size: Fmi3Float32" in fmi3_abi.render(drifted)

@@ -2,10 +2,7 @@
 //! layer's state machine against the standard's table in every reachable state, FMU states,
 //! and instances on threads.
 
-mod api {
-    pub use flexible_joint_fmu::md::flexible_joint_plant as md;
-    pub use plant_fmi2::fmi2_api::*;
-}
+include!("apis/plant.rs");
 
 use api::md::vr;
 use api::*;

@@ -3,10 +3,7 @@
 //! value references, `nValues`, the independent variable, the one-byte Boolean, the outputs of
 //! fmi3DoStep, FMU state, and the functions this FMU does not support.
 
-mod api3 {
-    pub use flexible_joint_fmu::md::flexible_joint_plant as md;
-    pub use plant_fmi3::fmi3_api::*;
-}
+include!("apis/plant.rs");
 
 use api3::md::vr;
 use api3::*;
@@ -17,7 +14,7 @@ use std::ffi::{c_void, CStr};
 use std::sync::Mutex;
 
 mod common3;
-use common3::{do_step, initialize, instantiate, try_instantiate, Log};
+use common3::{do_step, initialize, instantiate, try_instantiate, CoSimulation, Log};
 
 fn new_log() -> Log {
     Mutex::new(Vec::new())
@@ -173,57 +170,34 @@ fn version_and_instantiation_checks() {
     unsafe {
         // Event Mode and intermediate variables are refused, with the reason.
         log.lock().unwrap().clear();
-        let c = fmi3InstantiateCoSimulation(
-            c"x".as_ptr(),
-            token.as_ptr(),
-            std::ptr::null(),
-            false,
-            false,
-            true,
-            false,
-            std::ptr::null(),
-            0,
-            env,
-            Some(common3::log_message),
-            None,
-        );
-        assert!(c.is_null());
+        let plain = || CoSimulation {
+            name: c"x".as_ptr(),
+            logging_on: false,
+            ..CoSimulation::of(&token, &log)
+        };
+        let event_mode = CoSimulation {
+            event_mode_used: true,
+            ..plain()
+        };
+        assert!(event_mode.instantiate().is_null());
         assert!(log.lock().unwrap()[0].2.contains("no Event Mode"));
-        let c = fmi3InstantiateCoSimulation(
-            c"x".as_ptr(),
-            token.as_ptr(),
-            std::ptr::null(),
-            false,
-            false,
-            false,
-            true,
-            [0u32].as_ptr(),
-            1,
-            env,
-            Some(common3::log_message),
-            None,
-        );
-        assert!(c.is_null());
+        let intermediate = CoSimulation {
+            early_return_allowed: true,
+            required_intermediate_variables: vec![0],
+            ..plain()
+        };
+        assert!(intermediate.instantiate().is_null());
         // An empty name, a NULL token.
-        for (name, tok) in [
+        for (name, token) in [
             (c"  ".as_ptr(), token.as_ptr()),
             (c"x".as_ptr(), std::ptr::null()),
         ] {
-            let c = fmi3InstantiateCoSimulation(
+            let c = CoSimulation {
                 name,
-                tok,
-                std::ptr::null(),
-                false,
-                false,
-                false,
-                false,
-                std::ptr::null(),
-                0,
-                env,
-                Some(common3::log_message),
-                None,
-            );
-            assert!(c.is_null());
+                token,
+                ..plain()
+            };
+            assert!(c.instantiate().is_null());
         }
         // Model Exchange and Scheduled Execution: NULL, with the reason.
         log.lock().unwrap().clear();
@@ -239,20 +213,13 @@ fn version_and_instantiation_checks() {
         assert!(me.is_null());
         assert!(log.lock().unwrap()[0].2.contains("Co-Simulation only"));
         // A NULL logMessage is allowed: an instance that logs nothing.
-        let quiet = fmi3InstantiateCoSimulation(
-            c"x".as_ptr(),
-            token.as_ptr(),
-            std::ptr::null(),
-            false,
-            true,
-            false,
-            false,
-            std::ptr::null(),
-            0,
-            std::ptr::null_mut(),
-            None,
-            None,
-        );
+        let quiet = CoSimulation {
+            logging_on: true,
+            environment: std::ptr::null_mut(),
+            log_message: None,
+            ..plain()
+        }
+        .instantiate();
         assert!(!quiet.is_null());
         assert_eq!(fmi3Terminate(quiet), Fmi3Status::Error); // no message, no crash
         fmi3FreeInstance(quiet);

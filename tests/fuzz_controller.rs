@@ -1,13 +1,6 @@
 //! The API fuzzer (tests/fuzz), FMI 2.0 and FMI 3.0, on the FlexibleJointController FMU.
 
-mod api {
-    pub use controller_fmi2::fmi2_api::*;
-    pub use flexible_joint_fmu::md::flexible_joint_controller as md;
-}
-mod api3 {
-    pub use controller_fmi3::fmi3_api::*;
-    pub use flexible_joint_fmu::md::flexible_joint_controller as md;
-}
+include!("apis/controller.rs");
 mod common;
 mod common3;
 mod fuzz;

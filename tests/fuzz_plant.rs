@@ -1,13 +1,6 @@
 //! The API fuzzer (tests/fuzz), FMI 2.0 and FMI 3.0, on the FlexibleJointPlant FMU.
 
-mod api {
-    pub use flexible_joint_fmu::md::flexible_joint_plant as md;
-    pub use plant_fmi2::fmi2_api::*;
-}
-mod api3 {
-    pub use flexible_joint_fmu::md::flexible_joint_plant as md;
-    pub use plant_fmi3::fmi3_api::*;
-}
+include!("apis/plant.rs");
 mod common;
 mod common3;
 mod fuzz;

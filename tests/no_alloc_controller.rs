@@ -4,14 +4,7 @@
 //! in plain Rust.
 
 mod alloc_counter;
-mod api {
-    pub use controller_fmi2::fmi2_api::*;
-    pub use flexible_joint_fmu::md::flexible_joint_controller as md;
-}
-mod api3 {
-    pub use controller_fmi3::fmi3_api::*;
-    pub use flexible_joint_fmu::md::flexible_joint_controller as md;
-}
+include!("apis/controller.rs");
 mod common;
 mod common3;
 

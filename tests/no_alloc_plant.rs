@@ -3,10 +3,7 @@
 //! through its exported C API, the controller in plain Rust.
 
 mod alloc_counter;
-mod api {
-    pub use flexible_joint_fmu::md::flexible_joint_plant as md;
-    pub use plant_fmi2::fmi2_api::*;
-}
+include!("apis/plant.rs");
 mod common;
 
 use alloc_counter::{allocations_of, SERIAL};

@@ -109,3 +109,30 @@ macro_rules! fmi3_delegate {
         const _: $signature = $name;
     };
 }
+
+/// `fmi3InstantiateModelExchange` or `fmi3InstantiateScheduledExecution`, given by the types of
+/// its arguments between the instance name and the environment and after the logger: NULL, with
+/// a message through the logger saying that this FMU implements Co-Simulation only
+/// ([`crate::fmi3::exports::instantiate_other`]). For [`crate::export_fmi3`] only.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi3_other_instantiation {
+    ($name:ident($($between:ty),*; $($after:ty),*), $signature:ty) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            instance_name: $crate::fmi3::Fmi3String,
+            $(_: $between,)*
+            instance_environment: $crate::fmi3::Fmi3InstanceEnvironment,
+            log_message: Option<$crate::fmi3::Fmi3LogMessageCallback>,
+            $(_: $after),*
+        ) -> $crate::fmi3::Fmi3Instance {
+            $crate::fmi3::exports::instantiate_other(
+                stringify!($name),
+                instance_name,
+                instance_environment,
+                log_message,
+            )
+        }
+        const _: $signature = $name;
+    };
+}

@@ -18,6 +18,8 @@ macro_rules! export_fmi3 {
             use $crate::libc::{c_char, size_t};
 
             type M = $model;
+            /// The value references and their count that many functions start with.
+            type References = *const Fmi3ValueReference;
 
             const NO_EVENT_MODE: &str = "hasEventMode is false: this FMU has no Event Mode";
             const NO_DEPENDENCIES: &str =
@@ -40,24 +42,9 @@ macro_rules! export_fmi3 {
                 ) => set_debug_logging,
                 Fmi3SetDebugLoggingFn
             );
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-                instance_name: Fmi3String,
-                _instantiation_token: Fmi3String,
-                _resource_path: Fmi3String,
-                _visible: Fmi3Boolean,
-                _logging_on: Fmi3Boolean,
-                instance_environment: Fmi3InstanceEnvironment,
-                log_message: Option<Fmi3LogMessageCallback>,
-            ) -> Fmi3Instance {
-                x::instantiate_other(
-                    "fmi3InstantiateModelExchange",
-                    instance_name,
-                    instance_environment,
-                    log_message,
-                )
-            }
-            const _: Fmi3InstantiateModelExchangeFn = fmi3InstantiateModelExchange;
+            $crate::fmi3_other_instantiation!(fmi3InstantiateModelExchange(
+                Fmi3String, Fmi3String, Fmi3Boolean, Fmi3Boolean;
+            ), Fmi3InstantiateModelExchangeFn);
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
                 instance_name: Fmi3String,
@@ -84,27 +71,11 @@ macro_rules! export_fmi3 {
                 })
             }
             const _: Fmi3InstantiateCoSimulationFn = fmi3InstantiateCoSimulation;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
-                instance_name: Fmi3String,
-                _instantiation_token: Fmi3String,
-                _resource_path: Fmi3String,
-                _visible: Fmi3Boolean,
-                _logging_on: Fmi3Boolean,
-                instance_environment: Fmi3InstanceEnvironment,
-                log_message: Option<Fmi3LogMessageCallback>,
-                _clock_update: Option<Fmi3ClockUpdateCallback>,
-                _lock_preemption: Option<Fmi3LockPreemptionCallback>,
-                _unlock_preemption: Option<Fmi3UnlockPreemptionCallback>,
-            ) -> Fmi3Instance {
-                x::instantiate_other(
-                    "fmi3InstantiateScheduledExecution",
-                    instance_name,
-                    instance_environment,
-                    log_message,
-                )
-            }
-            const _: Fmi3InstantiateScheduledExecutionFn = fmi3InstantiateScheduledExecution;
+            $crate::fmi3_other_instantiation!(fmi3InstantiateScheduledExecution(
+                Fmi3String, Fmi3String, Fmi3Boolean, Fmi3Boolean;
+                    Option<Fmi3ClockUpdateCallback>, Option<Fmi3LockPreemptionCallback>,
+                    Option<Fmi3UnlockPreemptionCallback>
+            ), Fmi3InstantiateScheduledExecutionFn);
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeInstance(
                 instance: Fmi3Instance,
@@ -203,11 +174,11 @@ macro_rules! export_fmi3 {
                 Fmi3DeserializeFmuStateFn
             );
             $crate::fmi3_unsupported!(fmi3GetDirectionalDerivative(
-                *const Fmi3ValueReference, size_t, *const Fmi3ValueReference, size_t,
+                References, size_t, References, size_t,
                 *const Fmi3Float64, size_t, *mut Fmi3Float64, size_t
             ) => "providesDirectionalDerivatives is false", Fmi3GetDirectionalDerivativeFn);
             $crate::fmi3_unsupported!(fmi3GetAdjointDerivative(
-                *const Fmi3ValueReference, size_t, *const Fmi3ValueReference, size_t,
+                References, size_t, References, size_t,
                 *const Fmi3Float64, size_t, *mut Fmi3Float64, size_t
             ) => "providesAdjointDerivatives is false", Fmi3GetAdjointDerivativeFn);
             $crate::fmi3_unsupported!(fmi3EnterConfigurationMode()
@@ -215,29 +186,26 @@ macro_rules! export_fmi3 {
             $crate::fmi3_unsupported!(fmi3ExitConfigurationMode()
                 => NO_STRUCTURAL_PARAMETERS, Fmi3ExitConfigurationModeFn);
             $crate::fmi3_unsupported!(fmi3GetIntervalDecimal(
-                *const Fmi3ValueReference, size_t, *mut Fmi3Float64, *mut Fmi3IntervalQualifier
+                References, size_t, *mut Fmi3Float64, *mut Fmi3IntervalQualifier
             ) => NO_CLOCKS, Fmi3GetIntervalDecimalFn);
             $crate::fmi3_unsupported!(fmi3GetIntervalFraction(
-                *const Fmi3ValueReference, size_t, *mut Fmi3UInt64, *mut Fmi3UInt64,
+                References, size_t, *mut Fmi3UInt64, *mut Fmi3UInt64,
                 *mut Fmi3IntervalQualifier
             ) => NO_CLOCKS, Fmi3GetIntervalFractionFn);
-            $crate::fmi3_unsupported!(fmi3GetShiftDecimal(
-                *const Fmi3ValueReference, size_t, *mut Fmi3Float64
-            ) => NO_CLOCKS, Fmi3GetShiftDecimalFn);
+            $crate::fmi3_unsupported!(fmi3GetShiftDecimal(References, size_t, *mut Fmi3Float64)
+                => NO_CLOCKS, Fmi3GetShiftDecimalFn);
             $crate::fmi3_unsupported!(fmi3GetShiftFraction(
-                *const Fmi3ValueReference, size_t, *mut Fmi3UInt64, *mut Fmi3UInt64
+                References, size_t, *mut Fmi3UInt64, *mut Fmi3UInt64
             ) => NO_CLOCKS, Fmi3GetShiftFractionFn);
-            $crate::fmi3_unsupported!(fmi3SetIntervalDecimal(
-                *const Fmi3ValueReference, size_t, *const Fmi3Float64
-            ) => NO_CLOCKS, Fmi3SetIntervalDecimalFn);
+            $crate::fmi3_unsupported!(fmi3SetIntervalDecimal(References, size_t, *const Fmi3Float64)
+                => NO_CLOCKS, Fmi3SetIntervalDecimalFn);
             $crate::fmi3_unsupported!(fmi3SetIntervalFraction(
-                *const Fmi3ValueReference, size_t, *const Fmi3UInt64, *const Fmi3UInt64
+                References, size_t, *const Fmi3UInt64, *const Fmi3UInt64
             ) => NO_CLOCKS, Fmi3SetIntervalFractionFn);
-            $crate::fmi3_unsupported!(fmi3SetShiftDecimal(
-                *const Fmi3ValueReference, size_t, *const Fmi3Float64
-            ) => NO_CLOCKS, Fmi3SetShiftDecimalFn);
+            $crate::fmi3_unsupported!(fmi3SetShiftDecimal(References, size_t, *const Fmi3Float64)
+                => NO_CLOCKS, Fmi3SetShiftDecimalFn);
             $crate::fmi3_unsupported!(fmi3SetShiftFraction(
-                *const Fmi3ValueReference, size_t, *const Fmi3UInt64, *const Fmi3UInt64
+                References, size_t, *const Fmi3UInt64, *const Fmi3UInt64
             ) => NO_CLOCKS, Fmi3SetShiftFractionFn);
             $crate::fmi3_unsupported!(fmi3EvaluateDiscreteStates()
                 => "providesEvaluateDiscreteStates is false", Fmi3EvaluateDiscreteStatesFn);
@@ -250,35 +218,27 @@ macro_rules! export_fmi3 {
             $crate::fmi3_unsupported!(fmi3CompletedIntegratorStep(
                 Fmi3Boolean, *mut Fmi3Boolean, *mut Fmi3Boolean
             ) => CO_SIMULATION_ONLY, Fmi3CompletedIntegratorStepFn);
-            $crate::fmi3_unsupported!(fmi3SetTime(
-                Fmi3Float64
-            ) => CO_SIMULATION_ONLY, Fmi3SetTimeFn);
-            $crate::fmi3_unsupported!(fmi3SetContinuousStates(
-                *const Fmi3Float64, size_t
-            ) => CO_SIMULATION_ONLY, Fmi3SetContinuousStatesFn);
-            $crate::fmi3_unsupported!(fmi3GetContinuousStateDerivatives(
-                *mut Fmi3Float64, size_t
-            ) => CO_SIMULATION_ONLY, Fmi3GetContinuousStateDerivativesFn);
-            $crate::fmi3_unsupported!(fmi3GetEventIndicators(
-                *mut Fmi3Float64, size_t
-            ) => CO_SIMULATION_ONLY, Fmi3GetEventIndicatorsFn);
-            $crate::fmi3_unsupported!(fmi3GetContinuousStates(
-                *mut Fmi3Float64, size_t
-            ) => CO_SIMULATION_ONLY, Fmi3GetContinuousStatesFn);
-            $crate::fmi3_unsupported!(fmi3GetNominalsOfContinuousStates(
-                *mut Fmi3Float64, size_t
-            ) => CO_SIMULATION_ONLY, Fmi3GetNominalsOfContinuousStatesFn);
-            $crate::fmi3_unsupported!(fmi3GetNumberOfEventIndicators(
-                *mut size_t
-            ) => CO_SIMULATION_ONLY, Fmi3GetNumberOfEventIndicatorsFn);
-            $crate::fmi3_unsupported!(fmi3GetNumberOfContinuousStates(
-                *mut size_t
-            ) => CO_SIMULATION_ONLY, Fmi3GetNumberOfContinuousStatesFn);
+            $crate::fmi3_unsupported!(fmi3SetTime(Fmi3Float64)
+                => CO_SIMULATION_ONLY, Fmi3SetTimeFn);
+            $crate::fmi3_unsupported!(fmi3SetContinuousStates(*const Fmi3Float64, size_t)
+                => CO_SIMULATION_ONLY, Fmi3SetContinuousStatesFn);
+            $crate::fmi3_unsupported!(fmi3GetContinuousStateDerivatives(*mut Fmi3Float64, size_t)
+                => CO_SIMULATION_ONLY, Fmi3GetContinuousStateDerivativesFn);
+            $crate::fmi3_unsupported!(fmi3GetEventIndicators(*mut Fmi3Float64, size_t)
+                => CO_SIMULATION_ONLY, Fmi3GetEventIndicatorsFn);
+            $crate::fmi3_unsupported!(fmi3GetContinuousStates(*mut Fmi3Float64, size_t)
+                => CO_SIMULATION_ONLY, Fmi3GetContinuousStatesFn);
+            $crate::fmi3_unsupported!(fmi3GetNominalsOfContinuousStates(*mut Fmi3Float64, size_t)
+                => CO_SIMULATION_ONLY, Fmi3GetNominalsOfContinuousStatesFn);
+            $crate::fmi3_unsupported!(fmi3GetNumberOfEventIndicators(*mut size_t)
+                => CO_SIMULATION_ONLY, Fmi3GetNumberOfEventIndicatorsFn);
+            $crate::fmi3_unsupported!(fmi3GetNumberOfContinuousStates(*mut size_t)
+                => CO_SIMULATION_ONLY, Fmi3GetNumberOfContinuousStatesFn);
             $crate::fmi3_unsupported!(fmi3EnterStepMode()
                 => "hasEventMode is false: Step Mode is entered by fmi3ExitInitializationMode",
                 Fmi3EnterStepModeFn);
             $crate::fmi3_unsupported!(fmi3GetOutputDerivatives(
-                *const Fmi3ValueReference, size_t, *const Fmi3Int32, *mut Fmi3Float64, size_t
+                References, size_t, *const Fmi3Int32, *mut Fmi3Float64, size_t
             ) => "maxOutputDerivativeOrder is 0", Fmi3GetOutputDerivativesFn);
             #[no_mangle]
             pub unsafe extern "C" fn fmi3DoStep(

@@ -32,25 +32,68 @@ pub unsafe extern "C" fn log_message(
     ));
 }
 
+/// The arguments of fmi3InstantiateCoSimulation that the tests vary; [`CoSimulation::of`] gives
+/// the ones of a plain instantiation.
+pub struct CoSimulation {
+    pub name: *const c_char,
+    pub token: *const c_char,
+    pub logging_on: bool,
+    pub event_mode_used: bool,
+    pub early_return_allowed: bool,
+    pub required_intermediate_variables: Vec<u32>,
+    pub environment: *mut c_void,
+    pub log_message: Option<Fmi3LogMessageCallback>,
+}
+
+impl CoSimulation {
+    /// Name "test", `token`, logging on, into `log`.
+    pub fn of(token: &CStr, log: &Log) -> Self {
+        CoSimulation {
+            name: c"test".as_ptr(),
+            token: token.as_ptr(),
+            logging_on: true,
+            event_mode_used: false,
+            early_return_allowed: false,
+            required_intermediate_variables: Vec::new(),
+            environment: log as *const Log as *mut c_void,
+            log_message: Some(log_message),
+        }
+    }
+
+    /// fmi3InstantiateCoSimulation with these arguments: NULL if it refuses.
+    pub fn instantiate(&self) -> Fmi3Instance {
+        let required = &self.required_intermediate_variables;
+        unsafe {
+            fmi3InstantiateCoSimulation(
+                self.name,
+                self.token,
+                std::ptr::null(),
+                false,
+                self.logging_on,
+                self.event_mode_used,
+                self.early_return_allowed,
+                if required.is_empty() {
+                    std::ptr::null()
+                } else {
+                    required.as_ptr()
+                },
+                required.len(),
+                self.environment,
+                self.log_message,
+                None,
+            )
+        }
+    }
+}
+
 /// fmi3InstantiateCoSimulation with `token`, logging on or off into `log`: NULL if it refuses.
 pub fn try_instantiate(token: &str, logging_on: bool, log: &Log) -> Fmi3Instance {
     let token = CString::new(token).unwrap();
-    unsafe {
-        fmi3InstantiateCoSimulation(
-            c"test".as_ptr(),
-            token.as_ptr(),
-            std::ptr::null(),
-            false,
-            logging_on,
-            false,
-            false,
-            std::ptr::null(),
-            0,
-            log as *const Log as *mut c_void,
-            Some(log_message),
-            None,
-        )
+    CoSimulation {
+        logging_on,
+        ..CoSimulation::of(&token, log)
     }
+    .instantiate()
 }
 
 /// A new instance of the FMU of `api3` with logging on.

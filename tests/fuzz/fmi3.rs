@@ -3,7 +3,7 @@
 use super::{Fmu, Rng, Target, N_VARS};
 use crate::api3::*;
 use crate::common::Log;
-use crate::common3::log_message;
+use crate::common3::{log_message, CoSimulation};
 use flexible_joint_fmu::fmi3::*;
 use flexible_joint_fmu::Status;
 use std::ffi::{c_char, c_void, CString};
@@ -71,22 +71,17 @@ fn instantiate(rng: &mut Rng) -> Option<Fmu> {
     let logging_on = rng.chance(90);
     let event_mode_used = rng.chance(5);
     let n_required = if rng.chance(5) { 1 } else { 0 };
-    let c = unsafe {
-        fmi3InstantiateCoSimulation(
-            name.as_ref().map_or(std::ptr::null(), |s| s.as_ptr()),
-            token.as_ref().map_or(std::ptr::null(), |s| s.as_ptr()),
-            std::ptr::null(),
-            rng.chance(50),
-            logging_on,
-            event_mode_used,
-            rng.chance(50),
-            [0u32].as_ptr(),
-            n_required,
-            &*log as *const Log as *mut c_void,
-            callback,
-            None,
-        )
-    };
+    let c = CoSimulation {
+        name: name.as_ref().map_or(std::ptr::null(), |s| s.as_ptr()),
+        token: token.as_ref().map_or(std::ptr::null(), |s| s.as_ptr()),
+        logging_on,
+        event_mode_used,
+        early_return_allowed: rng.chance(50),
+        required_intermediate_variables: vec![0; n_required],
+        environment: &*log as *const Log as *mut c_void,
+        log_message: callback,
+    }
+    .instantiate();
     let valid = token
         .as_ref()
         .is_some_and(|t| t.to_str() == Ok(md::INSTANTIATION_TOKEN))

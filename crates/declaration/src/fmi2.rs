@@ -3,16 +3,13 @@
 
 use crate::parse::{Model, Var};
 use crate::units;
+pub use crate::xml::escape;
+use crate::xml::{
+    categories_and_experiment, initial, outputs_and_dependencies, typed_attributes,
+    unit_definitions,
+};
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
-
-/// Text for an XML attribute value.
-pub fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
 
 /// A start, min or max value as a number (Booleans: 0 or 1).
 pub fn number(v: &Var, text: &str) -> Result<f64, String> {
@@ -161,92 +158,40 @@ pub fn model_description(m: &Model, guid: &str, version: &str) -> String {
         .iter()
         .filter_map(|v| v.unit.as_deref())
         .collect();
-    if !used.is_empty() {
-        let _ = writeln!(w, "  <UnitDefinitions>");
-        for u in used {
-            let e = units::parse(u).expect("checked");
-            let base = units::base_unit_attributes(&e);
-            let _ = writeln!(
-                w,
-                r#"    <Unit name="{}"><BaseUnit{base}/></Unit>"#,
-                escape(u)
-            );
-        }
-        let _ = writeln!(w, "  </UnitDefinitions>");
-    }
-    let _ = writeln!(w, "  <LogCategories>");
-    for (name, description) in &m.categories {
-        let _ = writeln!(
-            w,
-            r#"    <Category name="{name}" description="{}"/>"#,
-            escape(description)
-        );
-    }
-    let _ = writeln!(w, "  </LogCategories>");
-    let _ = writeln!(
-        w,
-        r#"  <DefaultExperiment startTime="0" stopTime="{}" stepSize="{}"/>"#,
-        m.stop_time, m.step_size
-    );
+    unit_definitions(w, used);
+    categories_and_experiment(w, m);
     let _ = writeln!(w, "  <ModelVariables>");
     for v in &m.variables {
-        let initial = if v.initial.is_empty() {
-            String::new()
-        } else {
-            format!(r#" initial="{}""#, v.initial)
-        };
         let _ = writeln!(w, "    <!-- index {} -->", v.vr + 1);
         let _ = writeln!(
             w,
-            r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{initial}>"#,
+            r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{}>"#,
             escape(&v.name),
             v.vr,
             escape(&v.description),
             v.causality,
-            v.variability
+            v.variability,
+            initial(v)
         );
-        let mut typed = String::new();
-        for (key, value) in [
-            ("unit", &v.unit),
-            ("min", &v.min),
-            ("max", &v.max),
-            ("start", &v.start),
-        ] {
-            if let Some(value) = value {
-                let _ = write!(typed, r#" {key}="{}""#, escape(value));
-            }
-        }
-        let _ = writeln!(w, "      <{}{typed}/>", v.base);
+        let _ = writeln!(w, "      <{}{}/>", v.base, typed_attributes(v));
         let _ = writeln!(w, "    </ScalarVariable>");
     }
     let _ = writeln!(w, "  </ModelVariables>");
     let _ = writeln!(w, "  <ModelStructure>");
-    let outputs: Vec<&Var> = m
-        .variables
-        .iter()
-        .filter(|v| v.causality == "output")
-        .collect();
+    let outputs = outputs_and_dependencies(m, |d| index_of(m, d));
     if !outputs.is_empty() {
         let _ = writeln!(w, "    <Outputs>");
-        for v in &outputs {
-            let deps: Vec<String> = v
-                .depends_on
-                .as_ref()
-                .expect("outputs have dependencies")
-                .iter()
-                .map(|d| index_of(m, d).to_string())
-                .collect();
+        for (v, dependencies) in &outputs {
             let _ = writeln!(
                 w,
-                r#"      <Unknown index="{}" dependencies="{}"/>"#,
-                v.vr + 1,
-                deps.join(" ")
+                r#"      <Unknown index="{}" dependencies="{dependencies}"/>"#,
+                v.vr + 1
             );
         }
         let _ = writeln!(w, "    </Outputs>");
         // Outputs with initial="calculated" (FMI 2.0.4, 2.2.8): all of them.
         let _ = writeln!(w, "    <InitialUnknowns>");
-        for v in &outputs {
+        for (v, _) in &outputs {
             let _ = writeln!(w, r#"      <Unknown index="{}"/>"#, v.vr + 1);
         }
         let _ = writeln!(w, "    </InitialUnknowns>");

@@ -4,9 +4,11 @@
 //! Boolean), with the independent variable `time` that 3.0 requires, its value reference the
 //! one after the model's variables.
 
-use crate::fmi2::escape;
-use crate::parse::{Model, Var};
-use crate::units;
+use crate::parse::Model;
+use crate::xml::{
+    categories_and_experiment, escape, initial, outputs_and_dependencies, typed_attributes,
+    unit_definitions,
+};
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
 
@@ -67,31 +69,8 @@ pub fn model_description(m: &Model, token: &str, version: &str) -> String {
         .filter_map(|v| v.unit.as_deref())
         .chain(["s"])
         .collect();
-    let _ = writeln!(w, "  <UnitDefinitions>");
-    for u in used {
-        let e = units::parse(u).expect("checked");
-        let base = units::base_unit_attributes(&e);
-        let _ = writeln!(
-            w,
-            r#"    <Unit name="{}"><BaseUnit{base}/></Unit>"#,
-            escape(u)
-        );
-    }
-    let _ = writeln!(w, "  </UnitDefinitions>");
-    let _ = writeln!(w, "  <LogCategories>");
-    for (name, description) in &m.categories {
-        let _ = writeln!(
-            w,
-            r#"    <Category name="{name}" description="{}"/>"#,
-            escape(description)
-        );
-    }
-    let _ = writeln!(w, "  </LogCategories>");
-    let _ = writeln!(
-        w,
-        r#"  <DefaultExperiment startTime="0" stopTime="{}" stepSize="{}"/>"#,
-        m.stop_time, m.step_size
-    );
+    unit_definitions(w, used);
+    categories_and_experiment(w, m);
     let _ = writeln!(w, "  <ModelVariables>");
     let _ = writeln!(
         w,
@@ -99,64 +78,38 @@ pub fn model_description(m: &Model, token: &str, version: &str) -> String {
         time_value_reference(m)
     );
     for v in &m.variables {
-        let initial = if v.initial.is_empty() {
-            String::new()
-        } else {
-            format!(r#" initial="{}""#, v.initial)
-        };
-        let mut attributes = String::new();
-        for (key, value) in [
-            ("unit", &v.unit),
-            ("min", &v.min),
-            ("max", &v.max),
-            ("start", &v.start),
-        ] {
-            if let Some(value) = value {
-                let _ = write!(attributes, r#" {key}="{}""#, escape(value));
-            }
-        }
         let _ = writeln!(
             w,
-            r#"    <{} name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{initial}{attributes}/>"#,
+            r#"    <{} name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{}{}/>"#,
             type_name(&v.base),
             escape(&v.name),
             v.vr,
             escape(&v.description),
             v.causality,
-            v.variability
+            v.variability,
+            initial(v),
+            typed_attributes(v)
         );
     }
     let _ = writeln!(w, "  </ModelVariables>");
     let _ = writeln!(w, "  <ModelStructure>");
-    let outputs: Vec<&Var> = m
-        .variables
-        .iter()
-        .filter(|v| v.causality == "output")
-        .collect();
     let vr_of = |name: &str| {
         m.variables
             .iter()
             .find(|v| v.name == name)
             .expect("checked")
-            .vr
+            .vr as usize
     };
-    for v in &outputs {
-        let deps: Vec<String> = v
-            .depends_on
-            .as_ref()
-            .expect("outputs have dependencies")
-            .iter()
-            .map(|d| vr_of(d).to_string())
-            .collect();
+    let outputs = outputs_and_dependencies(m, vr_of);
+    for (v, dependencies) in &outputs {
         let _ = writeln!(
             w,
-            r#"    <Output valueReference="{}" dependencies="{}"/>"#,
-            v.vr,
-            deps.join(" ")
+            r#"    <Output valueReference="{}" dependencies="{dependencies}"/>"#,
+            v.vr
         );
     }
     // Outputs with initial="calculated" (FMI 3.0.2, 2.4.8): all of them.
-    for v in &outputs {
+    for (v, _) in &outputs {
         let _ = writeln!(w, r#"    <InitialUnknown valueReference="{}"/>"#, v.vr);
     }
     let _ = writeln!(w, "  </ModelStructure>");

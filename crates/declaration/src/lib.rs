@@ -17,5 +17,6 @@ mod parse;
 pub mod rust;
 pub mod ssv;
 pub mod units;
+mod xml;
 
 pub use parse::{parse, Model, Preset, Var};

@@ -1,0 +1,97 @@
+//! The parts of a `modelDescription.xml` that FMI 2.0 and FMI 3.0 write alike: attribute text,
+//! `<UnitDefinitions>`, `<LogCategories>` with `<DefaultExperiment>`, a variable's `initial` and
+//! typed attributes, and the outputs with their dependencies.
+
+use crate::parse::{Model, Var};
+use crate::units;
+use std::fmt::Write as _;
+
+/// Text for an XML attribute value.
+pub fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// `<UnitDefinitions>` of `units` (each with its base units), nothing when there are none.
+pub fn unit_definitions<'a>(w: &mut String, units: impl IntoIterator<Item = &'a str>) {
+    let mut body = String::new();
+    for u in units {
+        let e = units::parse(u).expect("checked");
+        let base = units::base_unit_attributes(&e);
+        let _ = writeln!(
+            body,
+            r#"    <Unit name="{}"><BaseUnit{base}/></Unit>"#,
+            escape(u)
+        );
+    }
+    if !body.is_empty() {
+        let _ = write!(w, "  <UnitDefinitions>\n{body}  </UnitDefinitions>\n");
+    }
+}
+
+/// `<LogCategories>` and `<DefaultExperiment>` of the model.
+pub fn categories_and_experiment(w: &mut String, m: &Model) {
+    let _ = writeln!(w, "  <LogCategories>");
+    for (name, description) in &m.categories {
+        let _ = writeln!(
+            w,
+            r#"    <Category name="{name}" description="{}"/>"#,
+            escape(description)
+        );
+    }
+    let _ = writeln!(w, "  </LogCategories>");
+    let _ = writeln!(
+        w,
+        r#"  <DefaultExperiment startTime="0" stopTime="{}" stepSize="{}"/>"#,
+        m.stop_time, m.step_size
+    );
+}
+
+/// ` initial="…"`, or nothing when the declaration leaves it to the standard's default.
+pub fn initial(v: &Var) -> String {
+    if v.initial.is_empty() {
+        String::new()
+    } else {
+        format!(r#" initial="{}""#, v.initial)
+    }
+}
+
+/// The typed attributes ` unit="…" min="…" max="…" start="…"` that the variable declares.
+pub fn typed_attributes(v: &Var) -> String {
+    let mut attributes = String::new();
+    for (key, value) in [
+        ("unit", &v.unit),
+        ("min", &v.min),
+        ("max", &v.max),
+        ("start", &v.start),
+    ] {
+        if let Some(value) = value {
+            let _ = write!(attributes, r#" {key}="{}""#, escape(value));
+        }
+    }
+    attributes
+}
+
+/// The outputs, each with the numbers (`number_of`: index or value reference) of the inputs it
+/// depends on, space-separated as `dependencies` wants them.
+pub fn outputs_and_dependencies(
+    m: &Model,
+    number_of: impl Fn(&str) -> usize,
+) -> Vec<(&Var, String)> {
+    m.variables
+        .iter()
+        .filter(|v| v.causality == "output")
+        .map(|v| {
+            let dependencies: Vec<String> = v
+                .depends_on
+                .as_ref()
+                .expect("outputs have dependencies")
+                .iter()
+                .map(|d| number_of(d).to_string())
+                .collect();
+            (v, dependencies.join(" "))
+        })
+        .collect()
+}
