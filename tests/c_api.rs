@@ -8,11 +8,13 @@ use api::md::vr;
 use api::*;
 use flexible_joint_fmu::fmi2::*;
 use flexible_joint_fmu::state::{Call, State};
-use flexible_joint_fmu::{Fmi2, Standard};
+use flexible_joint_fmu::{Fmi2, Status};
 use std::ffi::{c_char, CStr};
 use std::sync::Mutex;
 
 mod common;
+#[path = "shared/sequence.rs"]
+mod sequence;
 use common::{instantiate, Log};
 
 /// Drives a fresh instance into `state`.
@@ -84,21 +86,13 @@ unsafe fn invoke(c: Fmi2Component, call: Call, time: f64) -> Fmi2Status {
     }
 }
 
-const CALLS: [Call; 16] = [
-    Call::SetDebugLogging,
+/// The calls of FMI 2.0 tested in every reachable state besides [`sequence::CALLS_OF_BOTH`].
+const CALLS_OF_FMI2: [Call; 7] = [
     Call::SetupExperiment,
-    Call::EnterInitializationMode,
-    Call::ExitInitializationMode,
-    Call::Terminate,
-    Call::Reset,
-    Call::Get,
-    Call::Set,
-    Call::GetFmuState,
     Call::SetFmuState,
     Call::GetDirectionalDerivative,
     Call::SetRealInputDerivatives,
     Call::GetRealOutputDerivatives,
-    Call::DoStep,
     Call::CancelStep,
     Call::GetStatus,
 ];
@@ -113,7 +107,7 @@ fn every_call_in_every_reachable_state_follows_the_standards_table() {
         State::Terminated,
     ];
     for state in reachable {
-        for call in CALLS {
+        for call in sequence::CALLS_OF_BOTH.into_iter().chain(CALLS_OF_FMI2) {
             let log: Log = Mutex::new(Vec::new());
             let c = instantiate(&log);
             unsafe { reach(c, state) };
@@ -124,21 +118,12 @@ fn every_call_in_every_reachable_state_follows_the_standards_table() {
             log.lock().unwrap().clear();
             let status = unsafe { invoke(c, call, time) };
             let messages = log.lock().unwrap().clone();
-            let illegal = messages
-                .iter()
-                .any(|m| m.2.contains("illegal call sequence"));
-            if Fmi2::is_allowed(call, state) {
-                assert!(!illegal, "{call:?} in {state:?} is allowed: {messages:?}");
-            } else {
-                assert_eq!(status, Fmi2Status::Error, "{call:?} in {state:?}");
-                assert!(illegal, "{call:?} in {state:?}: {messages:?}");
-                assert!(
-                    messages
-                        .iter()
-                        .any(|m| m.2.contains(Fmi2::state_name(state)) && m.1 == "logStatusError"),
-                    "{call:?} in {state:?} must name the state: {messages:?}"
-                );
-            }
+            sequence::judge::<Fmi2>(
+                call,
+                state,
+                Status::from_c(status as i32).unwrap(),
+                &messages,
+            );
             unsafe { fmi2FreeInstance(c) };
         }
     }

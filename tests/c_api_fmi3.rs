@@ -9,12 +9,14 @@ use api3::md::vr;
 use api3::*;
 use flexible_joint_fmu::fmi3::*;
 use flexible_joint_fmu::state::{Call, State};
-use flexible_joint_fmu::{Fmi3, Standard};
+use flexible_joint_fmu::{Fmi3, Status};
 use std::ffi::{c_void, CStr};
 use std::sync::Mutex;
 
 mod common3;
-use common3::{do_step, initialize, instantiate, try_instantiate, CoSimulation, Log};
+#[path = "shared/sequence.rs"]
+mod sequence;
+use common3::{do_step, initialize, instantiate, last_message, try_instantiate, CoSimulation, Log};
 
 fn new_log() -> Log {
     Mutex::new(Vec::new())
@@ -60,18 +62,6 @@ unsafe fn invoke(c: Fmi3Instance, call: Call, time: f64) -> Fmi3Status {
     }
 }
 
-const CALLS: [Call; 9] = [
-    Call::SetDebugLogging,
-    Call::EnterInitializationMode,
-    Call::ExitInitializationMode,
-    Call::Terminate,
-    Call::Reset,
-    Call::Get,
-    Call::Set,
-    Call::GetFmuState,
-    Call::DoStep,
-];
-
 const REACHABLE: [State; 4] = [
     State::Instantiated,
     State::InitializationMode,
@@ -82,7 +72,7 @@ const REACHABLE: [State; 4] = [
 #[test]
 fn every_call_in_every_reachable_state_follows_the_fmi3_table() {
     for state in REACHABLE {
-        for call in CALLS {
+        for call in sequence::CALLS_OF_BOTH {
             let log = new_log();
             let c = instantiate(&log);
             unsafe { reach(c, state) };
@@ -94,20 +84,8 @@ fn every_call_in_every_reachable_state_follows_the_fmi3_table() {
             log.lock().unwrap().clear();
             let status = unsafe { invoke(c, call, time) };
             let messages = log.lock().unwrap().clone();
-            let illegal = messages
-                .iter()
-                .any(|m| m.2.contains("illegal call sequence"));
-            if Fmi3::is_allowed(call, state) {
-                assert!(!illegal, "{call:?} in {state:?} is allowed: {messages:?}");
-            } else {
-                assert_eq!(status, Fmi3Status::Error, "{call:?} in {state:?}");
-                assert!(illegal, "{call:?} in {state:?}: {messages:?}");
-                assert!(
-                    messages
-                        .iter()
-                        .any(|m| m.2.contains(Fmi3::state_name(state)) && m.1 == "logStatusError"),
-                    "{call:?} in {state:?} must name the state: {messages:?}"
-                );
+            let status = Status::from_c(status as i32).unwrap();
+            if sequence::judge::<Fmi3>(call, state, status, &messages) {
                 // FMI 3.0, 2.3: any fmi3Error moves the instance to Terminated: a DoStep is
                 // now refused for sequence, a Reset is still accepted.
                 log.lock().unwrap().clear();
@@ -281,13 +259,7 @@ fn start_values_read_in_instantiated_and_the_independent_variable() {
             fmi3SetFloat64(c, [md::TIME].as_ptr(), 1, [1.0].as_ptr(), 1),
             Fmi3Status::Error
         );
-        assert!(log
-            .lock()
-            .unwrap()
-            .last()
-            .unwrap()
-            .2
-            .contains("independent variable 'time'"));
+        assert!(last_message(&log).contains("independent variable 'time'"));
         fmi3FreeInstance(c);
     }
 }
@@ -302,67 +274,46 @@ fn n_values_must_count_every_value() {
             fmi3GetFloat64(c, [vr::THETA1, vr::THETA2].as_ptr(), 2, v.as_mut_ptr(), 3),
             Fmi3Status::Error
         );
-        assert!(log
-            .lock()
-            .unwrap()
-            .last()
-            .unwrap()
-            .2
-            .contains("expected nValues = 2"));
+        assert!(last_message(&log).contains("expected nValues = 2"));
         fmi3FreeInstance(c);
     }
+}
+
+/// fmi3SetBoolean of raw bytes (what a C caller may pass as `bool`) to `vrs`.
+unsafe fn set_boolean_bytes(c: Fmi3Instance, vrs: &[u32], bytes: &[u8]) -> Fmi3Status {
+    fmi3SetBoolean(
+        c,
+        vrs.as_ptr(),
+        vrs.len(),
+        bytes.as_ptr() as *const bool,
+        bytes.len(),
+    )
+}
+
+/// fmi3GetBoolean of the two switches of the actuator.
+unsafe fn get_switches(c: Fmi3Instance) -> [bool; 2] {
+    let vrs = [vr::DEADZONE_ENABLED, vr::BACKLASH_ENABLED];
+    let mut out = [false; 2];
+    assert_eq!(
+        fmi3GetBoolean(c, vrs.as_ptr(), 2, out.as_mut_ptr(), 2),
+        Fmi3Status::Ok
+    );
+    out
 }
 
 #[test]
 fn a_boolean_is_one_byte_and_any_byte_but_zero_is_true() {
     let log = new_log();
     let c = instantiate(&log);
+    let switches = [vr::DEADZONE_ENABLED, vr::BACKLASH_ENABLED];
     unsafe {
-        let byte = [2u8];
         assert_eq!(
-            fmi3SetBoolean(
-                c,
-                [vr::DEADZONE_ENABLED].as_ptr(),
-                1,
-                byte.as_ptr() as *const bool,
-                1
-            ),
+            set_boolean_bytes(c, &[vr::DEADZONE_ENABLED], &[2]),
             Fmi3Status::Ok
         );
-        let mut out = [false; 2];
-        assert_eq!(
-            fmi3GetBoolean(
-                c,
-                [vr::DEADZONE_ENABLED, vr::BACKLASH_ENABLED].as_ptr(),
-                2,
-                out.as_mut_ptr(),
-                2
-            ),
-            Fmi3Status::Ok
-        );
-        assert_eq!(out, [true, true]);
-        let zero = [0u8, 0u8];
-        assert_eq!(
-            fmi3SetBoolean(
-                c,
-                [vr::DEADZONE_ENABLED, vr::BACKLASH_ENABLED].as_ptr(),
-                2,
-                zero.as_ptr() as *const bool,
-                2
-            ),
-            Fmi3Status::Ok
-        );
-        assert_eq!(
-            fmi3GetBoolean(
-                c,
-                [vr::DEADZONE_ENABLED, vr::BACKLASH_ENABLED].as_ptr(),
-                2,
-                out.as_mut_ptr(),
-                2
-            ),
-            Fmi3Status::Ok
-        );
-        assert_eq!(out, [false, false]);
+        assert_eq!(get_switches(c), [true, true]);
+        assert_eq!(set_boolean_bytes(c, &switches, &[0, 0]), Fmi3Status::Ok);
+        assert_eq!(get_switches(c), [false, false]);
         fmi3FreeInstance(c);
     }
 }
@@ -392,13 +343,7 @@ fn do_step_reports_no_event_no_early_return_and_the_time_reached() {
             ),
             Fmi3Status::Error
         );
-        assert!(log
-            .lock()
-            .unwrap()
-            .last()
-            .unwrap()
-            .2
-            .contains("lastSuccessfulTime is NULL"));
+        assert!(last_message(&log).contains("lastSuccessfulTime is NULL"));
         fmi3FreeInstance(c);
     }
 }
@@ -458,13 +403,7 @@ fn a_state_restores_bit_identically_through_bytes_and_refuses_the_other_version(
             Fmi3Status::Error
         );
         assert!(refused.is_null());
-        assert!(log
-            .lock()
-            .unwrap()
-            .last()
-            .unwrap()
-            .2
-            .contains("GUID or instantiation token"));
+        assert!(last_message(&log).contains("GUID or instantiation token"));
         assert_eq!(fmi3Reset(other), Fmi3Status::Ok);
         assert_eq!(fmi3FreeFMUState(other, &mut restored), Fmi3Status::Ok);
         assert_eq!(fmi3FreeFMUState(c, &mut state), Fmi3Status::Ok);
@@ -539,13 +478,7 @@ fn the_functions_of_other_interfaces_answer_error_with_the_reason() {
             fmi3GetInt8(c, [vr::THETA1].as_ptr(), 1, v.as_mut_ptr(), 1),
             Fmi3Status::Error
         );
-        assert!(log
-            .lock()
-            .unwrap()
-            .last()
-            .unwrap()
-            .2
-            .contains("of type Float64, not Int8"));
+        assert!(last_message(&log).contains("of type Float64, not Int8"));
         fmi3FreeInstance(c);
     }
 }

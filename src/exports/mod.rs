@@ -124,6 +124,29 @@ fn check_n_values<M: FmuModel, V: Standard>(
     }
 }
 
+/// A Get or Set call on a live instance in a state that allows it: `nValues` (FMI 3.0) and the
+/// value references checked, then `then` with the instance, the function's name and the
+/// references.
+unsafe fn with_references<M: FmuModel, V: Standard>(
+    c: Handle,
+    function: Function,
+    vr: *const u32,
+    nvr: size_t,
+    n_values: Option<size_t>,
+    then: impl FnOnce(&mut Instance<M, V>, &'static str, &[u32]) -> Status,
+) -> Status {
+    let f = V::name(function);
+    with_instance::<M, V>(c, f, |s| {
+        if let Err(status) = check_n_values(s, f, nvr, n_values) {
+            return status;
+        }
+        match array(vr, nvr) {
+            Some(vrs) => then(s, f, vrs),
+            None => null_array(s, f, "valueReferences", nvr),
+        }
+    })
+}
+
 /// The common part of the Get functions: the pointers and lengths, then `getter`. `T` is the
 /// C element type of the values array.
 pub unsafe fn get_values<M: FmuModel, V: Standard, T>(
@@ -135,19 +158,17 @@ pub unsafe fn get_values<M: FmuModel, V: Standard, T>(
     n_values: Option<size_t>,
     getter: Getter<M, V, T>,
 ) -> Status {
-    let f = V::name(function);
-    with_instance::<M, V>(c, f, |s| {
-        if let Err(status) = check_n_values(s, f, nvr, n_values) {
-            return status;
-        }
-        let Some(vrs) = array(vr, nvr) else {
-            return null_array(s, f, "valueReferences", nvr);
-        };
-        let Some(values) = array_mut(value, nvr) else {
-            return null_array(s, f, "values", nvr);
-        };
-        getter(s, vrs, values)
-    })
+    with_references::<M, V>(
+        c,
+        function,
+        vr,
+        nvr,
+        n_values,
+        |s, f, vrs| match array_mut(value, nvr) {
+            Some(values) => getter(s, vrs, values),
+            None => null_array(s, f, "values", nvr),
+        },
+    )
 }
 
 /// The common part of the Set functions: the pointers and lengths, then `setter`.
@@ -160,18 +181,11 @@ pub unsafe fn set_values<M: FmuModel, V: Standard, T>(
     n_values: Option<size_t>,
     setter: Setter<M, V, T>,
 ) -> Status {
-    let f = V::name(function);
-    with_instance::<M, V>(c, f, |s| {
-        if let Err(status) = check_n_values(s, f, nvr, n_values) {
-            return status;
+    with_references::<M, V>(c, function, vr, nvr, n_values, |s, f, vrs| {
+        match array(value, nvr) {
+            Some(values) => setter(s, vrs, values),
+            None => null_array(s, f, "values", nvr),
         }
-        let Some(vrs) = array(vr, nvr) else {
-            return null_array(s, f, "valueReferences", nvr);
-        };
-        let Some(values) = array(value, nvr) else {
-            return null_array(s, f, "values", nvr);
-        };
-        setter(s, vrs, values)
     })
 }
 

@@ -83,23 +83,10 @@ macro_rules! export_fmi3 {
                 x::free_instance::<M>(instance)
             }
             const _: Fmi3FreeInstanceFn = fmi3FreeInstance;
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterInitializationMode(
-                instance: Fmi3Instance,
-                tolerance_defined: Fmi3Boolean,
-                tolerance: Fmi3Float64,
-                start_time: Fmi3Float64,
-                stop_time_defined: Fmi3Boolean,
-                stop_time: Fmi3Float64,
-            ) -> Fmi3Status {
-                x::enter_initialization_mode::<M>(
-                    instance,
-                    tolerance_defined.then_some(tolerance),
-                    start_time,
-                    stop_time_defined.then_some(stop_time),
-                )
-            }
-            const _: Fmi3EnterInitializationModeFn = fmi3EnterInitializationMode;
+            $crate::fmi3_delegate!(fmi3EnterInitializationMode(
+                tolerance_defined: Fmi3Boolean, tolerance: Fmi3Float64, start_time: Fmi3Float64,
+                stop_time_defined: Fmi3Boolean, stop_time: Fmi3Float64
+            ) => enter_initialization_mode, Fmi3EnterInitializationModeFn);
             $crate::fmi3_delegate!(
                 fmi3ExitInitializationMode() => exit_initialization_mode,
                 Fmi3ExitInitializationModeFn

@@ -133,10 +133,14 @@ pub unsafe fn free_instance<M: FmuModel>(c: Fmi3Instance) {
 /// then Initialization Mode.
 pub unsafe fn enter_initialization_mode<M: FmuModel>(
     c: Fmi3Instance,
-    tolerance: Option<Fmi3Float64>,
+    tolerance_defined: Fmi3Boolean,
+    tolerance: Fmi3Float64,
     start_time: Fmi3Float64,
-    stop_time: Option<Fmi3Float64>,
+    stop_time_defined: Fmi3Boolean,
+    stop_time: Fmi3Float64,
 ) -> Fmi3Status {
+    let tolerance = tolerance_defined.then_some(tolerance);
+    let stop_time = stop_time_defined.then_some(stop_time);
     shared::with_instance::<M, Fmi3>(c, "fmi3EnterInitializationMode", |s| {
         s.enter_initialization_mode_with(tolerance, start_time, stop_time)
     })

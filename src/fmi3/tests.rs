@@ -30,7 +30,7 @@ fn initialized<M: FmuModel>() -> Fmi3Instance {
     let c = new_component(Instance::<M, Fmi3>::new(logger));
     unsafe {
         assert_eq!(
-            enter_initialization_mode::<M>(c, None, 0.0, None),
+            enter_initialization_mode::<M>(c, false, 0.0, 0.0, false, 0.0),
             Fmi3Status::Ok
         );
         assert_eq!(exit_initialization_mode::<M>(c), Fmi3Status::Ok);

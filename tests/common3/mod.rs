@@ -139,3 +139,11 @@ pub fn do_step(c: Fmi3Instance, t: f64, h: f64) -> (Fmi3Status, (bool, bool, boo
     };
     (status, (event, terminate, early, last))
 }
+
+/// The text of the last message in `log` (empty when there is none).
+pub fn last_message(log: &Log) -> String {
+    log.lock()
+        .unwrap()
+        .last()
+        .map_or(String::new(), |m| m.2.clone())
+}

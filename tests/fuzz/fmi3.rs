@@ -1,68 +1,39 @@
 //! The FMI 3.0 calls of the fuzzer (see [`super`]).
 
-use super::{Fmu, Rng, Target, N_VARS};
+use super::{
+    categories, identity, instance_name, instantiated, other_model, step, text, Draw, Fmu, Rng,
+    Target,
+};
 use crate::api3::*;
 use crate::common::Log;
 use crate::common3::{log_message, CoSimulation};
 use flexible_joint_fmu::fmi3::*;
 use flexible_joint_fmu::Status;
-use std::ffi::{c_char, c_void, CString};
+use std::ffi::c_void;
 use std::sync::Mutex;
 
-/// The FMI 3.0 API of the test binary's FMU.
-pub struct Fmi3Api;
-
-impl Target for Fmi3Api {
-    const NAME: &'static str = "FMI 3.0";
-    fn instantiate(rng: &mut Rng) -> Option<Fmu> {
-        instantiate(rng)
-    }
-    unsafe fn random_call(
-        rng: &mut Rng,
-        fmu: &mut Fmu,
-        states: &mut Vec<*mut c_void>,
-        saved: &mut Vec<Vec<u8>>,
-    ) -> (&'static str, Status) {
-        random_call(rng, fmu, states, saved)
-    }
-    unsafe fn get_real(c: *mut c_void, vr: u32, v: &mut f64) -> Status {
-        fmi3GetFloat64(c, &vr, 1, v, 1)
-    }
-    unsafe fn free_state(c: *mut c_void, h: &mut *mut c_void) -> Status {
-        fmi3FreeFMUState(c, h)
-    }
-    unsafe fn free_instance(c: *mut c_void) {
-        fmi3FreeInstance(c)
-    }
-}
-
-/// An instantiation token of this library that is not this FMU's (the other model's, or this
-/// model's FMI 2.0 GUID).
-fn other_token(rng: &mut Rng) -> &'static str {
-    use flexible_joint_fmu::md::{flexible_joint_controller, flexible_joint_plant};
-    if rng.chance(50) {
-        return md::GUID;
-    }
-    if md::INSTANTIATION_TOKEN == flexible_joint_plant::INSTANTIATION_TOKEN {
-        flexible_joint_controller::INSTANTIATION_TOKEN
-    } else {
-        flexible_joint_plant::INSTANTIATION_TOKEN
-    }
-}
+// The FMI 3.0 API of the test binary's FMU.
+crate::target!(Fmi3Api, "FMI 3.0",
+    get_real: |c, vr: u32, v: &mut f64| fmi3GetFloat64(c, &vr, 1, v, 1),
+    free: fmi3FreeInstance,
+    states: fmi3GetFMUState fmi3SetFMUState fmi3FreeFMUState
+        fmi3SerializedFMUStateSize fmi3SerializeFMUState fmi3DeserializeFMUState);
 
 fn instantiate(rng: &mut Rng) -> Option<Fmu> {
     let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
-    let token = match rng.below(10) {
-        0 => None,
-        1 => Some(CString::new("{not-a-token}").unwrap()),
-        2 => Some(CString::new(other_token(rng)).unwrap()),
-        _ => Some(CString::new(md::INSTANTIATION_TOKEN).unwrap()),
+    use flexible_joint_fmu::md::{flexible_joint_controller as c, flexible_joint_plant as p};
+    // The other model's token, or this model's FMI 2.0 GUID.
+    let other = if rng.chance(50) {
+        md::GUID
+    } else {
+        other_model(
+            md::INSTANTIATION_TOKEN,
+            p::INSTANTIATION_TOKEN,
+            c::INSTANTIATION_TOKEN,
+        )
     };
-    let name = match rng.below(10) {
-        0 => None,
-        1 => Some(CString::new(" ").unwrap()),
-        _ => Some(CString::new("fuzz").unwrap()),
-    };
+    let token = identity(rng, md::INSTANTIATION_TOKEN, other);
+    let name = instance_name(rng, " ");
     let callback = if rng.chance(10) {
         None
     } else {
@@ -72,8 +43,8 @@ fn instantiate(rng: &mut Rng) -> Option<Fmu> {
     let event_mode_used = rng.chance(5);
     let n_required = if rng.chance(5) { 1 } else { 0 };
     let c = CoSimulation {
-        name: name.as_ref().map_or(std::ptr::null(), |s| s.as_ptr()),
-        token: token.as_ref().map_or(std::ptr::null(), |s| s.as_ptr()),
+        name: text(&name),
+        token: text(&token),
         logging_on,
         event_mode_used,
         early_return_allowed: rng.chance(50),
@@ -90,18 +61,14 @@ fn instantiate(rng: &mut Rng) -> Option<Fmu> {
             .is_some_and(|n| !n.to_bytes().is_empty() && n.to_bytes() != b" ")
         && !event_mode_used
         && n_required == 0;
-    assert_eq!(
-        c.is_null(),
-        !valid,
-        "fmi3InstantiateCoSimulation accepted or refused wrongly"
-    );
-    if !valid && callback.is_some() {
-        assert!(
-            !log.lock().unwrap().is_empty(),
-            "a refused instantiation logs why"
-        );
-    }
-    (!c.is_null()).then_some(Fmu {
+    let log = instantiated(
+        "fmi3InstantiateCoSimulation",
+        c,
+        valid,
+        callback.is_some(),
+        log,
+    )?;
+    Some(Fmu {
         c,
         log,
         time: 0.0,
@@ -110,7 +77,7 @@ fn instantiate(rng: &mut Rng) -> Option<Fmu> {
     })
 }
 
-/// One random call on `fmu`; returns its name and status.
+/// One random FMI 3.0 call on `fmu`; returns its name and status.
 unsafe fn random_call(
     rng: &mut Rng,
     fmu: &mut Fmu,
@@ -118,64 +85,12 @@ unsafe fn random_call(
     saved: &mut Vec<Vec<u8>>,
 ) -> (&'static str, Fmi3Status) {
     let c = fmu.c;
-    let n = rng.below(4) as usize;
-    let mut vrs: Vec<u32> = (0..n)
-        .map(|_| match rng.below(20) {
-            0 => md::TIME,
-            1 => rng.next() as u32,
-            _ => rng.below(N_VARS as u64) as u32,
-        })
-        .collect();
-    if n > 0 && rng.chance(3) {
-        vrs.clear(); // with a NULL pointer below
-    }
-    let vr_ptr = if vrs.is_empty() && n > 0 {
-        std::ptr::null()
-    } else {
-        vrs.as_ptr()
-    };
-    // nValues usually right, sometimes not.
-    let n_values = if rng.chance(90) {
-        n
-    } else {
-        rng.below(6) as usize
-    };
-    let mut reals: Vec<f64> = (0..n.max(n_values)).map(|_| rng.real()).collect();
-    let mut ints: Vec<i32> = (0..n.max(n_values))
-        .map(|_| rng.next() as i32 % 8)
-        .collect();
-    // Booleans as arbitrary bytes: the FMU must read them as bytes.
-    let mut bytes: Vec<u8> = (0..n.max(n_values)).map(|_| rng.next() as u8).collect();
-    let null_values = rng.chance(3);
-    let rp = if null_values {
-        std::ptr::null_mut()
-    } else {
-        reals.as_mut_ptr()
-    };
-    let ip = if null_values {
-        std::ptr::null_mut()
-    } else {
-        ints.as_mut_ptr()
-    };
-    let bp = if null_values {
-        std::ptr::null_mut()
-    } else {
-        bytes.as_mut_ptr() as *mut bool
-    };
+    let mut draw = Draw::new(rng, Some(md::TIME), true);
+    let (n, n_values, vr_ptr) = (draw.n, draw.n_values, draw.vrs());
+    let (rp, ip, bp) = (draw.reals(), draw.ints(), draw.bytes() as *mut bool);
     match rng.below(26) {
         0 => {
-            let names = [
-                c"logEvents".as_ptr(),
-                c"bogus".as_ptr(),
-                c"logStatusError".as_ptr(),
-            ];
-            let k = rng.below(3) as usize;
-            let list: Vec<*const c_char> = (0..k).map(|_| rng.pick(&names)).collect();
-            let p = if rng.chance(5) && k > 0 {
-                std::ptr::null()
-            } else {
-                list.as_ptr()
-            };
+            let (_list, k, p) = categories(rng);
             let on = rng.chance(70);
             let s = fmi3SetDebugLogging(c, on, k, p);
             if s == Fmi3Status::Ok {
@@ -249,21 +164,7 @@ unsafe fn random_call(
             _ => ("fmi3GetClock", fmi3GetClock(c, vr_ptr, n, bp)),
         },
         14..=17 => {
-            let h = rng.pick(&[
-                0.001,
-                0.001,
-                0.002,
-                0.004,
-                0.01,
-                0.0,
-                -0.001,
-                f64::NAN,
-                f64::INFINITY,
-                1e300,
-                1e-300,
-                2.5,
-            ]);
-            let cp = if rng.chance(85) { fmu.time } else { rng.real() };
+            let (cp, h) = step(rng, fmu);
             let (mut e, mut t, mut r, mut l) = (false, false, false, f64::NAN);
             let last = if rng.chance(3) {
                 std::ptr::null_mut()
@@ -278,103 +179,7 @@ unsafe fn random_call(
             }
             ("fmi3DoStep", s)
         }
-        18 => {
-            let mut handle: Fmi3FmuState = std::ptr::null_mut();
-            let reuse = !states.is_empty() && rng.chance(30);
-            let index = if reuse {
-                rng.below(states.len() as u64) as usize
-            } else {
-                0
-            };
-            if reuse {
-                handle = states[index];
-            }
-            let p = if rng.chance(5) {
-                std::ptr::null_mut()
-            } else {
-                &mut handle as *mut _
-            };
-            let s = fmi3GetFMUState(c, p);
-            if s == Fmi3Status::Ok && !reuse {
-                states.push(handle);
-            }
-            ("fmi3GetFMUState", s)
-        }
-        19 => {
-            let mut foreign = [rng.next(), rng.next(), rng.next(), rng.next()];
-            let handle = match rng.below(10) {
-                0 => std::ptr::null_mut(),
-                1 => foreign.as_mut_ptr() as Fmi3FmuState,
-                _ if states.is_empty() => std::ptr::null_mut(),
-                _ => rng.pick(states),
-            };
-            ("fmi3SetFMUState", fmi3SetFMUState(c, handle))
-        }
-        20 => {
-            if states.is_empty() {
-                return (
-                    "fmi3FreeFMUState",
-                    fmi3FreeFMUState(c, std::ptr::null_mut()),
-                );
-            }
-            let i = rng.below(states.len() as u64) as usize;
-            let mut handle = states[i];
-            let s = fmi3FreeFMUState(c, &mut handle);
-            if s == Fmi3Status::Ok {
-                assert!(handle.is_null());
-                states.swap_remove(i);
-            }
-            ("fmi3FreeFMUState", s)
-        }
-        21 => {
-            let handle = if states.is_empty() {
-                std::ptr::null_mut()
-            } else {
-                rng.pick(states)
-            };
-            let mut size = 0;
-            let s = fmi3SerializedFMUStateSize(c, handle, &mut size);
-            if s != Fmi3Status::Ok {
-                return ("fmi3SerializedFMUStateSize", s);
-            }
-            let len = if rng.chance(10) { size / 2 } else { size };
-            let mut bytes = vec![0u8; len];
-            let s = fmi3SerializeFMUState(c, handle, bytes.as_mut_ptr(), len);
-            if s == Fmi3Status::Ok {
-                saved.push(bytes);
-                if saved.len() > 16 {
-                    saved.remove(0);
-                }
-            }
-            ("fmi3SerializeFMUState", s)
-        }
-        22 => {
-            let mut bytes: Vec<u8> = if saved.is_empty() || rng.chance(20) {
-                (0..rng.below(300)).map(|_| rng.next() as u8).collect()
-            } else {
-                saved[rng.below(saved.len() as u64) as usize].clone()
-            };
-            match rng.below(4) {
-                0 if !bytes.is_empty() => {
-                    let i = rng.below(bytes.len() as u64) as usize;
-                    bytes[i] ^= 1 << rng.below(8);
-                }
-                1 => bytes.truncate(rng.below(bytes.len() as u64 + 1) as usize),
-                2 => bytes.push(rng.next() as u8),
-                _ => {}
-            }
-            let mut handle: Fmi3FmuState = std::ptr::null_mut();
-            let s = fmi3DeserializeFMUState(c, bytes.as_ptr(), bytes.len(), &mut handle);
-            if s == Fmi3Status::Ok {
-                states.push(handle);
-            } else {
-                assert!(
-                    handle.is_null(),
-                    "a refused deserialization hands out no state"
-                );
-            }
-            ("fmi3DeserializeFMUState", s)
-        }
+        18..=22 => super::states::random_state_call::<Fmi3Api>(rng, c, states, saved),
         _ => match rng.below(8) {
             0 => ("fmi3EnterEventMode", fmi3EnterEventMode(c)),
             1 => ("fmi3EnterStepMode", fmi3EnterStepMode(c)),

@@ -15,10 +15,11 @@ use crate::api::md;
 use crate::common::Log;
 use flexible_joint_common::rng::SplitMix64;
 use flexible_joint_fmu::Status;
-use std::ffi::c_void;
+use std::ffi::{c_char, c_void, CString};
 
 pub mod fmi2;
 pub mod fmi3;
+pub mod states;
 
 /// The project's generator, with the draws the fuzzer needs.
 pub struct Rng(SplitMix64);
@@ -49,6 +50,180 @@ impl Rng {
             _ => (self.next() as f64 / u64::MAX as f64 - 0.5) * 4.0,
         }
     }
+}
+
+/// The arguments of one random Get or Set call: up to 3 value references (mostly valid, some
+/// random, in FMI 3.0 some the independent variable; sometimes a NULL array), values of each
+/// kind (reals from [`Rng::real`], small integers, arbitrary bytes for Booleans), a NULL values
+/// pointer now and then, and in FMI 3.0 an `nValues` that is sometimes wrong.
+pub struct Draw {
+    pub n: usize,
+    pub n_values: usize,
+    vrs: Vec<u32>,
+    reals: Vec<f64>,
+    ints: Vec<i32>,
+    bytes: Vec<u8>,
+    pub null_values: bool,
+}
+
+impl Draw {
+    /// `time`: the value reference of the independent variable (FMI 3.0); `n_values`: whether
+    /// to draw `nValues` apart from `n`.
+    pub fn new(rng: &mut Rng, time: Option<u32>, n_values: bool) -> Draw {
+        let n = rng.below(4) as usize;
+        let mut vrs: Vec<u32> = (0..n)
+            .map(|_| match rng.below(20) {
+                0 => time.unwrap_or_else(|| rng.next() as u32),
+                1 => rng.next() as u32,
+                _ => rng.below(N_VARS as u64) as u32,
+            })
+            .collect();
+        if n > 0 && rng.chance(3) {
+            vrs.clear(); // a NULL pointer
+        }
+        let n_values = if n_values && rng.chance(10) {
+            rng.below(6) as usize
+        } else {
+            n
+        };
+        let len = n.max(n_values);
+        Draw {
+            n,
+            n_values,
+            vrs,
+            reals: (0..len).map(|_| rng.real()).collect(),
+            ints: (0..len).map(|_| rng.next() as i32 % 8).collect(),
+            bytes: (0..len).map(|_| rng.next() as u8).collect(),
+            null_values: rng.chance(3),
+        }
+    }
+
+    /// The value references (NULL when they were cleared).
+    pub fn vrs(&self) -> *const u32 {
+        if self.vrs.is_empty() && self.n > 0 {
+            std::ptr::null()
+        } else {
+            self.vrs.as_ptr()
+        }
+    }
+
+    fn or_null<T>(null: bool, p: *mut T) -> *mut T {
+        if null {
+            std::ptr::null_mut()
+        } else {
+            p
+        }
+    }
+
+    pub fn reals(&mut self) -> *mut f64 {
+        Self::or_null(self.null_values, self.reals.as_mut_ptr())
+    }
+
+    pub fn ints(&mut self) -> *mut i32 {
+        Self::or_null(self.null_values, self.ints.as_mut_ptr())
+    }
+
+    pub fn bytes(&mut self) -> *mut u8 {
+        Self::or_null(self.null_values, self.bytes.as_mut_ptr())
+    }
+}
+
+/// A random list of log categories for SetDebugLogging, known or not: the list (to keep alive)
+/// and its count; the pointer is NULL now and then.
+pub fn categories(rng: &mut Rng) -> (Vec<*const c_char>, usize, *const *const c_char) {
+    let names = [
+        c"logEvents".as_ptr(),
+        c"bogus".as_ptr(),
+        c"logStatusError".as_ptr(),
+    ];
+    let k = rng.below(3) as usize;
+    let list: Vec<*const c_char> = (0..k).map(|_| rng.pick(&names)).collect();
+    let p = if rng.chance(5) && k > 0 {
+        std::ptr::null()
+    } else {
+        list.as_ptr()
+    };
+    (list, k, p)
+}
+
+/// The GUID or instantiation token of a random instantiation: NULL, a wrong one, another FMU's
+/// (`other`), or the right one (`right`).
+pub fn identity(rng: &mut Rng, right: &str, other: &str) -> Option<CString> {
+    match rng.below(10) {
+        0 => None,
+        1 => Some(c"{not-an-identity}".to_owned()),
+        2 => Some(CString::new(other).unwrap()),
+        _ => Some(CString::new(right).unwrap()),
+    }
+}
+
+/// The identity (GUID or token) of the other model of this library: `plant`'s or
+/// `controller`'s, whichever `mine` is not.
+pub fn other_model<'a>(mine: &str, plant: &'a str, controller: &'a str) -> &'a str {
+    if mine == plant {
+        controller
+    } else {
+        plant
+    }
+}
+
+/// The instance name of a random instantiation: NULL, `blank` (to be refused), or "fuzz".
+pub fn instance_name(rng: &mut Rng, blank: &str) -> Option<CString> {
+    match rng.below(10) {
+        0 => None,
+        1 => Some(CString::new(blank).unwrap()),
+        _ => Some(c"fuzz".to_owned()),
+    }
+}
+
+/// The pointer of a drawn text: NULL for none.
+pub fn text(s: &Option<CString>) -> *const c_char {
+    s.as_ref().map_or(std::ptr::null(), |s| s.as_ptr())
+}
+
+/// A random communication step and communication point for `fmu`: steps of every kind (the
+/// usual ones, zero, negative, not finite, huge, tiny, longer than the controller serves), the
+/// point mostly the FMU's time.
+pub fn step(rng: &mut Rng, fmu: &Fmu) -> (f64, f64) {
+    let h = rng.pick(&[
+        0.001,
+        0.001,
+        0.002,
+        0.004,
+        0.01,
+        0.0,
+        -0.001,
+        f64::NAN,
+        f64::INFINITY,
+        1e300,
+        1e-300,
+        2.5,
+    ]);
+    let cp = if rng.chance(85) { fmu.time } else { rng.real() };
+    (cp, h)
+}
+
+/// The fuzzer's verdict on a random instantiation by `function`: an instance if and only if the
+/// arguments were `valid`, and a message for a refusal when the logger was given (`logs`).
+pub fn instantiated(
+    function: &str,
+    c: *mut c_void,
+    valid: bool,
+    logs: bool,
+    log: Box<Log>,
+) -> Option<Box<Log>> {
+    assert_eq!(
+        c.is_null(),
+        !valid,
+        "{function} accepted or refused wrongly"
+    );
+    if !valid && logs {
+        assert!(
+            !log.lock().unwrap().is_empty(),
+            "a refused {function} logs why"
+        );
+    }
+    (!c.is_null()).then_some(log)
 }
 
 /// A live instance and its log.
@@ -83,9 +258,32 @@ pub trait Target {
     /// # Safety
     /// `c` is a live instance.
     unsafe fn get_real(c: *mut c_void, vr: u32, v: &mut f64) -> Status;
+    /// The names of the six FMU-state functions: get, set, free, serialized size, serialize,
+    /// deserialize.
+    const STATE_FUNCTIONS: [&'static str; 6];
+    /// # Safety
+    /// `c` is a live instance, `p` NULL or a handle's place.
+    unsafe fn get_state(c: *mut c_void, p: *mut *mut c_void) -> Status;
     /// # Safety
     /// `c` is a live instance.
-    unsafe fn free_state(c: *mut c_void, h: &mut *mut c_void) -> Status;
+    unsafe fn set_state(c: *mut c_void, h: *mut c_void) -> Status;
+    /// # Safety
+    /// `c` is a live instance, `p` NULL or a handle's place.
+    unsafe fn free_state(c: *mut c_void, p: *mut *mut c_void) -> Status;
+    /// # Safety
+    /// `c` is a live instance.
+    unsafe fn serialized_size(c: *mut c_void, h: *mut c_void, size: *mut usize) -> Status;
+    /// # Safety
+    /// `c` is a live instance, `bytes` has `len` bytes.
+    unsafe fn serialize(c: *mut c_void, h: *mut c_void, bytes: *mut u8, len: usize) -> Status;
+    /// # Safety
+    /// `c` is a live instance, `bytes` has `len` bytes.
+    unsafe fn deserialize(
+        c: *mut c_void,
+        bytes: *const u8,
+        len: usize,
+        h: *mut *mut c_void,
+    ) -> Status;
     /// # Safety
     /// `c` is a live instance.
     unsafe fn free_instance(c: *mut c_void);
@@ -177,4 +375,83 @@ pub fn run<T: Target>() {
         accepted > calls / 10 && refused > calls / 10,
         "the fuzzer explores both outcomes"
     );
+}
+
+/// The two tests of a fuzzer binary (one per version), for the FMU its `api` and `api3` name.
+#[macro_export]
+macro_rules! fuzz_both_versions {
+    () => {
+        #[test]
+        fn random_fmi2_calls_never_crash_hang_or_leak_non_finite_numbers() {
+            fuzz::run::<fuzz::fmi2::Fmi2Api>();
+        }
+
+        #[test]
+        fn random_fmi3_calls_never_crash_hang_or_leak_non_finite_numbers() {
+            fuzz::run::<fuzz::fmi3::Fmi3Api>();
+        }
+    };
+}
+
+/// The [`Target`] `$api` of one version (its module defines `instantiate` and `random_call`):
+/// its name, how it reads one Real, how it frees an instance, and its six FMU-state functions
+/// (get, set, free, serialized size, serialize, deserialize).
+#[macro_export]
+macro_rules! target {
+    ($api:ident, $name:literal, get_real: $get_real:expr, free: $free_instance:ident,
+     states: $get:ident $set:ident $free:ident $size:ident $serialize:ident $deserialize:ident) => {
+        pub struct $api;
+
+        impl Target for $api {
+            const NAME: &'static str = $name;
+            const STATE_FUNCTIONS: [&'static str; 6] = [
+                stringify!($get),
+                stringify!($set),
+                stringify!($free),
+                stringify!($size),
+                stringify!($serialize),
+                stringify!($deserialize),
+            ];
+            fn instantiate(rng: &mut Rng) -> Option<Fmu> {
+                instantiate(rng)
+            }
+            unsafe fn random_call(
+                rng: &mut Rng,
+                fmu: &mut Fmu,
+                states: &mut Vec<*mut c_void>,
+                saved: &mut Vec<Vec<u8>>,
+            ) -> (&'static str, Status) {
+                random_call(rng, fmu, states, saved)
+            }
+            unsafe fn get_real(c: *mut c_void, vr: u32, v: &mut f64) -> Status {
+                ($get_real)(c, vr, v)
+            }
+            unsafe fn get_state(c: *mut c_void, p: *mut *mut c_void) -> Status {
+                $get(c, p)
+            }
+            unsafe fn set_state(c: *mut c_void, h: *mut c_void) -> Status {
+                $set(c, h)
+            }
+            unsafe fn free_state(c: *mut c_void, p: *mut *mut c_void) -> Status {
+                $free(c, p)
+            }
+            unsafe fn serialized_size(c: *mut c_void, h: *mut c_void, n: *mut usize) -> Status {
+                $size(c, h, n)
+            }
+            unsafe fn serialize(c: *mut c_void, h: *mut c_void, b: *mut u8, n: usize) -> Status {
+                $serialize(c, h, b as _, n)
+            }
+            unsafe fn deserialize(
+                c: *mut c_void,
+                bytes: *const u8,
+                len: usize,
+                h: *mut *mut c_void,
+            ) -> Status {
+                $deserialize(c, bytes as _, len, h)
+            }
+            unsafe fn free_instance(c: *mut c_void) {
+                $free_instance(c)
+            }
+        }
+    };
 }

@@ -5,7 +5,7 @@ use crate::parse::{Model, Var};
 use crate::units;
 pub use crate::xml::escape;
 use crate::xml::{
-    categories_and_experiment, initial, outputs_and_dependencies, typed_attributes,
+    categories_and_experiment, initial, opening, outputs_and_dependencies, typed_attributes,
     unit_definitions,
 };
 use std::collections::BTreeSet;
@@ -128,21 +128,17 @@ fn index_of(m: &Model, name: &str) -> usize {
 pub fn model_description(m: &Model, guid: &str, version: &str) -> String {
     let mut x = String::new();
     let w = &mut x;
-    let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    opening(
+        w,
+        m,
+        "2.0",
+        &format!(r#"guid="{guid}""#),
+        version,
+        "\n  numberOfEventIndicators=\"0\"",
+    );
     let _ = writeln!(
         w,
-        r#"<!-- Written by build.rs from modelDescription/{name}.xml, the declaration of every variable. -->
-<fmiModelDescription
-  fmiVersion="2.0"
-  modelName="{name}"
-  guid="{guid}"
-  description="{description}"
-  author="flexible-joint-fmu developers"
-  version="{version}"
-  generationTool="flexible-joint-fmu build.rs"
-  variableNamingConvention="structured"
-  numberOfEventIndicators="0">
-  <CoSimulation
+        r#"  <CoSimulation
     modelIdentifier="{name}"
     canHandleVariableCommunicationStepSize="true"
     canNotUseMemoryManagementFunctions="true"
@@ -151,7 +147,6 @@ pub fn model_description(m: &Model, guid: &str, version: &str) -> String {
     canSerializeFMUstate="true"
     providesDirectionalDerivative="false"/>"#,
         name = m.name,
-        description = escape(&m.description),
     );
     let used: BTreeSet<&str> = m
         .variables

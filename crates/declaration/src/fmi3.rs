@@ -6,8 +6,8 @@
 
 use crate::parse::Model;
 use crate::xml::{
-    categories_and_experiment, escape, initial, outputs_and_dependencies, typed_attributes,
-    unit_definitions,
+    categories_and_experiment, escape, initial, opening, outputs_and_dependencies,
+    typed_attributes, unit_definitions,
 };
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
@@ -32,20 +32,17 @@ pub fn time_value_reference(m: &Model) -> u32 {
 pub fn model_description(m: &Model, token: &str, version: &str) -> String {
     let mut x = String::new();
     let w = &mut x;
-    let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    opening(
+        w,
+        m,
+        "3.0",
+        &format!(r#"instantiationToken="{token}""#),
+        version,
+        "",
+    );
     let _ = writeln!(
         w,
-        r#"<!-- Written by build.rs from modelDescription/{name}.xml, the declaration of every variable. -->
-<fmiModelDescription
-  fmiVersion="3.0"
-  modelName="{name}"
-  instantiationToken="{token}"
-  description="{description}"
-  author="flexible-joint-fmu developers"
-  version="{version}"
-  generationTool="flexible-joint-fmu build.rs"
-  variableNamingConvention="structured">
-  <CoSimulation
+        r#"  <CoSimulation
     modelIdentifier="{name}"
     canHandleVariableCommunicationStepSize="true"
     canBeInstantiatedOnlyOncePerProcess="false"
@@ -61,7 +58,6 @@ pub fn model_description(m: &Model, token: &str, version: &str) -> String {
     hasEventMode="false"
     providesEvaluateDiscreteStates="false"/>"#,
         name = m.name,
-        description = escape(&m.description),
     );
     let used: BTreeSet<&str> = m
         .variables

@@ -14,6 +14,35 @@ pub fn escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
+/// The XML declaration, the comment naming the source, and the opening `<fmiModelDescription`
+/// with the attributes both versions write (`identity`: the GUID or the instantiation token
+/// attribute; `more`: attributes only this version has), closed by `>`.
+pub fn opening(
+    w: &mut String,
+    m: &Model,
+    fmi_version: &str,
+    identity: &str,
+    version: &str,
+    more: &str,
+) {
+    let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        w,
+        r#"<!-- Written by build.rs from modelDescription/{name}.xml, the declaration of every variable. -->
+<fmiModelDescription
+  fmiVersion="{fmi_version}"
+  modelName="{name}"
+  {identity}
+  description="{description}"
+  author="flexible-joint-fmu developers"
+  version="{version}"
+  generationTool="flexible-joint-fmu build.rs"
+  variableNamingConvention="structured"{more}>"#,
+        name = m.name,
+        description = escape(&m.description),
+    );
+}
+
 /// `<UnitDefinitions>` of `units` (each with its base units), nothing when there are none.
 pub fn unit_definitions<'a>(w: &mut String, units: impl IntoIterator<Item = &'a str>) {
     let mut body = String::new();
