@@ -8,33 +8,6 @@ use crate::description::{BaseType, ModelDescription};
 use crate::state::{Call, State};
 use crate::status::Status;
 
-/// The functions the generic instance names in its messages.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Function {
-    SetDebugLogging,
-    Instantiate,
-    FreeInstance,
-    /// fmi2SetupExperiment; in FMI 3.0 its arguments belong to fmi3EnterInitializationMode.
-    SetupExperiment,
-    EnterInitializationMode,
-    ExitInitializationMode,
-    Terminate,
-    Reset,
-    GetReal,
-    GetInteger,
-    GetBoolean,
-    SetReal,
-    SetInteger,
-    SetBoolean,
-    GetFmuState,
-    SetFmuState,
-    FreeFmuState,
-    SerializedFmuStateSize,
-    SerializeFmuState,
-    DeserializeFmuState,
-    DoStep,
-}
-
 /// One version of the standard.
 pub trait Standard: Send + 'static {
     /// `fmi2` or `fmi3`: the prefix of every function and status name.
@@ -52,7 +25,7 @@ pub trait Standard: Send + 'static {
     /// as it was (docs/reliability.md, "Conformance choices").
     const ERROR_TERMINATES: bool;
     /// The name of a function.
-    fn name(f: Function) -> &'static str;
+    fn name(f: Call) -> &'static str;
     /// The name of a state-machine state, as the standard writes it.
     fn state_name(s: State) -> &'static str;
     /// The states (bits of [`State`]) in which `call` is allowed.
@@ -88,29 +61,37 @@ impl Standard for Fmi2 {
     const INDEPENDENT_TIME: bool = false;
     const ERROR_TERMINATES: bool = false;
 
-    fn name(f: Function) -> &'static str {
+    fn name(f: Call) -> &'static str {
         match f {
-            Function::SetDebugLogging => "fmi2SetDebugLogging",
-            Function::Instantiate => "fmi2Instantiate",
-            Function::FreeInstance => "fmi2FreeInstance",
-            Function::SetupExperiment => "fmi2SetupExperiment",
-            Function::EnterInitializationMode => "fmi2EnterInitializationMode",
-            Function::ExitInitializationMode => "fmi2ExitInitializationMode",
-            Function::Terminate => "fmi2Terminate",
-            Function::Reset => "fmi2Reset",
-            Function::GetReal => "fmi2GetReal",
-            Function::GetInteger => "fmi2GetInteger",
-            Function::GetBoolean => "fmi2GetBoolean",
-            Function::SetReal => "fmi2SetReal",
-            Function::SetInteger => "fmi2SetInteger",
-            Function::SetBoolean => "fmi2SetBoolean",
-            Function::GetFmuState => "fmi2GetFMUstate",
-            Function::SetFmuState => "fmi2SetFMUstate",
-            Function::FreeFmuState => "fmi2FreeFMUstate",
-            Function::SerializedFmuStateSize => "fmi2SerializedFMUstateSize",
-            Function::SerializeFmuState => "fmi2SerializeFMUstate",
-            Function::DeserializeFmuState => "fmi2DeSerializeFMUstate",
-            Function::DoStep => "fmi2DoStep",
+            Call::SetDebugLogging => "fmi2SetDebugLogging",
+            Call::Instantiate => "fmi2Instantiate",
+            Call::FreeInstance => "fmi2FreeInstance",
+            Call::SetupExperiment => "fmi2SetupExperiment",
+            Call::EnterInitializationMode => "fmi2EnterInitializationMode",
+            Call::ExitInitializationMode => "fmi2ExitInitializationMode",
+            Call::Terminate => "fmi2Terminate",
+            Call::Reset => "fmi2Reset",
+            Call::GetReal => "fmi2GetReal",
+            Call::GetInteger => "fmi2GetInteger",
+            Call::GetBoolean => "fmi2GetBoolean",
+            Call::SetReal => "fmi2SetReal",
+            Call::SetInteger => "fmi2SetInteger",
+            Call::SetBoolean => "fmi2SetBoolean",
+            Call::GetFmuState => "fmi2GetFMUstate",
+            Call::SetFmuState => "fmi2SetFMUstate",
+            Call::FreeFmuState => "fmi2FreeFMUstate",
+            Call::SerializedFmuStateSize => "fmi2SerializedFMUstateSize",
+            Call::SerializeFmuState => "fmi2SerializeFMUstate",
+            Call::DeserializeFmuState => "fmi2DeSerializeFMUstate",
+            Call::DoStep => "fmi2DoStep",
+            Call::Get => "fmi2GetString",
+            Call::Set => "fmi2SetString",
+            Call::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+            Call::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            Call::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            Call::CancelStep => "fmi2CancelStep",
+            Call::GetStatus => "fmi2GetStatus",
+            Call::Unsupported => "an FMI 2.0 function this FMU does not implement",
         }
     }
 
@@ -167,30 +148,36 @@ impl Standard for Fmi3 {
     const INDEPENDENT_TIME: bool = true;
     const ERROR_TERMINATES: bool = true;
 
-    fn name(f: Function) -> &'static str {
+    fn name(f: Call) -> &'static str {
         match f {
-            Function::SetDebugLogging => "fmi3SetDebugLogging",
-            Function::Instantiate => "fmi3InstantiateCoSimulation",
-            Function::FreeInstance => "fmi3FreeInstance",
-            Function::SetupExperiment | Function::EnterInitializationMode => {
-                "fmi3EnterInitializationMode"
+            Call::SetDebugLogging => "fmi3SetDebugLogging",
+            Call::Instantiate => "fmi3InstantiateCoSimulation",
+            Call::FreeInstance => "fmi3FreeInstance",
+            Call::SetupExperiment | Call::EnterInitializationMode => "fmi3EnterInitializationMode",
+            Call::ExitInitializationMode => "fmi3ExitInitializationMode",
+            Call::Terminate => "fmi3Terminate",
+            Call::Reset => "fmi3Reset",
+            Call::GetReal => "fmi3GetFloat64",
+            Call::GetInteger => "fmi3GetInt32",
+            Call::GetBoolean => "fmi3GetBoolean",
+            Call::SetReal => "fmi3SetFloat64",
+            Call::SetInteger => "fmi3SetInt32",
+            Call::SetBoolean => "fmi3SetBoolean",
+            Call::GetFmuState => "fmi3GetFMUState",
+            Call::SetFmuState => "fmi3SetFMUState",
+            Call::FreeFmuState => "fmi3FreeFMUState",
+            Call::SerializedFmuStateSize => "fmi3SerializedFMUStateSize",
+            Call::SerializeFmuState => "fmi3SerializeFMUState",
+            Call::DeserializeFmuState => "fmi3DeserializeFMUState",
+            Call::DoStep => "fmi3DoStep",
+            Call::Get => "an fmi3Get function of a type without variables",
+            Call::Set => "an fmi3Set function of a type without variables",
+            Call::GetDirectionalDerivative => "fmi3GetDirectionalDerivative",
+            Call::GetRealOutputDerivatives => "fmi3GetOutputDerivatives",
+            Call::SetRealInputDerivatives | Call::CancelStep | Call::GetStatus => {
+                "a function of FMI 2.0 only"
             }
-            Function::ExitInitializationMode => "fmi3ExitInitializationMode",
-            Function::Terminate => "fmi3Terminate",
-            Function::Reset => "fmi3Reset",
-            Function::GetReal => "fmi3GetFloat64",
-            Function::GetInteger => "fmi3GetInt32",
-            Function::GetBoolean => "fmi3GetBoolean",
-            Function::SetReal => "fmi3SetFloat64",
-            Function::SetInteger => "fmi3SetInt32",
-            Function::SetBoolean => "fmi3SetBoolean",
-            Function::GetFmuState => "fmi3GetFMUState",
-            Function::SetFmuState => "fmi3SetFMUState",
-            Function::FreeFmuState => "fmi3FreeFMUState",
-            Function::SerializedFmuStateSize => "fmi3SerializedFMUStateSize",
-            Function::SerializeFmuState => "fmi3SerializeFMUState",
-            Function::DeserializeFmuState => "fmi3DeserializeFMUState",
-            Function::DoStep => "fmi3DoStep",
+            Call::Unsupported => "an FMI 3.0 function this FMU does not implement",
         }
     }
 

@@ -49,6 +49,7 @@ unsafe fn invoke(c: Fmi2Component, call: Call, time: f64) -> Fmi2Status {
     let mut value = [0.0];
     let mut real = 0.0;
     let mut state: Fmi2FmuState = std::ptr::null_mut();
+    let (mut integer, mut size, mut bytes) = (0, 0, [0 as c_char; 1]);
     match call {
         Call::SetDebugLogging => fmi2SetDebugLogging(c, FMI2_FALSE, 0, std::ptr::null()),
         Call::SetupExperiment => fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
@@ -56,10 +57,20 @@ unsafe fn invoke(c: Fmi2Component, call: Call, time: f64) -> Fmi2Status {
         Call::ExitInitializationMode => fmi2ExitInitializationMode(c),
         Call::Terminate => fmi2Terminate(c),
         Call::Reset => fmi2Reset(c),
-        Call::Get => fmi2GetReal(c, vrs.as_ptr(), 1, value.as_mut_ptr()),
-        Call::Set => fmi2SetReal(c, [vr::U2].as_ptr(), 1, [0.0].as_ptr()),
+        Call::GetReal => fmi2GetReal(c, vrs.as_ptr(), 1, value.as_mut_ptr()),
+        Call::GetInteger => fmi2GetInteger(c, [vr::NOISE_SEED].as_ptr(), 1, &mut integer),
+        Call::GetBoolean => fmi2GetBoolean(c, [vr::DEADZONE_ENABLED].as_ptr(), 1, &mut integer),
+        Call::Get => fmi2GetString(c, std::ptr::null(), 0, std::ptr::null_mut()),
+        Call::SetReal => fmi2SetReal(c, [vr::U2].as_ptr(), 1, [0.0].as_ptr()),
+        Call::SetInteger => fmi2SetInteger(c, [vr::NOISE_SEED].as_ptr(), 1, [1].as_ptr()),
+        Call::SetBoolean => fmi2SetBoolean(c, [vr::DEADZONE_ENABLED].as_ptr(), 1, [1].as_ptr()),
+        Call::Set => fmi2SetString(c, std::ptr::null(), 0, std::ptr::null()),
         Call::GetFmuState => fmi2GetFMUstate(c, &mut state),
         Call::SetFmuState => fmi2SetFMUstate(c, state),
+        Call::FreeFmuState => fmi2FreeFMUstate(c, &mut state),
+        Call::SerializedFmuStateSize => fmi2SerializedFMUstateSize(c, state, &mut size),
+        Call::SerializeFmuState => fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr(), 1),
+        Call::DeserializeFmuState => fmi2DeSerializeFMUstate(c, bytes.as_ptr(), 1, &mut state),
         Call::GetDirectionalDerivative => fmi2GetDirectionalDerivative(
             c,
             std::ptr::null(),
@@ -82,14 +93,13 @@ unsafe fn invoke(c: Fmi2Component, call: Call, time: f64) -> Fmi2Status {
         Call::DoStep => fmi2DoStep(c, time, 0.001, 1),
         Call::CancelStep => fmi2CancelStep(c),
         Call::GetStatus => fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut real),
-        Call::FreeInstance | Call::Unsupported => unreachable!(),
+        Call::Instantiate | Call::FreeInstance | Call::Unsupported => unreachable!(),
     }
 }
 
 /// The calls of FMI 2.0 tested in every reachable state besides [`sequence::CALLS_OF_BOTH`].
-const CALLS_OF_FMI2: [Call; 7] = [
+const CALLS_OF_FMI2: [Call; 6] = [
     Call::SetupExperiment,
-    Call::SetFmuState,
     Call::GetDirectionalDerivative,
     Call::SetRealInputDerivatives,
     Call::GetRealOutputDerivatives,

@@ -46,6 +46,7 @@ unsafe fn reach(c: Fmi3Instance, state: State) {
 unsafe fn invoke(c: Fmi3Instance, call: Call, time: f64) -> Fmi3Status {
     let mut value = [0.0];
     let mut state: Fmi3FmuState = std::ptr::null_mut();
+    let (mut integer, mut on, mut size, mut bytes) = (0, false, 0, [0u8; 1]);
     match call {
         Call::SetDebugLogging => fmi3SetDebugLogging(c, true, 0, std::ptr::null()),
         Call::EnterInitializationMode => {
@@ -54,9 +55,22 @@ unsafe fn invoke(c: Fmi3Instance, call: Call, time: f64) -> Fmi3Status {
         Call::ExitInitializationMode => fmi3ExitInitializationMode(c),
         Call::Terminate => fmi3Terminate(c),
         Call::Reset => fmi3Reset(c),
-        Call::Get => fmi3GetFloat64(c, [vr::THETA1].as_ptr(), 1, value.as_mut_ptr(), 1),
-        Call::Set => fmi3SetFloat64(c, [vr::U2].as_ptr(), 1, [0.0].as_ptr(), 1),
+        Call::GetReal => fmi3GetFloat64(c, [vr::THETA1].as_ptr(), 1, value.as_mut_ptr(), 1),
+        Call::GetInteger => fmi3GetInt32(c, [vr::NOISE_SEED].as_ptr(), 1, &mut integer, 1),
+        Call::GetBoolean => fmi3GetBoolean(c, [vr::DEADZONE_ENABLED].as_ptr(), 1, &mut on, 1),
+        Call::Get => fmi3GetInt8(c, std::ptr::null(), 0, std::ptr::null_mut(), 0),
+        Call::SetReal => fmi3SetFloat64(c, [vr::U2].as_ptr(), 1, [0.0].as_ptr(), 1),
+        Call::SetInteger => fmi3SetInt32(c, [vr::NOISE_SEED].as_ptr(), 1, [1].as_ptr(), 1),
+        Call::SetBoolean => {
+            fmi3SetBoolean(c, [vr::DEADZONE_ENABLED].as_ptr(), 1, [true].as_ptr(), 1)
+        }
+        Call::Set => fmi3SetInt8(c, std::ptr::null(), 0, std::ptr::null(), 0),
         Call::GetFmuState => fmi3GetFMUState(c, &mut state),
+        Call::SetFmuState => fmi3SetFMUState(c, state),
+        Call::FreeFmuState => fmi3FreeFMUState(c, &mut state),
+        Call::SerializedFmuStateSize => fmi3SerializedFMUStateSize(c, state, &mut size),
+        Call::SerializeFmuState => fmi3SerializeFMUState(c, state, bytes.as_mut_ptr(), 1),
+        Call::DeserializeFmuState => fmi3DeserializeFMUState(c, bytes.as_ptr(), 1, &mut state),
         Call::DoStep => do_step(c, time, 0.001).0,
         _ => unreachable!(),
     }

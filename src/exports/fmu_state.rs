@@ -6,7 +6,7 @@
 use super::with_instance;
 use crate::handles::{array, array_mut, free_state, null_array, state_handle, store_state, Handle};
 use crate::instance::{FmuModel, Instance};
-use crate::standard::{Function, Standard};
+use crate::standard::Standard;
 use crate::state::Call;
 use crate::status::Status;
 use libc::size_t;
@@ -39,7 +39,7 @@ fn with_state_call<M: FmuModel, V: Standard>(
 
 /// GetFMUState: a new state in `*state` if it is NULL, else the state there is overwritten.
 pub unsafe fn get_fmu_state<M: FmuModel, V: Standard>(c: Handle, state: *mut Handle) -> Status {
-    let f = V::name(Function::GetFmuState);
+    let f = V::name(Call::GetFmuState);
     with_instance::<M, V>(c, f, |s| {
         if state.is_null() {
             return s.refuse_call(Status::Error, f, "argument FMUstate* is NULL");
@@ -59,7 +59,7 @@ pub unsafe fn get_fmu_state<M: FmuModel, V: Standard>(c: Handle, state: *mut Han
 
 /// SetFMUState.
 pub unsafe fn set_fmu_state<M: FmuModel, V: Standard>(c: Handle, state: Handle) -> Status {
-    let f = V::name(Function::SetFmuState);
+    let f = V::name(Call::SetFmuState);
     with_state_call::<M, V>(c, f, |s| match state_handle::<M, V>(state) {
         Some(h) => s.set_fmu_state(&h.snapshot),
         None => bad_state(s, f),
@@ -68,7 +68,7 @@ pub unsafe fn set_fmu_state<M: FmuModel, V: Standard>(c: Handle, state: Handle) 
 
 /// FreeFMUState: frees `*state` and sets it to NULL; a NULL `*state` is nothing to free.
 pub unsafe fn free_fmu_state<M: FmuModel, V: Standard>(c: Handle, state: *mut Handle) -> Status {
-    let f = V::name(Function::FreeFmuState);
+    let f = V::name(Call::FreeFmuState);
     with_state_call::<M, V>(c, f, |s| {
         if state.is_null() {
             return s.refuse_call(Status::Error, f, "argument FMUstate* is NULL");
@@ -91,7 +91,7 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel, V: Standard>(
     state: Handle,
     size: *mut size_t,
 ) -> Status {
-    let f = V::name(Function::SerializedFmuStateSize);
+    let f = V::name(Call::SerializedFmuStateSize);
     with_state_call::<M, V>(c, f, |s| {
         let Some(h) = state_handle::<M, V>(state) else {
             return bad_state(s, f);
@@ -116,7 +116,7 @@ pub unsafe fn serialize_fmu_state<M: FmuModel, V: Standard>(
     bytes: *mut u8,
     size: size_t,
 ) -> Status {
-    let f = V::name(Function::SerializeFmuState);
+    let f = V::name(Call::SerializeFmuState);
     with_state_call::<M, V>(c, f, |s| {
         let Some(h) = state_handle::<M, V>(state) else {
             return bad_state(s, f);
@@ -132,7 +132,7 @@ pub unsafe fn serialize_fmu_state<M: FmuModel, V: Standard>(
                 &format!(
                     "the buffer holds {size} bytes, the state needs {} (ask {})",
                     data.len(),
-                    V::name(Function::SerializedFmuStateSize)
+                    V::name(Call::SerializedFmuStateSize)
                 ),
             );
         }
@@ -153,7 +153,7 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel, V: Standard>(
     size: size_t,
     state: *mut Handle,
 ) -> Status {
-    let f = V::name(Function::DeserializeFmuState);
+    let f = V::name(Call::DeserializeFmuState);
     with_state_call::<M, V>(c, f, |s| {
         if state.is_null() {
             return s.refuse_call(Status::Error, f, "argument FMUstate* is NULL");

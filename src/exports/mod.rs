@@ -15,7 +15,7 @@
 
 use crate::handles::{array, array_mut, component, free_component, null_array, Handle};
 use crate::instance::{FmuModel, Instance};
-use crate::standard::{Function, Standard};
+use crate::standard::Standard;
 use crate::state::Call;
 use crate::status::Status;
 use libc::{c_char, size_t};
@@ -34,7 +34,7 @@ pub unsafe fn set_debug_logging<M: FmuModel, V: Standard>(
     n_categories: size_t,
     categories: *const *const c_char,
 ) -> Status {
-    let f = V::name(Function::SetDebugLogging);
+    let f = V::name(Call::SetDebugLogging);
     with_instance::<M, V>(c, f, |s| {
         let Some(list) = array(categories, n_categories) else {
             return null_array(s, f, "categories", n_categories);
@@ -76,7 +76,7 @@ pub unsafe fn free_instance<M: FmuModel, V: Standard>(c: Handle) {
         };
         if comp
             .instance
-            .check_call(Call::FreeInstance, V::name(Function::FreeInstance))
+            .check_call(Call::FreeInstance, V::name(Call::FreeInstance))
             != Status::Ok
         {
             return;
@@ -86,17 +86,17 @@ pub unsafe fn free_instance<M: FmuModel, V: Standard>(c: Handle) {
 }
 
 pub unsafe fn exit_initialization_mode<M: FmuModel, V: Standard>(c: Handle) -> Status {
-    with_instance::<M, V>(c, V::name(Function::ExitInitializationMode), |s| {
+    with_instance::<M, V>(c, V::name(Call::ExitInitializationMode), |s| {
         s.exit_initialization_mode()
     })
 }
 
 pub unsafe fn terminate<M: FmuModel, V: Standard>(c: Handle) -> Status {
-    with_instance::<M, V>(c, V::name(Function::Terminate), |s| s.terminate())
+    with_instance::<M, V>(c, V::name(Call::Terminate), |s| s.terminate())
 }
 
 pub unsafe fn reset<M: FmuModel, V: Standard>(c: Handle) -> Status {
-    with_instance::<M, V>(c, V::name(Function::Reset), |s| s.reset())
+    with_instance::<M, V>(c, V::name(Call::Reset), |s| s.reset())
 }
 
 /// The typed Get of the generic instance (`Instance::get_real` and the others).
@@ -129,7 +129,7 @@ fn check_n_values<M: FmuModel, V: Standard>(
 /// references.
 unsafe fn with_references<M: FmuModel, V: Standard>(
     c: Handle,
-    function: Function,
+    function: Call,
     vr: *const u32,
     nvr: size_t,
     n_values: Option<size_t>,
@@ -151,7 +151,7 @@ unsafe fn with_references<M: FmuModel, V: Standard>(
 /// C element type of the values array.
 pub unsafe fn get_values<M: FmuModel, V: Standard, T>(
     c: Handle,
-    function: Function,
+    function: Call,
     vr: *const u32,
     nvr: size_t,
     value: *mut T,
@@ -174,7 +174,7 @@ pub unsafe fn get_values<M: FmuModel, V: Standard, T>(
 /// The common part of the Set functions: the pointers and lengths, then `setter`.
 pub unsafe fn set_values<M: FmuModel, V: Standard, T>(
     c: Handle,
-    function: Function,
+    function: Call,
     vr: *const u32,
     nvr: size_t,
     value: *const T,

@@ -13,7 +13,7 @@ use crate::exports as shared;
 use crate::handles::new_component;
 use crate::instance::FmuModel;
 use crate::logger::{Category, Logger};
-use crate::standard::{Fmi2, Function};
+use crate::standard::Fmi2;
 use crate::state::{Call, State};
 use libc::{c_char, size_t};
 use std::ffi::CStr;
@@ -159,7 +159,7 @@ pub unsafe fn get_real<M: FmuModel>(
 ) -> Fmi2Status {
     shared::get_values(
         c,
-        Function::GetReal,
+        Call::GetReal,
         vr,
         nvr,
         value,
@@ -177,7 +177,7 @@ pub unsafe fn get_integer<M: FmuModel>(
 ) -> Fmi2Status {
     shared::get_values(
         c,
-        Function::GetInteger,
+        Call::GetInteger,
         vr,
         nvr,
         value,
@@ -195,7 +195,7 @@ pub unsafe fn get_boolean<M: FmuModel>(
 ) -> Fmi2Status {
     shared::get_values(
         c,
-        Function::GetBoolean,
+        Call::GetBoolean,
         vr,
         nvr,
         value,
@@ -213,7 +213,7 @@ pub unsafe fn set_real<M: FmuModel>(
 ) -> Fmi2Status {
     shared::set_values(
         c,
-        Function::SetReal,
+        Call::SetReal,
         vr,
         nvr,
         value,
@@ -231,7 +231,7 @@ pub unsafe fn set_integer<M: FmuModel>(
 ) -> Fmi2Status {
     shared::set_values(
         c,
-        Function::SetInteger,
+        Call::SetInteger,
         vr,
         nvr,
         value,
@@ -249,7 +249,7 @@ pub unsafe fn set_boolean<M: FmuModel>(
 ) -> Fmi2Status {
     shared::set_values(
         c,
-        Function::SetBoolean,
+        Call::SetBoolean,
         vr,
         nvr,
         value,

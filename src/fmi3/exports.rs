@@ -14,7 +14,7 @@ use crate::exports as shared;
 use crate::handles::new_component;
 use crate::instance::FmuModel;
 use crate::logger::{Category, Logger};
-use crate::standard::{Fmi3, Function};
+use crate::standard::Fmi3;
 use crate::state::Call;
 use libc::size_t;
 use std::ffi::CStr;
@@ -167,7 +167,7 @@ pub unsafe fn get_float64<M: FmuModel>(
     n_values: size_t,
 ) -> Fmi3Status {
     let get = Instance::<M>::get_real;
-    shared::get_values(c, Function::GetReal, vr, nvr, values, Some(n_values), get)
+    shared::get_values(c, Call::GetReal, vr, nvr, values, Some(n_values), get)
 }
 
 /// `fmi3GetInt32`.
@@ -179,15 +179,7 @@ pub unsafe fn get_int32<M: FmuModel>(
     n_values: size_t,
 ) -> Fmi3Status {
     let get = Instance::<M>::get_integer;
-    shared::get_values(
-        c,
-        Function::GetInteger,
-        vr,
-        nvr,
-        values,
-        Some(n_values),
-        get,
-    )
+    shared::get_values(c, Call::GetInteger, vr, nvr, values, Some(n_values), get)
 }
 
 /// `fmi3GetBoolean`: one-byte C `bool` values.
@@ -199,15 +191,7 @@ pub unsafe fn get_boolean<M: FmuModel>(
     n_values: size_t,
 ) -> Fmi3Status {
     let get = Instance::<M>::get_boolean::<bool>;
-    shared::get_values(
-        c,
-        Function::GetBoolean,
-        vr,
-        nvr,
-        values,
-        Some(n_values),
-        get,
-    )
+    shared::get_values(c, Call::GetBoolean, vr, nvr, values, Some(n_values), get)
 }
 
 /// `fmi3SetFloat64`.
@@ -219,7 +203,7 @@ pub unsafe fn set_float64<M: FmuModel>(
     n_values: size_t,
 ) -> Fmi3Status {
     let set = Instance::<M>::set_real;
-    shared::set_values(c, Function::SetReal, vr, nvr, values, Some(n_values), set)
+    shared::set_values(c, Call::SetReal, vr, nvr, values, Some(n_values), set)
 }
 
 /// `fmi3SetInt32`.
@@ -231,15 +215,7 @@ pub unsafe fn set_int32<M: FmuModel>(
     n_values: size_t,
 ) -> Fmi3Status {
     let set = Instance::<M>::set_integer;
-    shared::set_values(
-        c,
-        Function::SetInteger,
-        vr,
-        nvr,
-        values,
-        Some(n_values),
-        set,
-    )
+    shared::set_values(c, Call::SetInteger, vr, nvr, values, Some(n_values), set)
 }
 
 /// `fmi3SetBoolean`: the values are read as bytes (any byte but 0 is true), so that a caller's
@@ -253,7 +229,7 @@ pub unsafe fn set_boolean<M: FmuModel>(
 ) -> Fmi3Status {
     let set = Instance::<M>::set_boolean::<u8>;
     let bytes = values as *const u8;
-    shared::set_values(c, Function::SetBoolean, vr, nvr, bytes, Some(n_values), set)
+    shared::set_values(c, Call::SetBoolean, vr, nvr, bytes, Some(n_values), set)
 }
 
 /// Get or Set of a type this FMU has no variables of (`values_given`: the values array is not

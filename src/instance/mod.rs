@@ -10,7 +10,7 @@
 
 use crate::description::ModelDescription;
 use crate::logger::{Category, Logger};
-use crate::standard::{Function, Standard};
+use crate::standard::Standard;
 use crate::state::{Call, State};
 use crate::status::Status;
 use flexible_joint_common::codec::Codec;
@@ -109,7 +109,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         }
     }
     /// The name of `f` in this standard.
-    pub(crate) fn name(&self, f: Function) -> &'static str {
+    pub(crate) fn name(&self, f: Call) -> &'static str {
         V::name(f)
     }
     pub fn model(&self) -> &M {
@@ -193,7 +193,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         }
     }
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
-        let f = self.name(Function::SetDebugLogging);
+        let f = self.name(Call::SetDebugLogging);
         if let Err(s) = self.check(Call::SetDebugLogging, f) {
             return s;
         }
@@ -258,7 +258,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         start: f64,
         stop: Option<f64>,
     ) -> Status {
-        let f = self.name(Function::SetupExperiment);
+        let f = self.name(Call::SetupExperiment);
         if let Err(s) = self.check(Call::SetupExperiment, f) {
             return s;
         }
@@ -269,7 +269,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
     }
     /// fmi2EnterInitializationMode (the experiment set up before).
     pub fn enter_initialization_mode(&mut self) -> Status {
-        let f = self.name(Function::EnterInitializationMode);
+        let f = self.name(Call::EnterInitializationMode);
         if let Err(s) = self.check(Call::EnterInitializationMode, f) {
             return s;
         }
@@ -283,7 +283,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         start: f64,
         stop: Option<f64>,
     ) -> Status {
-        let f = self.name(Function::EnterInitializationMode);
+        let f = self.name(Call::EnterInitializationMode);
         if let Err(s) = self.check(Call::EnterInitializationMode, f) {
             return s;
         }
@@ -294,7 +294,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         Status::Ok
     }
     pub fn exit_initialization_mode(&mut self) -> Status {
-        let f = self.name(Function::ExitInitializationMode);
+        let f = self.name(Call::ExitInitializationMode);
         if let Err(s) = self.check(Call::ExitInitializationMode, f) {
             return s;
         }
@@ -320,14 +320,14 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         }
     }
     pub fn terminate(&mut self) -> Status {
-        if let Err(s) = self.check(Call::Terminate, self.name(Function::Terminate)) {
+        if let Err(s) = self.check(Call::Terminate, self.name(Call::Terminate)) {
             return s;
         }
         self.set_state(State::Terminated);
         Status::Ok
     }
     pub fn reset(&mut self) -> Status {
-        if let Err(s) = self.check(Call::Reset, self.name(Function::Reset)) {
+        if let Err(s) = self.check(Call::Reset, self.name(Call::Reset)) {
             return s;
         }
         self.model = M::new();
@@ -338,7 +338,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         Status::Ok
     }
     pub fn do_step(&mut self, current: f64, step: f64) -> Status {
-        let f = self.name(Function::DoStep);
+        let f = self.name(Call::DoStep);
         if let Err(s) = self.check(Call::DoStep, f) {
             return s;
         }

@@ -4,7 +4,7 @@
 //! bytes restore into the other).
 
 use super::{FmuModel, Instance};
-use crate::standard::{Function, Standard};
+use crate::standard::Standard;
 use crate::state::{Call, State};
 use crate::status::Status;
 use flexible_joint_common::codec::{fnv1a64, Codec, DecodeError, Reader};
@@ -52,7 +52,7 @@ pub const SERIALIZED_STATE_VERSION: u32 = 1;
 impl<M: FmuModel, V: Standard> Instance<M, V> {
     /// GetFMUState: a copy of everything the simulation depends on.
     pub fn get_fmu_state(&mut self) -> Result<Snapshot<M>, Status> {
-        self.check(Call::GetFmuState, self.name(Function::GetFmuState))?;
+        self.check(Call::GetFmuState, self.name(Call::GetFmuState))?;
         Ok(Snapshot {
             state: self.state(),
             start_time: self.start_time,
@@ -64,7 +64,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
 
     /// SetFMUState: restores a state taken from an instance of the same model.
     pub fn set_fmu_state(&mut self, state: &Snapshot<M>) -> Status {
-        if let Err(s) = self.check(Call::SetFmuState, self.name(Function::SetFmuState)) {
+        if let Err(s) = self.check(Call::SetFmuState, self.name(Call::SetFmuState)) {
             return s;
         }
         let snapshot = state.clone();
@@ -99,7 +99,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
 
     /// DeserializeFMUState: a state from bytes; the instance itself is not changed.
     pub fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<Snapshot<M>, Status> {
-        let f = self.name(Function::DeserializeFmuState);
+        let f = self.name(Call::DeserializeFmuState);
         self.check(Call::SetFmuState, f)?;
         let fail = |why: String| {
             self.refuse(

@@ -3,7 +3,7 @@
 
 use super::{FmuModel, Instance};
 use crate::description::{BaseType, Causality, Initial, Variability, Variable};
-use crate::standard::{Function, Standard};
+use crate::standard::Standard;
 use crate::state::{Call, State};
 use crate::status::Status;
 
@@ -64,7 +64,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         let why = match (var.causality, var.variability) {
             (Causality::Parameter, Variability::Fixed) => format!(
                 "is a fixed parameter: it can only be set before {}",
-                self.name(Function::ExitInitializationMode)
+                self.name(Call::ExitInitializationMode)
             ),
             (Causality::Output, _) => "is an output: it cannot be set".into(),
             _ => "cannot be set in this state".into(),
@@ -186,7 +186,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         )
     }
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
-        let f = self.name(Function::GetReal);
+        let f = self.name(Call::GetReal);
         self.get_values(
             f,
             BaseType::Real,
@@ -210,7 +210,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         )
     }
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        let f = self.name(Function::SetReal);
+        let f = self.name(Call::SetReal);
         self.set_values(f, BaseType::Real, vrs, values, M::set_real, move |me, var, x| {
             if !x.is_finite() {
                 return Err(me.refuse(
@@ -226,7 +226,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         })
     }
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Status {
-        let f = self.name(Function::GetInteger);
+        let f = self.name(Call::GetInteger);
         self.get_values(
             f,
             BaseType::Integer,
@@ -238,7 +238,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         )
     }
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        let f = self.name(Function::SetInteger);
+        let f = self.name(Call::SetInteger);
         self.set_values(
             f,
             BaseType::Integer,
@@ -251,7 +251,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
     /// Boolean values as C integers: fmi2Boolean is an `int`, fmi3Boolean a one-byte `bool`
     /// that the export layer reads as a byte (any byte but 0 is true).
     pub fn get_boolean<B: From<bool> + Copy>(&mut self, vrs: &[u32], values: &mut [B]) -> Status {
-        let f = self.name(Function::GetBoolean);
+        let f = self.name(Call::GetBoolean);
         let read = |m: &mut M, vr| m.get_boolean(vr).map(B::from);
         self.get_values(
             f,
@@ -264,7 +264,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         )
     }
     pub fn set_boolean<B: Into<i64> + Copy>(&mut self, vrs: &[u32], values: &[B]) -> Status {
-        let f = self.name(Function::SetBoolean);
+        let f = self.name(Call::SetBoolean);
         // C truth: any non-zero value is true.
         let write = |m: &mut M, vr, x: B| m.set_boolean(vr, x.into() != 0);
         self.set_values(f, BaseType::Boolean, vrs, values, write, |_, _, _| Ok(()))

@@ -45,20 +45,37 @@ const TERM: u16 = State::Terminated as u16;
 const ERR: u16 = State::Error as u16;
 const FATAL: u16 = State::Fatal as u16;
 
-/// The functions that take an instance, with the states the standard allows each in.
+/// The functions of the standards that the generic instance knows: the key of the state tables
+/// ([`fmi2_allowed`], [`fmi3_allowed`]) and of each version's function names
+/// ([`crate::Standard::name`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Call {
     SetDebugLogging,
+    /// fmi2Instantiate, fmi3InstantiateCoSimulation: no instance yet, so no state to check.
+    Instantiate,
     FreeInstance,
+    /// fmi2SetupExperiment; in FMI 3.0 its arguments belong to fmi3EnterInitializationMode.
     SetupExperiment,
     EnterInitializationMode,
     ExitInitializationMode,
     Terminate,
     Reset,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    /// A getter of a type this FMU has no variables of (named by its caller).
     Get,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    /// A setter of a type this FMU has no variables of (named by its caller).
     Set,
     GetFmuState,
     SetFmuState,
+    FreeFmuState,
+    SerializedFmuStateSize,
+    SerializeFmuState,
+    DeserializeFmuState,
     GetDirectionalDerivative,
     SetRealInputDerivatives,
     GetRealOutputDerivatives,
@@ -79,14 +96,21 @@ pub const fn fmi2_allowed(call: Call) -> u16 {
         // fatal; in fatal, freeing is still the only way to release the memory, so it is
         // accepted there too.
         Call::FreeInstance => INST | INIT | DONE | FAIL | CANC | TERM | ERR | FATAL,
+        Call::Instantiate => 0,
         Call::SetupExperiment | Call::EnterInitializationMode => INST,
         Call::ExitInitializationMode => INIT,
         Call::Terminate => DONE | FAIL,
         Call::Reset => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
-        Call::Get => INIT | DONE | FAIL | CANC | TERM | ERR,
-        Call::Set => INST | INIT | DONE,
-        Call::GetFmuState => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
-        Call::SetFmuState => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+        Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::Get => {
+            INIT | DONE | FAIL | CANC | TERM | ERR
+        }
+        Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::Set => INST | INIT | DONE,
+        Call::GetFmuState
+        | Call::SetFmuState
+        | Call::FreeFmuState
+        | Call::SerializedFmuStateSize
+        | Call::SerializeFmuState
+        | Call::DeserializeFmuState => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
         Call::GetDirectionalDerivative => INIT | DONE | FAIL | CANC | TERM | ERR,
         Call::SetRealInputDerivatives => INST | INIT | DONE,
         Call::GetRealOutputDerivatives => DONE | FAIL | CANC | TERM | ERR,
@@ -103,15 +127,23 @@ pub const fn fmi2_allowed(call: Call) -> u16 {
 pub const fn fmi3_allowed(call: Call) -> u16 {
     const SETTABLE: u16 = INST | INIT | DONE | TERM;
     match call {
-        Call::SetDebugLogging | Call::Reset | Call::GetFmuState | Call::SetFmuState => SETTABLE,
+        Call::SetDebugLogging
+        | Call::Reset
+        | Call::GetFmuState
+        | Call::SetFmuState
+        | Call::FreeFmuState
+        | Call::SerializedFmuStateSize
+        | Call::SerializeFmuState
+        | Call::DeserializeFmuState => SETTABLE,
         Call::FreeInstance => SETTABLE | FATAL,
+        Call::Instantiate => 0,
         Call::SetupExperiment | Call::EnterInitializationMode => INST,
         Call::ExitInitializationMode => INIT,
         // Allowed in the super state Initialized: here, Step Mode.
         Call::Terminate => DONE,
         // Start values can be read in Instantiated (2.3, state Instantiated).
-        Call::Get => SETTABLE,
-        Call::Set => INST | INIT | DONE,
+        Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::Get => SETTABLE,
+        Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::Set => INST | INIT | DONE,
         Call::DoStep => DONE,
         Call::Unsupported | Call::GetDirectionalDerivative | Call::GetRealOutputDerivatives => {
             SETTABLE

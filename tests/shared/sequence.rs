@@ -6,15 +6,26 @@ use flexible_joint_fmu::state::{Call, State};
 use flexible_joint_fmu::{Standard, Status};
 
 /// The calls both versions have, tested in every reachable state.
-pub const CALLS_OF_BOTH: [Call; 9] = [
+pub const CALLS_OF_BOTH: [Call; 20] = [
     Call::SetDebugLogging,
     Call::EnterInitializationMode,
     Call::ExitInitializationMode,
     Call::Terminate,
     Call::Reset,
+    Call::GetReal,
+    Call::GetInteger,
+    Call::GetBoolean,
     Call::Get,
+    Call::SetReal,
+    Call::SetInteger,
+    Call::SetBoolean,
     Call::Set,
     Call::GetFmuState,
+    Call::SetFmuState,
+    Call::FreeFmuState,
+    Call::SerializedFmuStateSize,
+    Call::SerializeFmuState,
+    Call::DeserializeFmuState,
     Call::DoStep,
 ];
 
