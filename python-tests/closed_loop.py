@@ -174,3 +174,10 @@ def load_parameter_sets(paths):
         component, values = read_parameter_set(path)
         sets[component].update(values)
     return sets["plant"], sets["controller"]
+
+
+def sine_then_zero(t):
+    """The excursion command of issue 11: 8 sin(2 pi t / 12), -6 sin(2 pi t / 9) rad for 15 s, then 0."""
+    if t < 15.0:
+        return 8.0 * math.sin(2 * math.pi * t / 12.0), -6.0 * math.sin(2 * math.pi * t / 9.0)
+    return 0.0, 0.0

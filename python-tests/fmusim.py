@@ -74,17 +74,14 @@ class Slave:
     The methods below `set` are the same for [`Slave3`], so that a test runs on both versions."""
 
     version = 2
+    # The fmpy methods behind the version-neutral accessors below.
+    ACCESSORS = {"get_real": "getReal", "set_real": "setReal", "get_integer": "getInteger",
+                 "set_integer": "setInteger"}
     NAMES = {"GetReal": "fmi2GetReal", "SetReal": "fmi2SetReal", "GetInteger": "fmi2GetInteger",
              "SetInteger": "fmi2SetInteger", "DoStep": "fmi2DoStep", "SetDebugLogging": "fmi2SetDebugLogging"}
 
     def __init__(self, path, instance_name="instance", logging_on=False, unzip_dir=None):
-        self.path = Path(path)
-        self.md = read_model_description(str(self.path))
-        self.variables = {v.name: v for v in self.md.modelVariables}
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.own_dir = unzip_dir is None
-        self.unzip_dir = unzip_dir or extract(str(self.path))
-        self.messages: list[tuple[int, str, str]] = []
+        self._open(path, unzip_dir)
         self.env_id = _NEXT_ID[0]
         _NEXT_ID[0] += 1
         _MESSAGES[self.env_id] = self.messages
@@ -99,6 +96,16 @@ class Slave:
         self.time = 0.0
 
     # -- set-up ---------------------------------------------------------------------------
+    def _open(self, path, unzip_dir):
+        """The model description, the variables by name, the unzipped FMU, an empty log."""
+        self.path = Path(path)
+        self.md = read_model_description(str(self.path))
+        self.variables = {v.name: v for v in self.md.modelVariables}
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.own_dir = unzip_dir is None
+        self.unzip_dir = unzip_dir or extract(str(self.path))
+        self.messages: list[tuple[int, str, str]] = []
+
     def set(self, **values):
         """Sets variables by name, choosing setReal/setInteger/setBoolean by type."""
         for name, value in values.items():
@@ -139,16 +146,16 @@ class Slave:
         return self.NAMES[function]
 
     def get_real(self, vrs):
-        return self.fmu.getReal(vrs)
+        return getattr(self.fmu, self.ACCESSORS["get_real"])(vrs)
 
     def set_real(self, vrs, values):
-        self.fmu.setReal(vrs, values)
+        getattr(self.fmu, self.ACCESSORS["set_real"])(vrs, values)
 
     def get_integer(self, vrs):
-        return self.fmu.getInteger(vrs)
+        return getattr(self.fmu, self.ACCESSORS["get_integer"])(vrs)
 
     def set_integer(self, vrs, values):
-        self.fmu.setInteger(vrs, values)
+        getattr(self.fmu, self.ACCESSORS["set_integer"])(vrs, values)
 
     def setup(self, start_time=0.0, stop_time=None):
         """The experiment's times and initialization mode."""
@@ -176,18 +183,14 @@ class Slave3(Slave):
     instance has its own callback (fmpy passes no instance environment in 3.0)."""
 
     version = 3
+    ACCESSORS = {"get_real": "getFloat64", "set_real": "setFloat64", "get_integer": "getInt32",
+                 "set_integer": "setInt32"}
     TYPES = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean"}
     NAMES = {"GetReal": "fmi3GetFloat64", "SetReal": "fmi3SetFloat64", "GetInteger": "fmi3GetInt32",
              "SetInteger": "fmi3SetInt32", "DoStep": "fmi3DoStep", "SetDebugLogging": "fmi3SetDebugLogging"}
 
     def __init__(self, path, instance_name="instance", logging_on=True, unzip_dir=None):
-        self.path = Path(path)
-        self.md = read_model_description(str(self.path))
-        self.variables = {v.name: v for v in self.md.modelVariables}
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.own_dir = unzip_dir is None
-        self.unzip_dir = unzip_dir or extract(str(self.path))
-        self.messages: list[tuple[int, str, str]] = []
+        self._open(path, unzip_dir)
         self.env_id = None
 
         def log(_env, status, category, message):
@@ -228,18 +231,6 @@ class Slave3(Slave):
     def do_step(self, t, h):
         return self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
 
-    def get_real(self, vrs):
-        return self.fmu.getFloat64(vrs)
-
-    def set_real(self, vrs, values):
-        self.fmu.setFloat64(vrs, values)
-
-    def get_integer(self, vrs):
-        return self.fmu.getInt32(vrs)
-
-    def set_integer(self, vrs, values):
-        self.fmu.setInt32(vrs, values)
-
     def setup(self, start_time=0.0, stop_time=None):
         self.fmu.enterInitializationMode(startTime=start_time, stopTime=stop_time)
 
@@ -259,3 +250,19 @@ def slave(model, version=2, **kw):
     """A [`Slave`] (FMI 2.0) or [`Slave3`] (FMI 3.0) of dist's `model`."""
     return (Slave if version == 2 else Slave3)(fmu_path(model, version), **kw)
 
+
+
+def expect(status, call, *args):
+    """`call(*args)` must raise fmpy's FMICallException with `status`."""
+    import pytest
+    from fmpy.fmi1 import FMICallException
+    with pytest.raises(FMICallException) as e:
+        call(*args)
+    assert e.value.status == status, e.value
+
+
+def last_error(s):
+    """The text of the last error or warning `s` logged; there must be one."""
+    errors = s.errors()
+    assert errors, "a refused call must log why"
+    return errors[-1][2]

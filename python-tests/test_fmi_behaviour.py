@@ -14,7 +14,7 @@ from ctypes import byref, c_bool, c_double, c_int
 import pytest
 from fmpy.fmi1 import FMICallException
 
-from fmusim import slave
+from fmusim import expect, last_error, slave
 
 PLANT = "FlexibleJointPlant"
 ERROR, DISCARD = 3, 2
@@ -25,18 +25,6 @@ def plant(request):
     s = slave(PLANT, request.param, instance_name="plant")
     yield s
     s.free()
-
-
-def expect(status, call, *args):
-    with pytest.raises(FMICallException) as e:
-        call(*args)
-    assert e.value.status == status, e.value
-
-
-def last_error(s):
-    errors = s.errors()
-    assert errors, "a refused call must log why"
-    return errors[-1][2]
 
 
 def still_usable_after_an_error(s):

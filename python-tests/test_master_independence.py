@@ -8,13 +8,12 @@ headline (arctan x0.01): RMS <= 0.005 rad, max abs(e) after 2 s <= 0.02 rad, no 
 +-u_max, abs(du) <= 0.02 N.m per millisecond (per sample at 1 ms)."""
 
 import json
-import math
 import subprocess
 
 import numpy as np
 import pytest
 
-from closed_loop import metrics, simulate
+from closed_loop import metrics, simulate, sine_then_zero
 from fmusim import DIST, REPO, Slave, fmu_path
 
 COSIM = REPO / "target" / "release" / "fmu-cosim"
@@ -65,12 +64,6 @@ def test_a_step_beyond_the_longest_served_is_refused_with_the_limit_named():
         assert errors and "the largest step this controller serves is 0.004 s" in errors[-1], errors
     finally:
         c.free()
-
-
-def sine_then_zero(t):
-    if t < 15.0:
-        return 8.0 * math.sin(2 * math.pi * t / 12.0), -6.0 * math.sin(2 * math.pi * t / 9.0)
-    return 0.0, 0.0
 
 
 EXCURSIONS = {

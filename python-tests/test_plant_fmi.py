@@ -10,10 +10,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
-from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from fmusim import Slave, fmu_path
+from fmusim import Slave, expect, fmu_path, last_error
 
 PLANT = "FlexibleJointPlant"
 ERROR, DISCARD = 3, 2
@@ -24,18 +23,6 @@ def plant():
     s = Slave(fmu_path(PLANT), instance_name="plant")
     yield s
     s.free()
-
-
-def expect(status, call, *args):
-    with pytest.raises(FMICallException) as e:
-        call(*args)
-    assert e.value.status == status, e.value
-
-
-def last_error(s):
-    errors = s.errors()
-    assert errors, "a refused call must log why"
-    return errors[-1][2]
 
 
 # -- validity ---------------------------------------------------------------------------------

@@ -14,7 +14,6 @@ the other steps and for the last 10 s of the excursions.
 
 import argparse
 import json
-import math
 import subprocess
 import sys
 from pathlib import Path
@@ -26,7 +25,7 @@ REPO = HERE.parent
 sys.path.insert(0, str(REPO / "python-tests"))
 sys.path.append(str(HERE))
 
-from closed_loop import Run, metrics, simulate  # noqa: E402
+from closed_loop import Run, metrics, simulate, sine_then_zero  # noqa: E402
 from fmusim import DIST, Slave, fmu_path  # noqa: E402
 
 BARS = {"rms": 0.005, "max_after_settle": 0.02, "saturated": 0.0, "du_per_ms": 0.02}
@@ -82,12 +81,6 @@ def refused_step():
         return [m[2] for m in c.messages if m[0] == 3][-1]
     finally:
         c.free()
-
-
-def sine_then_zero(t):
-    if t < 15.0:
-        return 8.0 * math.sin(2 * math.pi * t / 12.0), -6.0 * math.sin(2 * math.pi * t / 9.0)
-    return 0.0, 0.0
 
 
 def within(m, factor):
