@@ -20,7 +20,7 @@ pub type Fmi2Byte = c_char;
 pub const FMI2_TRUE: Fmi2Boolean = 1;
 pub const FMI2_FALSE: Fmi2Boolean = 0;
 
-/// `fmi2Status`: the [`Status`] of both versions.
+/// `fmi2Status`: the [`crate::Status`] of both versions.
 pub type Fmi2Status = crate::status::Status;
 
 /// `fmi2Type`: fmi2ModelExchange = 0, fmi2CoSimulation = 1.
