@@ -127,6 +127,12 @@ fn main() {
         ("D17", "no reference limit", "IV", |p| {
             p.reference.limit = 0.0
         }),
+        ("D19", "no loop-gain governor", "5, 8", |p| {
+            p.hodnn.governor.enabled = false
+        }),
+        ("D20", "re-initialisation with rates 0", "7", |p| {
+            p.hodnn.supervisor.reinit_rates = false
+        }),
     ];
     let write = std::env::args().any(|a| a == "--write");
     let mut table = String::from(

@@ -68,6 +68,8 @@
           description="How many times the supervisor acted: observer re-initialisations from y, control-law fallbacks, restarts of the reference (health; each logged as a warning with the time and the cause)"/>
     <Real name="supervisor_last_time" unit="s" get="self.controller.state.supervisor_last_time.unwrap_or(-1.0)"
           description="The time of the last supervisor action (-1 if none; health)"/>
+    <Real name="input_gain_factor{I}" size="2" unit="1" get="self.controller.state.governor.factor[{i}]"
+          description="The loop-gain governor's factor lambda on the input gain of joint {I} in the control law: u{I} is the law's u over lambda; 1 unless u{I} chattered (health; see governor.enabled)"/>
     <Integer name="identifier_resyncs" get="saturating_i32(self.controller.state.hodnn.xi_resets)"
           description="How many times the open-loop identifier state xi was re-synchronised to x^ because its output drifted from y (health)"/>
   </Outputs>
@@ -235,6 +237,28 @@
               description="Tracking restart (0 = off): when abs(y - theta_d) exceeds this at a sample, the weights go back to their initial values and the reference restarts from the arm (theta_d = y, its rate = x^2)"/>
         <Real name="supervisor.holdoff" unit="s" start="0.2" min="0"
               description="The least time between two tracking restarts"/>
+        <Boolean name="supervisor.reinit_rates" start="true" paper="false" deviation="D20"
+                 description="A re-initialisation of x^ from y sets the link and motor rates to the backward difference of y over the last sample (false: to 0, which repeats the re-initialisation every sample while the arm moves)"/>
+      </Struct>
+
+      <!-- The loop-gain governor, not in the paper. -->
+      <Struct field="governor" type="GovernorParams">
+        <Boolean name="governor.enabled" start="true" paper="false" deviation="D19"
+                 description="Loop-gain governor: while the chatter level of u{I} (the mean of abs(du)/dt over governor.window) is above governor.threshold, the input gain of joint {I} that the control law (8) divides by (row {I} of g^4) is raised by a factor lambda (input_gain_factor{I}): u{I} = u/lambda is put out, the law saturating at +-lambda*u_max; the observer keeps g^4 and sees u{I}. lambda returns to 1 otherwise. Each episode logged with the time and counted in supervisor_actions"/>
+        <Real name="governor.threshold" unit="N.m/s" start="500" min="0"
+              description="The chatter level mean abs(du)/dt above which lambda rises (500 N.m/s = 0.5 N.m per 1 ms sample)"/>
+        <Real name="governor.window" unit="s" start="0.2" min="0"
+              description="The averaging time of the chatter level (exponentially weighted)"/>
+        <Real name="governor.rise" unit="1/s" start="2" min="0"
+              description="The rate of rise of ln(lambda) while the chatter level is above the threshold"/>
+        <Real name="governor.recovery" unit="s" start="20" min="0"
+              description="The time constant with which ln(lambda) returns to 0 otherwise (0 = lambda kept)"/>
+        <Real name="governor.max_factor" unit="1" start="4" min="1"
+              description="The largest lambda"/>
+        <Real name="governor.error_gate" unit="rad" start="0.06" min="0"
+              description="While abs(y - theta_d) is above this on a joint, lambda does not rise: the loop needs its authority (0 = no gate)"/>
+        <Real name="governor.gated_recovery" unit="s" start="1" min="0"
+              description="The time constant with which ln(lambda) returns to 0 while abs(y - theta_d) is above governor.error_gate (0 = governor.recovery)"/>
       </Struct>
 
       <Real name="u_filter_tau" unit="s" start="0" min="0"

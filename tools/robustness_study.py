@@ -30,11 +30,14 @@ import csv
 import hashlib
 import math
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+from cost import machine  # noqa: E402  (the machine's name, as every timing gives it)
 REPO = HERE.parent
 # Twice these are "within" (issue 3's headline bars); abs(du) per millisecond, so that runs with
 # different communication steps compare (at 1 ms it is the change per sample).
@@ -281,6 +284,8 @@ def main():
                     help="a start value for every run, e.g. controller.supervisor.enabled=false")
     ap.add_argument("--write", action="store_true",
                     help="copy the CSV and PNG to docs/figures/ and write the README summary")
+    ap.add_argument("--write-timing", action="store_true",
+                    help="write the study's wall time and machine into README.md (block robustness-timing)")
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     if args.replot:
@@ -297,6 +302,8 @@ def main():
     # run_cases and unpack travel by value, so a worker needs nothing of this file either.
     if run_cases.__module__ != "__main__":
         cloudpickle.register_pickle_by_value(sys.modules[run_cases.__module__])
+    host = machine()
+    began = time.perf_counter()
     if args.scheduler:
         client = Client(args.scheduler)
         cluster = None
@@ -327,6 +334,7 @@ def main():
         client.close()
         if cluster is not None:
             cluster.close()
+    elapsed = time.perf_counter() - began
     rows.sort(key=lambda r: r["run"])
     csv_path = args.out / "robustness.csv"
     with open(csv_path, "w", newline="") as f:
@@ -338,6 +346,18 @@ def main():
     print("\n".join(summary(rows)))
     print(f"wrote {csv_path}")
     print(f"wrote {png_path}")
+    where = f"the scheduler {args.scheduler}" if args.scheduler else f"a local cluster of {args.workers} workers"
+    timing = (f"{len(rows)} runs of {args.stop:g} s with the {args.master} master took "
+              f"{f'{elapsed / 60:.1f} min' if elapsed >= 120 else f'{elapsed:.0f} s'} of wall time on {where} "
+              f"(cluster start included; {host}): "
+              f"`.venv/bin/python tools/robustness_study.py --master {args.master} --runs {len(rows)} "
+              "--write-timing`.")
+    print(timing)
+    if args.write_timing:
+        sys.path.insert(0, str(HERE))
+        from blocks import write_block
+
+        write_block(REPO / "README.md", "robustness-timing", timing)
     if args.write:
         import shutil
 

@@ -32,6 +32,7 @@
 
 use crate::adaptation::AdaptationParams;
 use crate::backstepping::BacksteppingParams;
+use crate::governor::GovernorParams;
 use crate::identifier::Identifier;
 use crate::observer::{observer_chain_gain, LogisticCache, ObserverParams};
 use crate::supervisor::SupervisorParams;
@@ -54,6 +55,8 @@ flexible_joint_common::codec_struct! {
         pub adaptation: AdaptationParams,
         /// The supervisor (not in the paper).
         pub supervisor: SupervisorParams,
+        /// The loop-gain governor (not in the paper), applied by [`crate::sampled`].
+        pub governor: GovernorParams,
         /// Time constant (s) of a first-order low-pass on the saturated u; 0 = off (Section IV).
         pub u_filter_tau: f64,
     }
@@ -85,6 +88,10 @@ flexible_joint_common::codec_struct! {
         /// The sample period (s) and the saturation limit ±u_max (N·m), from the caller.
         pub(crate) dt: f64,
         pub(crate) u_max: f64,
+        /// The loop-gain governor's factor λ per joint ([`crate::governor`]; 1 = none): the
+        /// law's u is in the model's units, λ times the torque put out, so that it saturates at
+        /// ±λ·u_max.
+        pub input_gain_factor: [f64; 2],
         /// The adapted identifier weights, and the initial ones (the leakage target).
         pub identifier: Identifier,
         pub(crate) identifier0: Identifier,
@@ -115,6 +122,9 @@ flexible_joint_common::codec_struct! {
         /// Virtual controls of the previous sample (for the |x_(i+1)d| entries of φ̄).
         pub(crate) xd_prev: [Vector2<f64>; 4],
         pub(crate) y_prev: Vector2<f64>,
+        /// The backward difference (y_k − y_(k−1))/Δt of the last two corrections (rad/s; 0
+        /// when y moved by more than `supervisor.innovation_limit`), for the re-initialisation.
+        pub(crate) y_rate: Vector2<f64>,
         pub(crate) last_t: f64,
         pub started: bool,
         pub diag: Diagnostics,
@@ -130,6 +140,7 @@ impl HodnnController {
         HodnnController {
             dt,
             u_max,
+            input_gain_factor: [1.0; 2],
             identifier0: params.identifier.clone(),
             identifier: params.identifier.clone(),
             k_vsc: [[[0.0; 5]; 2]; 4],
@@ -146,6 +157,7 @@ impl HodnnController {
             u_applied: Vector2::zeros(),
             xd_prev: [Vector2::zeros(); 4],
             y_prev: Vector2::zeros(),
+            y_rate: Vector2::zeros(),
             last_t: 0.0,
             started: false,
             diag: Diagnostics::default(),
@@ -204,8 +216,14 @@ impl HodnnController {
         let z0 = self.identifier.logistic_inputs(&self.x_hat);
         self.logistic_cache = LogisticCache::new(self.x_hat, z0);
         let (u_raw, chain, u_flow) = self.control_law(&z0);
-        let lim = self.u_max;
-        let u_sat = Vector2::new(u_raw[0].clamp(-lim, lim), u_raw[1].clamp(-lim, lim));
+        let lim = [
+            self.u_max * self.input_gain_factor[0],
+            self.u_max * self.input_gain_factor[1],
+        ];
+        let u_sat = Vector2::new(
+            u_raw[0].clamp(-lim[0], lim[0]),
+            u_raw[1].clamp(-lim[1], lim[1]),
+        );
         let u_sat = if u_sat[0].is_finite() && u_sat[1].is_finite() {
             u_sat
         } else {
@@ -216,7 +234,10 @@ impl HodnnController {
         } else {
             Vector2::zeros()
         };
-        let saturated = u_raw.iter().any(|v| v.is_nan() || v.abs() >= lim);
+        let saturated = u_raw
+            .iter()
+            .zip(lim)
+            .any(|(v, lim)| v.is_nan() || v.abs() >= lim);
         let chain = self.chain_at(&chain, &u_flow, &u_adapt);
         self.adaptation(&u_sat, &z0, &chain, dt, saturated);
         let u_out = if self.params.u_filter_tau > 0.0 && self.controlled {

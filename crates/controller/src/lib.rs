@@ -10,7 +10,8 @@
 //! - [`adaptation`]: the adaptation laws, eq. (9);
 //! - [`hodnn`]: the whole law: prediction, correction, control and adaptation;
 //! - [`supervisor`]: what keeps the observer, the identifier and the weights bounded (not in
-//!   the paper);
+//!   the paper); [`governor`]: what keeps the loop of (8) from chattering when the arm's input
+//!   gain is larger than the identifier's ĝ4 (not in the paper);
 //! - [`mod@reference`]: the Section IV reference (square wave through 1/(s + 2)³);
 //! - [`sampled`]: the timing (u for the end of each communication step from the observer's
 //!   prediction), the saturation ±u_max and the health signals around the law; [`baseline`]:
@@ -20,6 +21,7 @@
 pub mod adaptation;
 pub mod backstepping;
 pub mod baseline;
+pub mod governor;
 pub mod hodnn;
 pub mod identifier;
 pub mod jet;

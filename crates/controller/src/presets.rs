@@ -6,6 +6,7 @@
 use crate::adaptation::AdaptationParams;
 use crate::backstepping::BacksteppingParams;
 use crate::baseline::PdGains;
+use crate::governor::GovernorParams;
 use crate::hodnn::HodnnParams;
 use crate::identifier::Identifier;
 use crate::observer::ObserverParams;

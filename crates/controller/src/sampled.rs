@@ -16,6 +16,7 @@
 //! controller assumes); steps shorter than T_s hold u between the sample instants. u(t0) = 0.
 
 use crate::baseline::{PdGains, PdState};
+use crate::governor::GovernorState;
 use crate::hodnn::{HodnnController, HodnnParams};
 use crate::reference::{Prefilter, ReferenceParams, ReferenceSource};
 use crate::supervisor::SupervisorCause;
@@ -140,6 +141,8 @@ flexible_joint_common::codec_struct! {
         pub alarm: bool,
         /// The time at which the alarm was first raised (for the warning).
         pub alarm_time: Option<f64>,
+        /// The loop-gain governor's chatter levels and input-gain factors λ.
+        pub governor: GovernorState,
     }
 }
 
@@ -237,6 +240,7 @@ impl SampledController {
             saturated_samples: 0,
             alarm: false,
             alarm_time: None,
+            governor: GovernorState::default(),
         }
     }
 
@@ -436,11 +440,14 @@ impl SampledController {
                 }
                 OutputTiming::Delayed => s.pending_u,
             };
+            // The torque put out is the law's u over the governor's factor λ (1 unless the
+            // governor acts: the law then saturates at ±λ·u_max).
+            let previous = s.output;
             let mut saturated = false;
-            for (out, r) in s.output.iter_mut().zip(raw) {
-                let u = r.clamp(-p.u_max, p.u_max);
+            for (o, raw) in raw.iter().enumerate() {
+                let u = (raw / s.governor.factor[o]).clamp(-p.u_max, p.u_max);
                 saturated |= u.abs() >= p.u_max;
-                *out = u;
+                s.output[o] = u;
             }
             if !s.output.iter().all(|u| u.is_finite()) {
                 let cause = match p.law {
@@ -451,6 +458,17 @@ impl SampledController {
             }
             if p.law == ControlLaw::Hodnn {
                 s.hodnn.hold(s.output);
+                let governor = &p.hodnn.governor;
+                if governor.enabled && s.samples > 0 {
+                    let error = s.tracking_error[0].abs().max(s.tracking_error[1].abs());
+                    let episode = s
+                        .governor
+                        .update(governor, &s.output, &previous, dt_u, error);
+                    if let Some((o, level)) = episode {
+                        report.add(end, SupervisorCause::Governor(o, level));
+                    }
+                    s.hodnn.input_gain_factor = s.governor.factor;
+                }
             }
             s.saturated = saturated;
             s.samples += 1;

@@ -27,6 +27,9 @@ flexible_joint_common::codec_struct! {
         pub error_limit: f64,
         /// The least time (s) between two actions of the tracking supervisor.
         pub holdoff: f64,
+        /// A re-initialisation sets the link and motor rates to the backward difference of y
+        /// over the last sample (false: to 0).
+        pub reinit_rates: bool,
     }
 }
 
@@ -50,6 +53,9 @@ pub enum SupervisorCause {
     /// The tracking error (rad) above the limit: weights back to θ(0), the reference restarted
     /// from the arm.
     Tracking(f64),
+    /// The loop-gain governor ([`crate::governor`]): the chatter level (N·m/s) of joint o
+    /// (0-based) passed its threshold; the model's input gain of that joint rises while it lasts.
+    Governor(usize, f64),
 }
 
 impl std::fmt::Display for SupervisorCause {
@@ -87,15 +93,31 @@ impl std::fmt::Display for SupervisorCause {
                 f,
                 "tracking error {v:.3} rad above supervisor.error_limit: the weights reset to their initial values, the reference restarted from the arm"
             ),
+            SupervisorCause::Governor(o, q) => write!(
+                f,
+                "u{} chatters (mean abs(du)/dt = {q:.0} N.m/s above governor.threshold): the model's input gain of joint {} rises while it lasts (input_gain_factor{})",
+                o + 1,
+                o + 1,
+                o + 1
+            ),
         }
     }
 }
 
 impl HodnnController {
-    /// x̂ and ξ re-initialised from the measurement: link angles x̂1 = y, link rates 0, motor
-    /// angles x̂3 = y (no spring deflection), motor rates 0.
+    /// x̂ and ξ re-initialised from the measurement: link angles x̂1 = y, motor angles x̂3 = y
+    /// (no spring deflection), link and motor rates x̂2 = x̂4 = the backward difference of y
+    /// over the last sample with `supervisor.reinit_rates` (D20), 0 otherwise. (With rates 0
+    /// while the arm moves, the first correction after a re-initialisation meets a rate error
+    /// the observer's high gains turn into an estimated rate beyond `supervisor.rate_limit`, and
+    /// the re-initialisations repeat every sample.)
     pub fn reinitialize_from(&mut self, y: [f64; 2]) {
-        self.x_hat = Vec8::from_column_slice(&[y[0], y[1], 0.0, 0.0, y[0], y[1], 0.0, 0.0]);
+        let r = if self.params.supervisor.reinit_rates {
+            [self.y_rate[0], self.y_rate[1]]
+        } else {
+            [0.0; 2]
+        };
+        self.x_hat = Vec8::from_column_slice(&[y[0], y[1], r[0], r[1], y[0], y[1], r[0], r[1]]);
         self.xi = self.x_hat;
         self.jacobian_age = 0;
         self.logistic_cache = LogisticCache::empty();
@@ -122,6 +144,19 @@ impl HodnnController {
                 self.xi[o] = y;
             }
         }
+        // The backward difference of y for a re-initialisation (0 across a jump of y, which is
+        // no rate of the arm).
+        let step = yv - self.y_prev;
+        self.y_rate = if self.started
+            && dt > 0.0
+            && step
+                .iter()
+                .all(|d| d.abs() <= self.params.supervisor.innovation_limit)
+        {
+            step / dt
+        } else {
+            Vector2::zeros()
+        };
         self.started = true;
         self.y_prev = yv;
         let sup = self.params.supervisor;

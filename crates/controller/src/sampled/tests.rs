@@ -316,3 +316,109 @@ fn external_command_is_tracked_with_unit_gain() {
     assert!((c.state.theta_d[0] - 0.7).abs() < 1e-4);
     assert!((c.state.theta_d[1] + 0.2).abs() < 1e-4);
 }
+
+#[test]
+fn a_reinitialisation_takes_the_rates_from_the_difference_of_y() {
+    let run = |reinit_rates: bool, second: [f64; 2]| {
+        let mut p = ControllerParams::default_configuration();
+        p.hodnn.supervisor.reinit_rates = reinit_rates;
+        let mut c = SampledController::new(p);
+        c.advance(0.0, 0.001, &still([0.1, -0.2])).unwrap();
+        c.advance(0.001, 0.001, &still(second)).unwrap();
+        c.state.hodnn.reinitialize_from(second);
+        c.state.hodnn.x_hat
+    };
+    // y moved by (0.0005, −0.0010) rad in 1 ms: link and motor rates 0.5 and −1.0 rad/s.
+    let second = [0.1005, -0.2010];
+    let x = run(true, second);
+    let want = [0.1005, -0.2010, 0.5, -1.0, 0.1005, -0.2010, 0.5, -1.0];
+    for k in 0..8 {
+        assert!((x[k] - want[k]).abs() < 1e-9, "{x:?}");
+    }
+    // Rates 0 without the option, and across a jump of y beyond the innovation limit.
+    for x in [run(false, second), run(true, [0.1 + 0.6, -0.2])] {
+        assert_eq!([x[2], x[3], x[6], x[7]], [0.0; 4]);
+    }
+}
+
+#[test]
+fn the_governor_divides_the_torque_by_its_factor_and_keeps_the_full_range() {
+    let m = still([0.1, -0.2]);
+    let (mut a, _) = started();
+    let mut b = a.clone();
+    b.state.governor.factor = [2.0, 4.0];
+    a.advance(0.001, 0.001, &m).unwrap();
+    b.advance(0.001, 0.001, &m).unwrap();
+    let (ua, ub) = (a.state.output, b.state.output);
+    assert!(
+        ua.iter().all(|u| u.abs() > 1e-3 && u.abs() < 15.0),
+        "{ua:?}"
+    );
+    assert_eq!(ub, [ua[0] / 2.0, ua[1] / 4.0]);
+    // The observer is told the torque put out.
+    assert_eq!(
+        b.state.hodnn.u_applied,
+        nalgebra::Vector2::new(ub[0], ub[1])
+    );
+    // Far from the reference the law saturates at ±λ·u_max: the arm still gets ±u_max.
+    // (The reference at 0, not restarted at the arm.)
+    let mut p = ControllerParams::default_configuration();
+    p.hodnn.supervisor.error_limit = 0.0;
+    p.reference.init_from_y = false;
+    let mut c = SampledController::new(p);
+    c.state.governor.factor = [2.0, 4.0];
+    c.state.hodnn.input_gain_factor = [2.0, 4.0];
+    c.advance(0.0, 0.001, &still([-5.0, 5.0])).unwrap();
+    assert_eq!(c.state.output, [15.0, -15.0]);
+    assert!(c.state.saturated);
+}
+
+#[test]
+fn a_chattering_torque_starts_a_governor_episode_logged_as_a_supervisor_action() {
+    let mut p = ControllerParams::default_configuration();
+    p.hodnn.supervisor.error_limit = 0.0;
+    let mut c = SampledController::new(p.clone());
+    c.advance(0.0, 0.001, &still([0.0, 0.0])).unwrap();
+    let mut episodes = vec![];
+    for k in 1..300 {
+        // u alternating between ±15 N·m: 30 000 N·m/s of chatter.
+        c.state.output = if k % 2 == 0 {
+            [15.0, -15.0]
+        } else {
+            [-15.0, 15.0]
+        };
+        let t = k as f64 * 0.001;
+        let r = c.advance(t, 0.001, &still(c.state.theta_d)).unwrap();
+        if let Some((t, SupervisorCause::Governor(o, level))) = r.first {
+            episodes.push((t, o, level));
+        }
+    }
+    assert_eq!(episodes.len(), 1, "{episodes:?}");
+    let (t, _, level) = episodes[0];
+    assert!(
+        level > p.hodnn.governor.threshold && t < 0.02,
+        "{episodes:?}"
+    );
+    assert_eq!(c.state.supervisor_actions, 1);
+    let factor = c.state.governor.factor;
+    assert!(
+        factor
+            .iter()
+            .all(|l| *l > 1.5 && *l <= p.hodnn.governor.max_factor),
+        "{factor:?}"
+    );
+    // Off: the factor stays 1 whatever u does.
+    p.hodnn.governor.enabled = false;
+    let mut off = SampledController::new(p);
+    for k in 0..300 {
+        off.state.output = if k % 2 == 0 {
+            [15.0, -15.0]
+        } else {
+            [-15.0, 15.0]
+        };
+        off.advance(k as f64 * 0.001, 0.001, &still([0.0, 0.0]))
+            .unwrap();
+    }
+    assert_eq!(off.state.governor.factor, [1.0; 2]);
+    assert_eq!(off.state.supervisor_actions, 0);
+}
