@@ -65,7 +65,7 @@
     <Boolean name="tracking_alarm" get="self.controller.state.alarm"
           description="True once abs(y - theta_d) has passed error_threshold on a joint at a sample instant (health; logged as a warning with the time)"/>
     <Integer name="supervisor_actions" get="saturating_i32(self.controller.state.supervisor_actions)"
-          description="How many times the supervisor acted: observer re-initialisations from y, control-law fallbacks, restarts of the reference (health; each logged as a warning with the time and the cause)"/>
+          description="How many times the supervisor acted: observer re-initialisations from y, control-law fallbacks, restarts of the reference, loop-gain governor episodes (health; each logged as a warning with the time and the cause)"/>
     <Real name="supervisor_last_time" unit="s" get="self.controller.state.supervisor_last_time.unwrap_or(-1.0)"
           description="The time of the last supervisor action (-1 if none; health)"/>
     <Real name="input_gain_factor{I}" size="2" unit="1" get="self.controller.state.governor.factor[{i}]"
@@ -244,7 +244,7 @@
       <!-- The loop-gain governor, not in the paper. -->
       <Struct field="governor" type="GovernorParams">
         <Boolean name="governor.enabled" start="true" paper="false" deviation="D19"
-                 description="Loop-gain governor: while the chatter level of u{I} (the mean of abs(du)/dt over governor.window) is above governor.threshold, the input gain of joint {I} that the control law (8) divides by (row {I} of g^4) is raised by a factor lambda (input_gain_factor{I}): u{I} = u/lambda is put out, the law saturating at +-lambda*u_max; the observer keeps g^4 and sees u{I}. lambda returns to 1 otherwise. Each episode logged with the time and counted in supervisor_actions"/>
+                 description="Loop-gain governor: while the chatter level of u1 or u2 (the mean of abs(du)/dt over governor.window) is above governor.threshold, the input gain of that joint that the control law (8) divides by (its row of g^4) is raised by a factor lambda (input_gain_factor1, input_gain_factor2): u/lambda is put out, the law saturating at +-lambda*u_max; the observer keeps g^4 and sees the torque put out. lambda returns to 1 otherwise. Each episode logged with the time and counted in supervisor_actions"/>
         <Real name="governor.threshold" unit="N.m/s" start="500" min="0"
               description="The chatter level mean abs(du)/dt above which lambda rises (500 N.m/s = 0.5 N.m per 1 ms sample)"/>
         <Real name="governor.window" unit="s" start="0.2" min="0"

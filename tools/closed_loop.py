@@ -6,6 +6,9 @@ the figures of merit (error = theta_i - theta_di of the plant's link angles).
 
     .venv/bin/python tools/closed_loop.py [--atan-gain 0.01|1] [--stop 40] [--seed 1] [--out out]
                                           [--parameters parameters/COMPONENT/FILE.ssv ...]
+                                          [--write-figure headline|printed]
+
+The plots of docs/figures: `--write-figure headline` and `--atan-gain 1 --write-figure printed`.
 """
 
 import argparse
@@ -76,6 +79,9 @@ def main():
     ap.add_argument("--out", type=Path, default=REPO / "out")
     ap.add_argument("--parameters", type=Path, action="append", default=[],
                     help="a parameter file (parameters/*/*.ssv), applied after the options above; repeatable")
+    ap.add_argument("--write-figure", metavar="NAME",
+                    help="also copy the plot to docs/figures/fig3_NAME.png (headline: --atan-gain 0.01, "
+                         "printed: --atan-gain 1)")
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
 
@@ -100,6 +106,12 @@ def main():
         print("FMU:", msg)
     print(f"wrote {csv_path}")
     print(f"wrote {png_path}")
+    if args.write_figure:
+        import shutil
+
+        figure = REPO / "docs" / "figures" / f"fig3_{args.write_figure}.png"
+        shutil.copy(png_path, figure)
+        print(f"wrote {figure}")
 
 
 if __name__ == "__main__":

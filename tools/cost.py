@@ -84,6 +84,7 @@ def jacobian_period() -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--before", help="the dist/ of another build, timed against this one")
+    ap.add_argument("--before-name", help="what the --before build is, for the table (e.g. its commit)")
     ap.add_argument("--write", action="store_true", help="write the block into README.md and docs/performance.md")
     args = ap.parse_args()
     where = machine()
@@ -128,8 +129,9 @@ def main() -> None:
                      "alternating batches in one run",
                      f"{float(medians[0]):.2f} / {float(medians[1]):.2f} µs: ratio {float(ratio):.3f}",
                      f"`target/release/fmu-cosim --compare-cost {args.before}`"))
-    table = [f"Machine: {where}. Written by `.venv/bin/python tools/cost.py --write`"
-             + (f" --before {args.before}" if args.before else "") + ".", "",
+    before = f" --before {args.before}" if args.before else ""
+    table = [f"Machine: {where}. Written by `.venv/bin/python tools/cost.py --write{before}`"
+             + (f" ({args.before}: {args.before_name})" if args.before and args.before_name else "") + ".", "",
              "| what | measured | command |", "|---|---|---|"]
     table += [f"| {what} | {value} | {command} |" for what, value, command in rows]
     text = "\n".join(table)

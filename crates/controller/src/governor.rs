@@ -45,7 +45,7 @@ flexible_joint_common::codec_struct! {
     pub struct GovernorState {
         /// q_o (N·m/s).
         pub level: [f64; 2],
-        /// λo ≥ 1: the factor on row o of the model's input gain ĝ4.
+        /// λo ≥ 1: the factor on row o of ĝ4 in the control law (8).
         pub factor: [f64; 2],
         /// Whether λo rose at the last sample.
         pub raising: [bool; 2],

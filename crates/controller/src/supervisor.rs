@@ -54,7 +54,7 @@ pub enum SupervisorCause {
     /// from the arm.
     Tracking(f64),
     /// The loop-gain governor ([`crate::governor`]): the chatter level (N·m/s) of joint o
-    /// (0-based) passed its threshold; the model's input gain of that joint rises while it lasts.
+    /// (0-based) passed its threshold; the gain the control law of that joint divides by rises while it lasts.
     Governor(usize, f64),
 }
 
@@ -95,7 +95,7 @@ impl std::fmt::Display for SupervisorCause {
             ),
             SupervisorCause::Governor(o, q) => write!(
                 f,
-                "u{} chatters (mean abs(du)/dt = {q:.0} N.m/s above governor.threshold): the model's input gain of joint {} rises while it lasts (input_gain_factor{})",
+                "u{} chatters (mean abs(du)/dt = {q:.0} N.m/s above governor.threshold): the input gain that the control law of joint {} divides by rises while it lasts (input_gain_factor{})",
                 o + 1,
                 o + 1,
                 o + 1
