@@ -349,7 +349,7 @@ def main():
     where = f"the scheduler {args.scheduler}" if args.scheduler else f"a local cluster of {args.workers} workers"
     timing = (f"{len(rows)} runs of {args.stop:g} s with the {args.master} master took "
               f"{f'{elapsed / 60:.1f} min' if elapsed >= 120 else f'{elapsed:.0f} s'} of wall time on {where} "
-              f"(cluster start included; {host}): "
+              f"(cluster start included; {host}): {summary(rows)[0]}; "
               f"`.venv/bin/python tools/robustness_study.py --master {args.master} --runs {len(rows)} "
               "--write-timing`.")
     print(timing)
