@@ -68,7 +68,7 @@
           description="How many times the supervisor acted: observer re-initialisations from y, control-law fallbacks, restarts of the reference, loop-gain governor episodes (health; each logged as a warning with the time and the cause)"/>
     <Real name="supervisor_last_time" unit="s" get="self.controller.state.supervisor_last_time.unwrap_or(-1.0)"
           description="The time of the last supervisor action (-1 if none; health)"/>
-    <Real name="input_gain_factor{I}" size="2" unit="1" get="self.controller.state.governor.factor[{i}]"
+    <Real name="input_gain_factor{I}" size="2" unit="1" get="self.controller.state.hodnn.governor.factor[{i}]"
           description="The loop-gain governor's factor lambda on the input gain of joint {I} in the control law: u{I} is the law's u over lambda; 1 unless u{I} chattered (health; see governor.enabled)"/>
     <Integer name="identifier_resyncs" get="saturating_i32(self.controller.state.hodnn.xi_resets)"
           description="How many times the open-loop identifier state xi was re-synchronised to x^ because its output drifted from y (health)"/>

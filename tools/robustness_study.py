@@ -37,6 +37,7 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
+from blocks import write_block  # noqa: E402
 from cost import machine  # noqa: E402  (the machine's name, as every timing gives it)
 REPO = HERE.parent
 # Twice these are "within" (issue 3's headline bars); abs(du) per millisecond, so that runs with
@@ -354,15 +355,9 @@ def main():
               "--write-timing`.")
     print(timing)
     if args.write_timing:
-        sys.path.insert(0, str(HERE))
-        from blocks import write_block
-
         write_block(REPO / "README.md", "robustness-timing", timing)
     if args.write:
         import shutil
-
-        sys.path.insert(0, str(HERE))
-        from blocks import write_block
 
         figures = REPO / "docs" / "figures"
         shutil.copy(csv_path, figures / "robustness.csv")

@@ -32,7 +32,7 @@
 
 use crate::adaptation::AdaptationParams;
 use crate::backstepping::BacksteppingParams;
-use crate::governor::GovernorParams;
+use crate::governor::{GovernorParams, GovernorState};
 use crate::identifier::Identifier;
 use crate::observer::{observer_chain_gain, LogisticCache, ObserverParams};
 use crate::supervisor::SupervisorParams;
@@ -88,10 +88,10 @@ flexible_joint_common::codec_struct! {
         /// The sample period (s) and the saturation limit ±u_max (N·m), from the caller.
         pub(crate) dt: f64,
         pub(crate) u_max: f64,
-        /// The loop-gain governor's factor λ per joint ([`crate::governor`]; 1 = none): the
-        /// law's u is in the model's units, λ times the torque put out, so that it saturates at
-        /// ±λ·u_max.
-        pub input_gain_factor: [f64; 2],
+        /// The loop-gain governor ([`crate::governor`], updated by [`crate::sampled`]): its
+        /// factor λ per joint (1 = none) makes the law's u λ times the torque put out, so that
+        /// the law saturates at ±λ·u_max.
+        pub governor: GovernorState,
         /// The adapted identifier weights, and the initial ones (the leakage target).
         pub identifier: Identifier,
         pub(crate) identifier0: Identifier,
@@ -140,7 +140,7 @@ impl HodnnController {
         HodnnController {
             dt,
             u_max,
-            input_gain_factor: [1.0; 2],
+            governor: GovernorState::default(),
             identifier0: params.identifier.clone(),
             identifier: params.identifier.clone(),
             k_vsc: [[[0.0; 5]; 2]; 4],
@@ -216,10 +216,7 @@ impl HodnnController {
         let z0 = self.identifier.logistic_inputs(&self.x_hat);
         self.logistic_cache = LogisticCache::new(self.x_hat, z0);
         let (u_raw, chain, u_flow) = self.control_law(&z0);
-        let lim = [
-            self.u_max * self.input_gain_factor[0],
-            self.u_max * self.input_gain_factor[1],
-        ];
+        let lim = self.governor.factor.map(|factor| self.u_max * factor);
         let u_sat = Vector2::new(
             u_raw[0].clamp(-lim[0], lim[0]),
             u_raw[1].clamp(-lim[1], lim[1]),

@@ -16,7 +16,6 @@
 //! controller assumes); steps shorter than T_s hold u between the sample instants. u(t0) = 0.
 
 use crate::baseline::{PdGains, PdState};
-use crate::governor::GovernorState;
 use crate::hodnn::{HodnnController, HodnnParams};
 use crate::reference::{Prefilter, ReferenceParams, ReferenceSource};
 use crate::supervisor::SupervisorCause;
@@ -141,8 +140,6 @@ flexible_joint_common::codec_struct! {
         pub alarm: bool,
         /// The time at which the alarm was first raised (for the warning).
         pub alarm_time: Option<f64>,
-        /// The loop-gain governor's chatter levels and input-gain factors λ.
-        pub governor: GovernorState,
     }
 }
 
@@ -240,7 +237,6 @@ impl SampledController {
             saturated_samples: 0,
             alarm: false,
             alarm_time: None,
-            governor: GovernorState::default(),
         }
     }
 
@@ -445,7 +441,7 @@ impl SampledController {
             let previous = s.output;
             let mut saturated = false;
             for (o, raw) in raw.iter().enumerate() {
-                let u = (raw / s.governor.factor[o]).clamp(-p.u_max, p.u_max);
+                let u = (raw / s.hodnn.governor.factor[o]).clamp(-p.u_max, p.u_max);
                 saturated |= u.abs() >= p.u_max;
                 s.output[o] = u;
             }
@@ -462,12 +458,12 @@ impl SampledController {
                 if governor.enabled && s.samples > 0 {
                     let error = s.tracking_error[0].abs().max(s.tracking_error[1].abs());
                     let episode = s
+                        .hodnn
                         .governor
                         .update(governor, &s.output, &previous, dt_u, error);
                     if let Some((o, level)) = episode {
                         report.add(end, SupervisorCause::Governor(o, level));
                     }
-                    s.hodnn.input_gain_factor = s.governor.factor;
                 }
             }
             s.saturated = saturated;

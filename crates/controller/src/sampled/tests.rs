@@ -346,7 +346,7 @@ fn the_governor_divides_the_torque_by_its_factor_and_keeps_the_full_range() {
     let m = still([0.1, -0.2]);
     let (mut a, _) = started();
     let mut b = a.clone();
-    b.state.governor.factor = [2.0, 4.0];
+    b.state.hodnn.governor.factor = [2.0, 4.0];
     a.advance(0.001, 0.001, &m).unwrap();
     b.advance(0.001, 0.001, &m).unwrap();
     let (ua, ub) = (a.state.output, b.state.output);
@@ -366,8 +366,7 @@ fn the_governor_divides_the_torque_by_its_factor_and_keeps_the_full_range() {
     p.hodnn.supervisor.error_limit = 0.0;
     p.reference.init_from_y = false;
     let mut c = SampledController::new(p);
-    c.state.governor.factor = [2.0, 4.0];
-    c.state.hodnn.input_gain_factor = [2.0, 4.0];
+    c.state.hodnn.governor.factor = [2.0, 4.0];
     c.advance(0.0, 0.001, &still([-5.0, 5.0])).unwrap();
     assert_eq!(c.state.output, [15.0, -15.0]);
     assert!(c.state.saturated);
@@ -400,7 +399,7 @@ fn a_chattering_torque_starts_a_governor_episode_logged_as_a_supervisor_action()
         "{episodes:?}"
     );
     assert_eq!(c.state.supervisor_actions, 1);
-    let factor = c.state.governor.factor;
+    let factor = c.state.hodnn.governor.factor;
     assert!(
         factor
             .iter()
@@ -419,6 +418,6 @@ fn a_chattering_torque_starts_a_governor_episode_logged_as_a_supervisor_action()
         off.advance(k as f64 * 0.001, 0.001, &still([0.0, 0.0]))
             .unwrap();
     }
-    assert_eq!(off.state.governor.factor, [1.0; 2]);
+    assert_eq!(off.state.hodnn.governor.factor, [1.0; 2]);
     assert_eq!(off.state.supervisor_actions, 0);
 }
