@@ -10,13 +10,13 @@
 
 use flexible_joint_controller::observer::ObserverMode;
 use flexible_joint_controller::{ControllerParams, OutputTiming, SampledController};
-use flexible_joint_loop::closed_loop::{simulate, Metrics};
+use flexible_joint_loop::closed_loop::{simulate, Judged};
 use flexible_joint_plant::{Plant, PlantParams};
 use std::fmt::Write as _;
 
 type Revert = fn(&mut ControllerParams);
 
-fn run(revert: Revert, atan_gain: f64, stop: f64, start: [f64; 2]) -> Metrics {
+fn run(revert: Revert, atan_gain: f64, stop: f64, start: [f64; 2]) -> Judged {
     let mut pp = PlantParams::paper();
     pp.disturbance.atan_gain = atan_gain;
     pp.initial_state[0] = start[0];
@@ -25,10 +25,10 @@ fn run(revert: Revert, atan_gain: f64, stop: f64, start: [f64; 2]) -> Metrics {
     let mut cp = ControllerParams::default_configuration();
     revert(&mut cp);
     let mut c = SampledController::new(cp);
-    simulate(&mut plant, &mut c, stop, 2.0)
+    simulate(&mut plant, &mut c, stop, 0.0)
 }
 
-fn cell(m: &Metrics) -> String {
+fn cell(m: &Judged) -> String {
     if m.diverged() {
         return format!(
             "**diverges** (t = {:.2} s{})",
@@ -36,14 +36,19 @@ fn cell(m: &Metrics) -> String {
             if m.finished { ", error > 2π" } else { "" }
         );
     }
+    let moved = if m.reference_moved() {
+        format!("; θd moved {:.2} / {:.2}", m.stray[0], m.stray[1])
+    } else {
+        String::new()
+    };
     format!(
-        "{:.4} / {:.4}; {:.3} / {:.3}; {:.1} / {:.1} %; {:.3} / {:.3}",
-        m.rms_error[0],
-        m.rms_error[1],
-        m.max_error_after_settle[0],
-        m.max_error_after_settle[1],
-        100.0 * m.saturated_fraction[0],
-        100.0 * m.saturated_fraction[1],
+        "{:.4} / {:.4}; {:.3} / {:.3}; {:.1} / {:.1} %; {:.3} / {:.3}{moved}",
+        m.rms[0],
+        m.rms[1],
+        m.max_after_settle[0],
+        m.max_after_settle[1],
+        100.0 * m.saturated[0],
+        100.0 * m.saturated[1],
         m.mean_du[0],
         m.mean_du[1]
     )

@@ -27,11 +27,11 @@ fn main() {
                         cp.pd.kd = [kp1 * zeta1, kp2 * zeta2];
                         cp.pd.derivative_time_constant = tau;
                         let mut c = SampledController::new(cp);
-                        let m = simulate(&mut plant, &mut c, 40.0, 2.0);
+                        let m = simulate(&mut plant, &mut c, 40.0, 0.0);
                         if !m.finished {
                             continue;
                         }
-                        let score = m.rms_error[0].max(m.rms_error[1]);
+                        let score = m.rms[0].max(m.rms[1]);
                         if best.as_ref().is_none_or(|b| score < b.0) {
                             best = Some((score, [kp1, kp2, kp1 * zeta1, kp2 * zeta2, tau], m));
                         }

@@ -104,10 +104,10 @@ fn unpack(fmu: &Path) -> Result<TempDir, String> {
     Ok(TempDir(dir))
 }
 
-/// (guid, modelIdentifier, name → (value reference, type)) from modelDescription.xml.
-/// Variable name → (value reference, type name).
-type Variables = HashMap<String, (u32, String)>;
+/// Variable name → (value reference, type name, start value as written).
+type Variables = HashMap<String, (u32, String, Option<String>)>;
 
+/// (guid, modelIdentifier, the variables) from modelDescription.xml.
 fn read_description(xml: &str) -> Result<(String, String, Variables), String> {
     let mut reader = quick_xml::Reader::from_str(xml);
     let (mut guid, mut identifier) = (String::new(), String::new());
@@ -139,7 +139,7 @@ fn read_description(xml: &str) -> Result<(String, String, Variables), String> {
                     t @ (b"Real" | b"Integer" | b"Boolean" | b"String") => {
                         if let Some((name, vr)) = current.take() {
                             let ty = String::from_utf8_lossy(t).into_owned();
-                            variables.insert(name, (vr, ty));
+                            variables.insert(name, (vr, ty, attr("start")));
                         }
                     }
                     _ => {}
@@ -273,8 +273,13 @@ impl Fmu {
             .ok_or_else(|| format!("{}: no variable {name}", self.name))
     }
 
+    /// The start value of `name` in the model description, as written there.
+    pub fn start(&self, name: &str) -> Option<&str> {
+        self.variables.get(name)?.2.as_deref()
+    }
+
     pub fn set(&self, name: &str, value: &str) -> Result<(), String> {
-        let (vr, ty) = self
+        let (vr, ty, _) = self
             .variables
             .get(name)
             .ok_or_else(|| format!("{}: no variable {name}", self.name))?;

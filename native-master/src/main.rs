@@ -18,8 +18,9 @@ mod fmu;
 mod metrics;
 mod options;
 
+use flexible_joint_yardstick::{Figures, Judged, ReferenceSpec, UserReference};
 use fmu::Fmu;
-use metrics::{Metrics, Schedule};
+use metrics::Schedule;
 use options::{Options, Order, USAGE};
 use std::io::Write;
 use std::time::Instant;
@@ -36,11 +37,37 @@ fn rss_kib() -> u64 {
         .unwrap_or(0)
 }
 
-/// What one run gives: its wall time, its figures of merit, and why it stopped if it did.
+/// What one run gives: its wall time, its figures of merit against the user's reference, the
+/// controller's count of supervisor actions, and why it stopped if it did.
 struct Outcome {
     wall: f64,
-    metrics: Metrics,
+    judged: Judged,
+    supervisor_actions: Option<i32>,
     failure: Option<String>,
+}
+
+impl Outcome {
+    fn json(&self) -> String {
+        metrics::json(
+            &self.judged,
+            self.failure.as_deref().unwrap_or("finished"),
+            self.supervisor_actions,
+        )
+    }
+}
+
+/// What the controller was given about its reference: its start values, with what the options
+/// set on top (later settings win).
+fn reference_spec(ctrl: &Fmu, o: &Options) -> Result<ReferenceSpec, String> {
+    ReferenceSpec::from_parameters(|name| {
+        o.sets
+            .iter()
+            .rev()
+            .find(|(target, n, _)| target == "controller" && n == name)
+            .map(|(_, _, v)| v.as_str())
+            .or_else(|| ctrl.start(name))
+    })
+    .map_err(|e| format!("the user's reference: {e}"))
 }
 
 /// Loads and instantiates both FMUs.
@@ -86,7 +113,7 @@ fn run(
     plant: &Fmu,
     ctrl: &Fmu,
     o: &Options,
-    rows: &mut Vec<[f64; 7]>,
+    rows: &mut Vec<[f64; 9]>,
     quiet: bool,
 ) -> Result<Outcome, String> {
     for fmu in [plant, ctrl] {
@@ -114,9 +141,12 @@ fn run(
             (fmu.functions.set_real)(fmu.component, vr.as_ptr(), vr.len(), values.as_ptr()),
         )
     };
+    let r_in = [ctrl.vr("r1")?, ctrl.vr("r2")?];
     let mut u_max = [0.0];
     get(ctrl, &[ctrl.vr("u_max")?], &mut u_max)?;
-    let mut metrics = Metrics::new(u_max[0]);
+    let spec = reference_spec(ctrl, o)?;
+    let mut reference: Option<UserReference> = None;
+    let mut figures = Figures::new(u_max[0]).since(o.since);
     let mut schedule = Schedule::new(o.steps, o.stop);
     let n = schedule.len_hint();
     rows.clear();
@@ -147,10 +177,31 @@ fn run(
                 set(ctrl, &y_in, &y)?;
             }
         }
+        if let Some(r) = o.command {
+            set(ctrl, &r_in, &r)?;
+        }
         set(plant, &u_in, &c[..2])?;
-        metrics.add(t, y, [c[0], c[1]], [c[2], c[3]]);
+        // The user's reference at t, from what the controller was given (y(0) and the spec
+        // at the start, the commands since), never from its outputs.
+        let theta_ref = reference
+            .get_or_insert_with(|| UserReference::new(spec, t, y))
+            .at(t);
+        if let (Some(r), Some(reference)) = (o.command, reference.as_mut()) {
+            reference.hold(r);
+        }
+        figures.add(t, y, [c[0], c[1]], [c[2], c[3]], theta_ref);
         if o.csv.is_some() {
-            rows.push([t, y[0], y[1], c[0], c[1], c[2], c[3]]);
+            rows.push([
+                t,
+                y[0],
+                y[1],
+                c[0],
+                c[1],
+                c[2],
+                c[3],
+                theta_ref[0],
+                theta_ref[1],
+            ]);
         }
         let Some(h) = schedule.next_step() else {
             break;
@@ -193,7 +244,6 @@ fn run(
         }
         actions = Some(n[0]);
     }
-    metrics.supervisor_actions = actions;
     for fmu in [plant, ctrl] {
         if failure.is_none() {
             unsafe {
@@ -211,7 +261,8 @@ fn run(
     }
     Ok(Outcome {
         wall,
-        metrics,
+        judged: figures.judged(failure.is_none()),
+        supervisor_actions: actions,
         failure,
     })
 }
@@ -231,17 +282,19 @@ fn run_cases(o: &Options, path: &std::path::Path) -> Result<(), String> {
             .map_err(|e| format!("{}:{}: {e}", path.display(), k + 1))?
             .ok_or(format!("{}:{}: --help in a case", path.display(), k + 1))?;
         let outcome = run(&plant, &ctrl, &case, &mut rows, true)?;
-        let status = outcome.failure.as_deref().unwrap_or("finished");
-        let json = outcome.metrics.json(status);
+        let json = outcome.json();
         let mut lock = out.lock();
         writeln!(lock, "{{\"case\": {k}, {}", &json[1..]).map_err(|e| e.to_string())?;
     }
     Ok(())
 }
 
-fn write_csv(path: &std::path::Path, rows: &[[f64; 7]]) -> std::io::Result<()> {
+fn write_csv(path: &std::path::Path, rows: &[[f64; 9]]) -> std::io::Result<()> {
     let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
-    writeln!(f, "time,theta1,theta2,u1,u2,theta_d1,theta_d2")?;
+    writeln!(
+        f,
+        "time,theta1,theta2,u1,u2,theta_d1,theta_d2,theta_ref1,theta_ref2"
+    )?;
     for r in rows {
         let line: Vec<String> = r.iter().map(|x| format!("{x:.17e}")).collect();
         writeln!(f, "{}", line.join(","))?;
@@ -313,12 +366,7 @@ fn main() -> std::process::ExitCode {
         }
     }
     if o.metrics {
-        println!(
-            "{}",
-            outcome
-                .metrics
-                .json(outcome.failure.as_deref().unwrap_or("finished"))
-        );
+        println!("{}", outcome.json());
     }
     if let Some(e) = outcome.failure {
         let kept = match &o.csv {

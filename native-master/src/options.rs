@@ -33,6 +33,11 @@ pub struct Options {
     pub sets: Vec<(String, String, String)>,
     pub csv: Option<PathBuf>,
     pub metrics: bool,
+    /// A constant external command r1, r2 (rad) set on the controller at every point (with
+    /// `--set controller.reference.source=1` it is the reference's input).
+    pub command: Option<[f64; 2]>,
+    /// The figures are judged over the points from this time on.
+    pub since: f64,
     pub repeat: usize,
     pub profile: bool,
     /// A file of runs, one per line (options as on the command line, applied after these):
@@ -48,20 +53,29 @@ fmu-cosim: co-simulate FlexibleJointPlant.fmu and FlexibleJointController.fmu na
 Usage: fmu-cosim [--dist DIR] [--stop SECONDS] [--step SECONDS | --step LOW:HIGH [--step-seed N]]
                  [--order gauss-seidel|jacobi] [--parameters FILE.ssv]...
                  [--set plant.NAME=VALUE]... [--set controller.NAME=VALUE]... [--csv FILE]
-                 [--metrics] [--cases FILE] [--compare-cost OTHER_DIST] [--repeat N] [--profile]
+                 [--metrics] [--command R1,R2] [--since SECONDS] [--cases FILE]
+                 [--compare-cost OTHER_DIST] [--repeat N] [--profile]
 
   --dist DIR     where the .fmu files are (default: dist)
   --stop         simulated time (default 40)
   --step         communication step (default 0.001), or LOW:HIGH for a step drawn anew for every
-                 communication step, uniformly in [LOW, HIGH], from --step-seed (default 1)
+                 communication step, uniformly in [LOW, HIGH], from --step-seed (default 1); a
+                 step that does not divide the stop time ends with one shorter step at it
   --order        gauss-seidel (default): y is set on the controller before u is read;
                  jacobi: every output is read at the communication point before any input is set
   --parameters   an SSP parameter set of one FMU, parameters/plant/*.ssv or parameters/controller/*.ssv
   --set          a start value of the plant or the controller, e.g. plant.disturbance.atan_gain=0.01
                  (start values are set in the order given: later ones win)
-  --csv FILE     write time, theta1, theta2, u1, u2, theta_d1, theta_d2 at every communication point
+  --csv FILE     write time, theta1, theta2, u1, u2, theta_d1, theta_d2, theta_ref1, theta_ref2 at
+                 every communication point (theta_d: the controller's output; theta_ref: the
+                 user's reference, computed by this master from what the controller was given)
   --metrics      print the figures of merit as one JSON object (the keys of closed_loop.metrics in
-                 python-tests), also for a run that fails
+                 python-tests), also for a run that fails: the errors of the link angles against
+                 the user's reference, how far the controller's theta_d strayed from it, and
+                 whether the run is within the bars (and twice the bars) of the README
+  --command R1,R2  set the controller's external command r1, r2 (rad) at every point
+  --since        judge the figures over the points from this time on (divergence and the
+                 reference's stray: over the whole run)
   --cases FILE   one run per line of FILE (options as above, applied after the command line's:
                  --order, --step, --step-seed, --set, --parameters); the FMUs are loaded once and
                  reset between runs; each run prints its figures of merit as one JSON line
@@ -90,6 +104,8 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Option<Options>, 
         sets: Vec::new(),
         csv: None,
         metrics: false,
+        command: None,
+        since: f64::NEG_INFINITY,
         repeat: 1,
         profile: false,
         cases: None,
@@ -140,6 +156,23 @@ pub fn parse_onto(
             "--repeat" => o.repeat = value()?.parse().map_err(|e| format!("--repeat: {e}"))?,
             "--csv" => o.csv = Some(PathBuf::from(value()?)),
             "--metrics" => o.metrics = true,
+            "--command" => {
+                let v = value()?;
+                let parse = |x: &str| -> Result<f64, String> {
+                    match x.trim().parse::<f64>() {
+                        Ok(r) if r.is_finite() => Ok(r),
+                        _ => fail(format!("--command {v}: {x} is not a finite number")),
+                    }
+                };
+                let (a, b) = v
+                    .split_once(',')
+                    .ok_or(format!("--command {v}: expected R1,R2"))?;
+                o.command = Some([parse(a)?, parse(b)?]);
+            }
+            "--since" => {
+                let v = value()?;
+                o.since = v.parse().map_err(|e| format!("--since {v}: {e}"))?;
+            }
             "--cases" => o.cases = Some(PathBuf::from(value()?)),
             "--compare-cost" => o.compare_cost = Some(PathBuf::from(value()?)),
             "--profile" => o.profile = true,

@@ -120,7 +120,7 @@ pub fn fit(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::closed_loop::simulate;
+    use crate::closed_loop::{simulate, BARS};
     use flexible_joint_controller::{ControllerParams, SampledController};
 
     #[test]
@@ -152,14 +152,7 @@ mod tests {
                 40.0,
                 2.0,
             );
-            for j in 0..2 {
-                assert!(m.finished && m.rms_error[j] < 0.005, "seed {seed}: {m:?}");
-                assert!(m.max_error_after_settle[j] < 0.02, "seed {seed}: {m:?}");
-                assert!(
-                    m.saturated_fraction[j] == 0.0 && m.mean_du[j] < 0.02,
-                    "{m:?}"
-                );
-            }
+            assert!(m.within(&BARS, 1.0), "seed {seed}: {m:?}");
         }
     }
 }

@@ -55,6 +55,22 @@ impl ReferenceParams {
         }
     }
 
+    /// The first time after `t` (seconds after the start) at which the prefilter's input changes
+    /// by itself: the square wave's next edge (an external command changes only where the master
+    /// sets it).
+    pub fn next_change(&self, t: f64) -> Option<f64> {
+        match self.source {
+            ReferenceSource::SquareWave => Some(
+                SquareWave {
+                    amplitude: self.amplitude,
+                    period: self.period,
+                }
+                .next_edge(t),
+            ),
+            ReferenceSource::External => None,
+        }
+    }
+
     /// Whether the reference asks for more than `limit` (the square wave's level, or the
     /// present `command`).
     pub fn passes_limit(&self, command: &[f64; 2]) -> bool {
@@ -86,6 +102,12 @@ impl SquareWave {
         } else {
             -self.amplitude
         }
+    }
+
+    /// The first edge after `t` (beyond the 1e-9 s of [`SquareWave::value`]).
+    pub fn next_edge(&self, t: f64) -> f64 {
+        let half = 0.5 * self.period;
+        (((t + 1e-9) / half).floor() + 1.0) * half
     }
 }
 

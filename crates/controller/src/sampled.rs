@@ -279,6 +279,40 @@ impl SampledController {
         }
     }
 
+    /// Advances the prefilters over [t, t + h) with the input of each instant: the command held
+    /// over the step, or the square wave split at its edges inside the step, so that θd does
+    /// not depend on where the master's communication points fall.
+    fn advance_reference(
+        p: &ControllerParams,
+        start_time: f64,
+        filters: &mut [Prefilter; 2],
+        t: f64,
+        h: f64,
+        command: &[f64; 2],
+    ) {
+        let end = t + h;
+        let mut now = t;
+        loop {
+            Self::set_reference_input(p, start_time, filters, now, command);
+            let until = match p.reference.next_change(now - start_time) {
+                Some(edge) if start_time + edge < end - 1e-9 => start_time + edge,
+                _ => end,
+            };
+            let dt = if now == t && until == end {
+                h
+            } else {
+                until - now
+            };
+            for filter in filters.iter_mut() {
+                filter.advance(dt);
+            }
+            if until == end {
+                return;
+            }
+            now = until;
+        }
+    }
+
     /// The reference at time `t` (the prefilter's state is at t): [θd, θ̇d, θ̈d, θd⁽³⁾] and the
     /// same with θd⁽⁴⁾, the prefilter inputs set for t.
     fn reference_at(
@@ -420,10 +454,7 @@ impl SampledController {
         if p.law == ControlLaw::Hodnn {
             s.hodnn.predict(h, ts);
         }
-        Self::set_reference_input(p, start, &mut s.reference, t, &m.command);
-        for filter in s.reference.iter_mut() {
-            filter.advance(h);
-        }
+        Self::advance_reference(p, start, &mut s.reference, t, h, &m.command);
         let end = t + h;
         // 3. A sample due at t + h: u for t + h.
         if end >= start + s.next_sample as f64 * ts - 1e-6 * ts {

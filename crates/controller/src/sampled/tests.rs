@@ -421,3 +421,29 @@ fn a_chattering_torque_starts_a_governor_episode_logged_as_a_supervisor_action()
     assert_eq!(off.state.hodnn.governor.factor, [1.0; 2]);
     assert_eq!(off.state.supervisor_actions, 0);
 }
+
+#[test]
+fn a_square_wave_edge_inside_a_step_is_taken_at_its_time() {
+    // Steps of 1.5 ms put the edge at 10 s inside the step [9.999, 10.0005): θd at the end of
+    // every step is the same as with 0.5 ms steps, which land on the edge.
+    let params = ControllerParams {
+        law: ControlLaw::Pd,
+        ..ControllerParams::default_configuration()
+    };
+    let run = |h: f64, stop: f64| {
+        let mut c = SampledController::new(params.clone());
+        let n = (stop / h).round() as u64;
+        for k in 0..n {
+            c.advance(k as f64 * h, h, &still([0.0; 2])).unwrap();
+        }
+        c.state.theta_d
+    };
+    let coarse = run(0.0015, 10.5);
+    let fine = run(0.0005, 10.5);
+    for j in 0..2 {
+        assert!(
+            (coarse[j] - fine[j]).abs() < 1e-12,
+            "{coarse:?} vs {fine:?}"
+        );
+    }
+}
