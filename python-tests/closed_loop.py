@@ -6,6 +6,10 @@ from the plant, set it on the controller, read u_k, set it on the plant, then st
 to t_k + h. `order="jacobi"`: read y_k and u_k, then set both, then step both (what a parallel
 master such as libcosim does). The steps are fixed (`step`) or drawn anew for each step
 (`steps=(low, high, seed)`, the same draw as `fmu-cosim --step LOW:HIGH --step-seed SEED`).
+
+The figures of merit are the yardstick's (yardstick.py): the errors of the plant's link angles
+against the reference the user asked for, computed here from what the controller was given, with
+how far the controller's own theta_d strayed from it.
 """
 
 from __future__ import annotations
@@ -15,6 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+import yardstick
 from fmusim import Slave, Slave3, fmu_path
 
 PLANT_OUT = ["theta1", "theta2", "tau1", "tau2", "T1", "T2", "f21", "f22", "payload_scale"]
@@ -24,13 +29,28 @@ OPTIONAL_CTRL_OUT = ["f21_hat", "f22_hat"]
 
 @dataclass
 class Run:
+    """A run's signals at the communication points. `spec`: what the controller was given about
+    its reference (yardstick.reference_spec); `theta_ref1`, `theta_ref2` are added from it, the
+    run's y(0) and its command columns `r1`, `r2` (if any) when the run is judged."""
     columns: list[str]
     data: np.ndarray
     messages: list = field(default_factory=list)
     status: str = "finished"
+    spec: dict | None = None
 
     def __getitem__(self, name):
         return self.data[:, self.columns.index(name)]
+
+    def with_reference(self):
+        """The run with the user's reference `theta_ref1`, `theta_ref2` (computed, not read)."""
+        if "theta_ref1" in self.columns or len(self.data) == 0:
+            return self
+        spec = self.spec or yardstick.reference_spec(fmu_path("FlexibleJointController"))
+        command = (np.column_stack([self["r1"], self["r2"]]) if "r1" in self.columns
+                   else np.zeros((len(self.data), 2)))
+        ref = yardstick.user_reference(self["time"], [self["theta1"][0], self["theta2"][0]], spec, command)
+        return Run(self.columns + ["theta_ref1", "theta_ref2"], np.column_stack([self.data, ref]),
+                   self.messages, self.status, spec)
 
 
 MASK64 = (1 << 64) - 1
@@ -45,12 +65,16 @@ def _splitmix64(z):
 
 def schedule(stop, step=0.001, steps=None):
     """The communication points and steps: [(t_0, h_0), ..., (t_(n-1), h_(n-1)), (t_n, None)],
-    t_n = stop. Fixed: t_k = k h. Random (`steps=(low, high, seed)`): each step uniform in
+    t_n = stop. Fixed: t_k = k h, and when h does not divide `stop` one shorter last step that
+    ends at it (the schedule of `fmu-cosim --step`). Random (`steps=(low, high, seed)`): each step uniform in
     [low, high] from SplitMix64 (the project's generator, crates/common/src/rng.rs), the last one
     cut to end at `stop`, t_(k+1) = t_k + h_k: the points of `fmu-cosim --step LOW:HIGH`."""
     if steps is None:
-        n = int(round(stop / step))
-        return [(k * step, step) for k in range(n)] + [(n * step, None)]
+        n = round(stop / step)
+        if abs(n * step - stop) <= 1e-9 * max(stop, step):
+            return [(k * step, step) for k in range(n)] + [(n * step, None)]
+        n = math.floor(stop / step)
+        return [(k * step, step) for k in range(n)] + [(n * step, stop - n * step), (stop, None)]
     low, high, seed = steps
     state, t, out = seed, 0.0, []
     while stop - t > 1e-12 * max(stop, 1.0):
@@ -75,7 +99,7 @@ def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, c
     plant = kind(plant_fmu, instance_name="plant")
     ctrl = kind(ctrl_fmu, instance_name="controller")
     extra = [n for n in OPTIONAL_CTRL_OUT if n in ctrl.vr]
-    columns = ["time"] + PLANT_OUT + CTRL_OUT + extra
+    columns = ["time"] + PLANT_OUT + CTRL_OUT + extra + (["r1", "r2"] if command is not None else [])
     rows = []
     status = "finished"
     points = schedule(stop, step, steps)
@@ -87,14 +111,15 @@ def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, c
             if order == "jacobi":
                 c = ctrl.get(*CTRL_OUT, *extra)
             ctrl.set(y1=y[0], y2=y[1])
+            r = []
             if command is not None:
-                r = command(t)
+                r = list(command(t))
                 ctrl.set(r1=r[0], r2=r[1])
             if order == "gauss-seidel":
                 c = ctrl.get(*CTRL_OUT, *extra)
             plant.set(u1=c[0], u2=c[1])
             p = plant.get(*PLANT_OUT)
-            rows.append([t] + p + c)
+            rows.append([t] + p + c + r)
             if h is None:
                 break
             try:
@@ -108,36 +133,19 @@ def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, c
         messages = plant.messages + ctrl.messages
         plant.free()
         ctrl.free()
-    return Run(columns, np.array(rows), messages, status)
+    spec = yardstick.reference_spec(ctrl_fmu, controller_params)
+    return Run(columns, np.array(rows), messages, status, spec).with_reference()
 
 
-DIVERGED = 2 * math.pi  # rad: a tracking error beyond one turn of a link counts as divergence
-
-
-def metrics(run: Run, settle=2.0, u_max=15.0, since=None):
-    """The figures of merit (error = theta_i - theta_di of the plant's link angles), over the run
-    or from `since` on. `diverged`: the run stopped early, or a link got more than one turn
-    (2 pi rad) away from its reference. `mean_du` is per communication point (per sample at
-    1 ms steps); `du_per_ms` is the same change per millisecond of simulated time, comparable
-    across communication steps."""
-    t = run["time"]
-    keep = t >= since if since is not None else np.ones(len(t), bool)
-    out = {"status": run.status, "end_time": float(t[-1])}
-    worst = max(float(np.max(np.abs(run[f"theta{j}"] - run[f"theta_d{j}"]))) for j in (1, 2))
-    out["diverged"] = run.status != "finished" or worst > DIVERGED
-    for j in (1, 2):
-        e = (run[f"theta{j}"] - run[f"theta_d{j}"])[keep]
-        u = run[f"u{j}"][keep]
-        tk = t[keep]
-        out[f"rms{j}"] = float(np.sqrt(np.mean(e ** 2)))
-        late = e[tk >= settle]
-        out[f"max_after_settle{j}"] = float(np.max(np.abs(late))) if late.size else math.nan
-        out[f"saturated{j}"] = float(np.mean(np.abs(u) >= u_max))
-        du = np.abs(np.diff(u))
-        out[f"mean_du{j}"] = float(np.mean(du)) if u.size > 1 else 0.0
-        span = float(tk[-1] - tk[0]) if tk.size > 1 else 0.0
-        out[f"du_per_ms{j}"] = float(np.sum(du)) / (span / 1e-3) if span > 0 else 0.0
-    return out
+def metrics(run: Run, since=None):
+    """The figures of merit of yardstick.judge: the errors of the plant's link angles against the
+    user's reference, over the run or from `since` on; `reference_stray1/2` how far the
+    controller's theta_d strayed from it; `within_bars`, `within_2x_bars` the verdicts."""
+    run = run.with_reference()
+    u_max = (run.spec or {}).get("u_max", 15.0)
+    pair = lambda name: np.column_stack([run[f"{name}1"], run[f"{name}2"]])  # noqa: E731
+    return yardstick.judge(run["time"], pair("theta"), pair("u"), pair("theta_d"), pair("theta_ref"),
+                           u_max=u_max, status=run.status, since=since)
 
 
 SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"

@@ -8,7 +8,9 @@ inertias, friction, damping: each within +-30 % of Section IV), the master order
 half of the runs) and the communication step (fixed 0.25, 0.5, 1, 2 or 4 ms, or drawn anew every
 step from [0.5, 2] ms). `--master native` runs each case with the native master (`fmu-cosim`)
 instead of fmpy. Writes a CSV of every run and a PNG of the distributions of tracking RMS and
-peak error; the failures (divergence, or outside twice the headline bars of issue 3) are named.
+peak error; the runs outside twice the bars (python-tests/yardstick.py: the README's bars, the
+errors against the user's reference, a run whose controller moved its reference outside) are
+named, with the supervisor's actions and the share of points at which the governor acted.
 
 What a run needs travels through Dask, not through files: the client sends the FMUs' bytes, the
 loop code (python-tests/closed_loop.py, fmusim.py) and, for the native master, the fmu-cosim
@@ -17,12 +19,15 @@ see nothing of this checkout, run the study as well.
 
     .venv/bin/python tools/robustness_study.py [--runs 500] [--stop 40] [--workers 2]
                                                [--master fmpy|native] [--scheduler tcp://host:8786]
-                                               [--set controller.NAME=VALUE ...]
-                                               [--out out/robustness] [--write]
+                                               [--set controller.NAME=VALUE ...] [--seed 2026]
+                                               [--out out/robustness] [--write] [--write-large]
                                                [--replot out/robustness/robustness.csv]
 
 --write copies the CSV and the PNG to docs/figures/ and writes the summary into README.md (block
-`robustness`). --set changes a start value of every run (for measuring a mechanism reverted).
+`robustness`); --write-large (a study of 10 000 runs) keeps its CSV compressed as
+docs/figures/robustness-<runs>.csv.gz and writes its summary and the runs outside the bars into
+README.md (block `robustness-large`). --set changes a start value of every run (for measuring a
+mechanism reverted); --seed draws other cases (for tuning on draws other than those judged).
 """
 
 import argparse
@@ -37,12 +42,11 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(HERE.parent / "python-tests"))
 from blocks import write_block  # noqa: E402
 from cost import machine  # noqa: E402  (the machine's name, as every timing gives it)
+from yardstick import BARS, bars_text  # noqa: E402
 REPO = HERE.parent
-# Twice these are "within" (issue 3's headline bars); abs(du) per millisecond, so that runs with
-# different communication steps compare (at 1 ms it is the change per sample).
-BARS = {"rms": 0.02, "max_after_settle": 0.10, "saturated": 0.05, "du_per_ms": 0.05}
 # The communication steps a run draws from (s); "0.0005:0.002" is a step drawn anew every step.
 STEPS = ["0.00025", "0.0005", "0.001", "0.002", "0.004", "0.0005:0.002"]
 # The plant's physical constants, varied by one factor each within +-30 %. A tuple is varied
@@ -58,7 +62,8 @@ PHYSICAL = [
 SPREAD = 0.3
 FILES = {"FlexibleJointPlant.fmu": REPO / "dist" / "FlexibleJointPlant.fmu",
          "FlexibleJointController.fmu": REPO / "dist" / "FlexibleJointController.fmu"}
-MODULES = [REPO / "python-tests" / "fmusim.py", REPO / "python-tests" / "closed_loop.py"]
+MODULES = [REPO / "python-tests" / "fmusim.py", REPO / "python-tests" / "closed_loop.py",
+           REPO / "python-tests" / "yardstick.py"]
 COSIM = REPO / "target" / "release" / "fmu-cosim"
 
 
@@ -141,7 +146,7 @@ def unpack(shipped):
         (where / "complete").write_text("")
     if str(where) not in sys.path:
         sys.path.insert(0, str(where))
-    for name in ("fmusim", "closed_loop"):
+    for name in ("fmusim", "closed_loop", "yardstick"):
         module = sys.modules.get(name)
         if module is not None and Path(module.__file__).parent != where:
             del sys.modules[name]  # another version's: import the shipped one
@@ -150,14 +155,18 @@ def unpack(shipped):
 
 
 def case_row(case, m):
-    """The CSV row of a run: its draws and its figures of merit."""
+    """The CSV row of a run: its draws, its figures of merit against the user's reference, the
+    supervisor's and the governor's activity, and the verdicts (judged here, by yardstick.py)."""
+    from yardstick import within
+
     row = {"run": case["run"], "order": case["order"], "step": case["step"], "step_seed": case["step_seed"],
            **case["plant"], **case["controller"]}
-    row.update({k: m[k] for k in m if k not in ("status", "case")})
+    row.update({k: m[k] for k in m if k not in ("status", "case", "within_bars", "within_2x_bars")})
+    row.setdefault("supervisor_actions", math.nan)
+    row.setdefault("governor_share", math.nan)
     row["status"] = m["status"]
-    within = not m["diverged"] and all(
-        m[f"{key}{j}"] <= 2 * bar for key, bar in BARS.items() for j in (1, 2))
-    row["within_2x_bars"] = within
+    row["within_bars"] = within(m, 1.0)
+    row["within_2x_bars"] = within(m, 2.0)
     return row
 
 
@@ -222,12 +231,12 @@ def plot(rows, path):
             values = [r[f"{key}{j}"] for r in rows if not r["diverged"] and math.isfinite(r[f"{key}{j}"])]
             a.hist(values, bins=bins, alpha=0.6, label=f"joint {j}")
         a.set_xscale("log")
-        a.axvline(bar, color="k", ls="--", label="headline bar")
+        a.axvline(bar, color="k", ls="--", label="bar")
         a.axvline(2 * bar, color="r", ls=":", label="2× bar")
         a.set_title(title)
         a.legend()
     failures = [r for r in rows if not r["within_2x_bars"]]
-    fig.suptitle(f"{len(rows)} runs of the closed loop; {len(failures)} outside 2× the headline bars "
+    fig.suptitle(f"{len(rows)} runs of the closed loop; {len(failures)} outside 2× the bars "
                  f"({sum(r['diverged'] for r in rows)} diverged)")
     fig.tight_layout()
     fig.savefig(path, dpi=90)
@@ -243,17 +252,33 @@ def read_rows(path):
                     row[k] = v == "True"
                 elif k in ("status", "order", "step"):
                     row[k] = v
+                elif v == "":
+                    row[k] = v
                 else:
                     row[k] = float(v)
             rows.append(row)
     return rows
 
 
+def activity(rows):
+    """The supervisor's and the governor's activity over the runs, in words."""
+    acted = [r for r in rows if r.get("supervisor_actions", 0) > 0]
+    moved = [r for r in rows if r["reference_moved"]]
+    shares = np.array([r["governor_share"] for r in rows if math.isfinite(r.get("governor_share", math.nan))])
+    text = (f"the supervisor or the governor acted in {len(acted)} runs ({sum(r.get('supervisor_actions', 0) for r in rows):.0f} "
+            f"actions in all), the controller's θd left the user's reference in {len(moved)}")
+    if len(shares):
+        text += (f"; the governor's factor was above 1.05 on {np.mean(shares):.1%} of all points "
+                 f"(in {np.sum(shares > 0)} runs; above half the points in {np.sum(shares > 0.5)})")
+    return text
+
+
 def summary(rows):
     """The lines the study prints: totals, the spread of the RMS, the failures by case."""
     failures = [r for r in rows if not r["within_2x_bars"]]
-    out = [f"{len(rows)} runs, {len(failures)} outside 2x the headline bars, "
-           f"{sum(r['diverged'] for r in rows)} diverged"]
+    out = [f"{len(rows)} runs, {sum(r['within_bars'] for r in rows)} within the bars, "
+           f"{len(rows) - len(failures)} within twice the bars, {len(failures)} outside, "
+           f"{sum(r['diverged'] for r in rows)} diverged; {activity(rows)}"]
     rms = np.array([[r["rms1"], r["rms2"]] for r in rows if not r["diverged"]])
     if len(rms):
         out.append(f"RMS error median {np.median(rms, axis=0)} rad, 95th percentile "
@@ -264,7 +289,10 @@ def summary(rows):
                    f"amplitude {r['reference.amplitude']:.1f}, period {r['reference.period']:.1f} s; "
                    f"RMS {r['rms1']:.4f}/{r['rms2']:.4f}, max {r['max_after_settle1']:.3f}/"
                    f"{r['max_after_settle2']:.3f}, at limit {r['saturated1']:.3f}/{r['saturated2']:.3f}, "
-                   f"abs(du) per ms {r['du_per_ms1']:.3f}/{r['du_per_ms2']:.3f}")
+                   f"abs(du) per ms {r['du_per_ms1']:.3f}/{r['du_per_ms2']:.3f}, "
+                   f"theta_d strayed {r['reference_stray1']:.3g}/{r['reference_stray2']:.3g} rad, "
+                   f"{r.get('supervisor_actions', 0):.0f} supervisor actions, governor on "
+                   f"{r.get('governor_share', math.nan):.1%} of the points")
     return out
 
 
@@ -285,6 +313,9 @@ def main():
                     help="a start value for every run, e.g. controller.supervisor.enabled=false")
     ap.add_argument("--write", action="store_true",
                     help="copy the CSV and PNG to docs/figures/ and write the README summary")
+    ap.add_argument("--write-large", action="store_true",
+                    help="keep the CSV compressed in docs/figures/ and write the summary and the runs outside "
+                         "into README.md (block robustness-large)")
     ap.add_argument("--write-timing", action="store_true",
                     help="write the study's wall time and machine into README.md (block robustness-timing)")
     args = ap.parse_args()
@@ -356,6 +387,14 @@ def main():
     print(timing)
     if args.write_timing:
         write_block(REPO / "README.md", "robustness-timing", timing)
+    if args.write_large:
+        import gzip
+        import shutil
+
+        with open(csv_path, "rb") as f, gzip.open(REPO / "docs" / "figures" / f"robustness-{len(rows)}.csv.gz",
+                                                   "wb", mtime=0) as g:
+            shutil.copyfileobj(f, g)
+        write_block(REPO / "README.md", "robustness-large", large_summary(rows, args))
     if args.write:
         import shutil
 
@@ -378,9 +417,32 @@ def readme_summary(rows, args):
         f"every physical constant of the plant ±{SPREAD:.0%} (link inertias, springs, rotor inertias, "
         f"friction, damping; the controller unchanged), {jacobi} runs under the Jacobi order and each with a "
         "communication step drawn from 0.25, 0.5, 1, 2, 4 ms or random in [0.5, 2] ms. "
-        f"**{len(rows) - len(failures)} runs stay within twice the headline bars of issue 3, "
-        f"{len(failures)} do not, {len(diverged)} of them diverge** (a link more than a turn from its "
-        "reference). The CSV of every run is `docs/figures/robustness.csv`.\n")
+        f"Judged against the user's reference with twice the bars ({bars_text(2.0)}; a run whose "
+        "controller moved its reference is outside): "
+        f"**{sum(r['within_bars'] for r in rows)} runs within the bars, {len(rows) - len(failures)} within twice "
+        f"the bars, {len(failures)} outside, {len(diverged)} diverged** (a link more than a turn from the "
+        f"reference); {activity(rows)}. The CSV of every run is `docs/figures/robustness.csv`.\n")
+
+
+def large_summary(rows, args):
+    """The README paragraph of a large study, with the runs outside twice the bars."""
+    failures = [r for r in rows if not r["within_2x_bars"]]
+    changes = f" with {', '.join(args.set)}" if args.set else ""
+    lines = [f"{len(rows)} runs drawn as above (`.venv/bin/python tools/robustness_study.py --master {args.master} "
+             f"--runs {len(rows)} --write-large`{changes}; every run in "
+             f"`docs/figures/robustness-{len(rows)}.csv.gz`): {summary(rows)[0]}.", ""]
+    if failures:
+        lines += ["| run | outside because | order, step | payload | RMS j1 / j2 (rad) | max after 2 s (rad) "
+                  "| at ±u_max | abs(du) per ms (N·m) | θd strayed (rad) |", "|---|---|---|---|---|---|---|---|---|"]
+        for r in failures:
+            why = ("diverged" if r["diverged"] else "reference moved" if r["reference_moved"] else
+                   ", ".join(k for k, bar in BARS.items()
+                             if any(not r[f"{k}{j}"] <= (bar if k == "saturated" else 2 * bar) for j in (1, 2))))
+            lines.append(f"| {int(r['run'])} | {why} | {r['order']}, {r['step']} | ×{r['payload.factor']:.2f} | "
+                         f"{r['rms1']:.4f} / {r['rms2']:.4f} | {r['max_after_settle1']:.3f} / {r['max_after_settle2']:.3f} | "
+                         f"{r['saturated1']:.1%} / {r['saturated2']:.1%} | {r['du_per_ms1']:.3f} / {r['du_per_ms2']:.3f} | "
+                         f"{r['reference_stray1']:.3g} / {r['reference_stray2']:.3g} |")
+    return "\n".join(lines) + "\n"
 
 
 if __name__ == "__main__":

@@ -43,8 +43,13 @@ struct Outcome {
     wall: f64,
     judged: Judged,
     supervisor_actions: Option<i32>,
+    /// The share of points with a governor factor above [`GOVERNOR_ACTIVE`].
+    governor_share: Option<f64>,
     failure: Option<String>,
 }
+
+/// A governor factor λ above this counts as the governor acting.
+const GOVERNOR_ACTIVE: f64 = 1.05;
 
 impl Outcome {
     fn json(&self) -> String {
@@ -52,6 +57,7 @@ impl Outcome {
             &self.judged,
             self.failure.as_deref().unwrap_or("finished"),
             self.supervisor_actions,
+            self.governor_share,
         )
     }
 }
@@ -142,6 +148,20 @@ fn run(
         )
     };
     let r_in = [ctrl.vr("r1")?, ctrl.vr("r2")?];
+    // The governor's factors, where the controller has them: its activity, reported beside the
+    // figures (the share of points with a factor above GOVERNOR_ACTIVE).
+    let lambda_vr = match (
+        ctrl.has("input_gain_factor1"),
+        o.metrics || o.cases.is_some(),
+    ) {
+        (true, true) => Some([
+            ctrl.vr("input_gain_factor1")?,
+            ctrl.vr("input_gain_factor2")?,
+        ]),
+        _ => None,
+    };
+    let mut governor_points = 0u64;
+    let mut points = 0u64;
     let mut u_max = [0.0];
     get(ctrl, &[ctrl.vr("u_max")?], &mut u_max)?;
     let spec = reference_spec(ctrl, o)?;
@@ -190,6 +210,12 @@ fn run(
             reference.hold(r);
         }
         figures.add(t, y, [c[0], c[1]], [c[2], c[3]], theta_ref);
+        points += 1;
+        if let Some(vr) = &lambda_vr {
+            let mut lambda = [1.0; 2];
+            get(ctrl, vr, &mut lambda)?;
+            governor_points += lambda.iter().any(|l| *l > GOVERNOR_ACTIVE) as u64;
+        }
         if o.csv.is_some() {
             rows.push([
                 t,
@@ -263,6 +289,7 @@ fn run(
         wall,
         judged: figures.judged(failure.is_none()),
         supervisor_actions: actions,
+        governor_share: lambda_vr.map(|_| governor_points as f64 / points.max(1) as f64),
         failure,
     })
 }

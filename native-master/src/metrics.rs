@@ -7,8 +7,14 @@ use flexible_joint_common::rng::SplitMix64;
 use flexible_joint_yardstick::{Judged, BARS};
 
 /// The figures as one JSON object; `status` is "finished" or why the run stopped;
-/// `supervisor_actions` the controller's count at the end, if it has that output.
-pub fn json(m: &Judged, status: &str, supervisor_actions: Option<i32>) -> String {
+/// `supervisor_actions` the controller's count at the end, and `governor_share` the share of
+/// points at which its governor acted, if it has those outputs.
+pub fn json(
+    m: &Judged,
+    status: &str,
+    supervisor_actions: Option<i32>,
+    governor_share: Option<f64>,
+) -> String {
     let number = |x: f64| {
         if x.is_finite() {
             format!("{x:e}")
@@ -40,6 +46,9 @@ pub fn json(m: &Judged, status: &str, supervisor_actions: Option<i32>) -> String
     s.push_str(&format!(", \"worst_error\": {}", number(m.worst)));
     if let Some(n) = supervisor_actions {
         s.push_str(&format!(", \"supervisor_actions\": {n}"));
+    }
+    if let Some(share) = governor_share {
+        s.push_str(&format!(", \"governor_share\": {}", number(share)));
     }
     s.push('}');
     s
