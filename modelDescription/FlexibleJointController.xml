@@ -139,6 +139,26 @@
               description="Initial weight of g^4{I}{J} = theta * 1"/>
         <Boolean name="identifier.f2_motor_rate_terms" start="true" paper="true"
                  description="Keep z7, z8 (motor rates) in the regressors of f^2"/>
+        <Boolean name="identifier.spring_deflection" start="false" paper="false"
+                 description="The spring deflection (D21): g^2 acts on xi3 - xi1 (f^2 gains -g^2 xi1), f^4 gains the motor-side spring k4 (xi1 - xi3), and the logistic inputs of the motor angles become those of the deflections s((xi3 - xi1)/kappa3). Eq. (1) depends on theta1, theta5 only through theta1 - theta5"/>
+        <Boolean name="identifier.periodic_regressors" start="false" paper="false"
+                 description="Regressors periodic in theta2 and free of theta1 (D22): z1 = (1 + cos xi12)/2, z2 = (1 + sin xi12)/2, and g^2 = theta_g2 + theta_g2c cos xi12 + theta_g2cc cos^2 xi12 (Section IV: g^2 = theta_g2 z2)"/>
+        <Real name="identifier.theta_g2c" size="2,2" unit="1/s2" start="0" paper="0"
+              description="Initial weight of cos(theta2) in g^2{I}{J} (identifier.periodic_regressors)"/>
+        <Real name="identifier.theta_g2cc" size="2,2" unit="1/s2" start="0" paper="0"
+              description="Initial weight of cos(theta2)^2 in g^2{I}{J} (identifier.periodic_regressors)"/>
+        <Real name="identifier.beta2" size="2" unit="s" start="0" paper="0"
+              description="Damping beta{I} of the spring of joint {I} in the row of the link rates: g^2 acts on (xi3 - xi1) + beta (xi4) - gamma (xi2) (identifier.spring_deflection; eq. (1): B1/K1)"/>
+        <Real name="identifier.gamma2" size="2" unit="s" start="0" paper="0"
+              description="Damping gamma{I} of the link rate of joint {I} in what g^2 acts on (identifier.spring_deflection; eq. (1): (B1 + F1)/K1)"/>
+        <Real name="identifier.b4" size="2" unit="1/s" start="0" paper="0"
+              description="Link-rate term b4{I} xi2{I} of f^4{I} (identifier.spring_deflection; eq. (1): B2/J)"/>
+        <Real name="identifier.theta_v" size="2,3" unit="1" start="0" paper="0"
+              labels="sin(theta2)*dtheta1^2 sin(theta2)*dtheta1*dtheta2 sin(theta2)*dtheta2^2 sin(theta2)*dtheta1^2 sin(theta2)*dtheta1*dtheta2 sin(theta2)*dtheta2^2"
+              unitNote="weights of products of two rates (rad2/s2) in f^2 (rad/s2): 1/rad"
+              description="Weight of {label} in f^2{I}: the Coriolis and centrifugal terms of eq. (1) (identifier.periodic_regressors)"/>
+        <Real name="identifier.k4" size="2" unit="1/s2" start="0" paper="0"
+              description="Motor-side spring k4{I} of f^4{I}: k4 (xi1{I} - xi3{I}) (identifier.spring_deflection)"/>
       </Struct>
 
       <!-- The observer (7). -->
@@ -157,6 +177,8 @@
               description="Jacobian of H^ in the observer (7): 0 = analytic (exact); a positive value = central differences of H^ with this step (a cross-check, 16 evaluations of H^ per sample)"/>
         <Integer name="observer.jacobian_period" start="1" min="1" max="1000"
                  description="Recompute the observer's Jacobian of H^ every this many samples (eq. (7): every sample, 1; larger values trade accuracy of the correction for speed, see docs/performance.md)"/>
+        <Real name="observer.disturbance_pole" unit="1/s" start="0" paper="0" min="0"
+              description="The extended state (D23): the fifth pole of each joint's output-derivative chain, that of an estimate w^ of the torque the model misses (a disturbance, or the share of u an arm of another input gain answers with); the model gets u + w^, the control law puts out its u - w^ (0 = none)"/>
         <Boolean name="observer.init_from_y" start="true" paper="false" deviation="D10"
                  description="Start the observer and the identifier at x^1(0) = xi1(0) = y(0), the first measurement (Section IV: all initial values zero; identical when the arm starts at theta = 0)"/>
       </Struct>

@@ -46,6 +46,9 @@ pub fn fit(
     payload: f64,
     fit_h: bool,
 ) -> FitReport {
+    if p.identifier.spring_deflection || p.identifier.periodic_regressors {
+        return fit_structured(p, plant, n, seed, payload, fit_h);
+    }
     // As in the study that chose these numbers: the deterministic sin term of d_a1, d_a4 is in
     // the fitted plant, the arctan term and the white noise are not.
     let mut nominal = plant.clone();
@@ -110,6 +113,150 @@ pub fn fit(
         fitted.a[3][o] = w4[0];
         for k in 0..4 {
             fitted.theta_h4[o][k] = w4[1 + k];
+        }
+    }
+    FitReport {
+        relative_residual: rel,
+    }
+}
+
+/// The fit of the identifier with the spring deflection (D21) and the regressors periodic in
+/// θ2 (D22): rows 2 and 4 of (5) against eq. (1) on `n` states drawn with `seed`, θ2 over a
+/// whole turn (θ1 does not enter), link rates within ±3 rad/s, deflections within ±4 rad,
+/// motor rates within ±6 rad/s of the link rates. Row 2: a2o and the weights of ĝ2 (θg2, and
+/// θg2c, θg2cc with `periodic_regressors`) on the deflection (or on ξ3 without
+/// `spring_deflection`); θh2 with `fit_h` (z7, z8 left at 0). Row 4: a4o and k4o (with
+/// `spring_deflection`); θh4 with `fit_h`; θg4 = J⁻¹ set.
+fn fit_structured(
+    p: &mut HodnnParams,
+    plant: &PlantParams,
+    n: usize,
+    seed: u64,
+    payload: f64,
+    fit_h: bool,
+) -> FitReport {
+    let mut nominal = plant.clone();
+    nominal.disturbance.atan_gain = 0.0;
+    let model = Plant::new(nominal);
+    let mut rng = SplitMix64::new(seed);
+    let pi = std::f64::consts::PI;
+    let xs: Vec<[f64; 8]> = (0..n)
+        .map(|_| {
+            let mut x = [0.0; 8];
+            for o in 0..2 {
+                x[o] = 2.0 * pi * (rng.uniform() - 0.5);
+                x[2 + o] = 6.0 * (rng.uniform() - 0.5);
+                x[4 + o] = x[o] + 8.0 * (rng.uniform() - 0.5);
+                x[6 + o] = x[2 + o] + 12.0 * (rng.uniform() - 0.5);
+            }
+            x
+        })
+        .collect();
+    let id = &mut p.identifier;
+    id.a[0] = [0.0; 2];
+    id.a[2] = [0.0; 2];
+    id.theta_h1 = [0.0; 2];
+    id.theta_h3 = [0.0; 2];
+    id.theta_h2 = [[0.0; 9]; 2];
+    id.theta_h4 = [[0.0; 4]; 2];
+    id.theta_g[0] = [[1.0, 0.0], [0.0, 1.0]];
+    id.theta_g[2] = [[1.0, 0.0], [0.0, 1.0]];
+    id.theta_g[3] = [[1.0 / plant.j[0], 0.0], [0.0, 1.0 / plant.j[1]]];
+    id.theta_g2c = [[0.0; 2]; 2];
+    id.theta_g2cc = [[0.0; 2]; 2];
+    id.k4 = [0.0; 2];
+    id.b4 = [0.0; 2];
+    id.theta_v = [[0.0; 3]; 2];
+    // The spring's damping and the link's friction through ĝ2, set from eq. (1) as θg4 = J⁻¹.
+    for q in 0..2 {
+        let damping = if id.spring_deflection {
+            plant.b1[q] / plant.k1[q]
+        } else {
+            0.0
+        };
+        id.beta2[q] = damping;
+        id.gamma2[q] = damping
+            + if id.spring_deflection {
+                plant.f1[q] / plant.k1[q]
+            } else {
+                0.0
+            };
+    }
+    let id: Identifier = id.clone();
+    let periodic = id.periodic_regressors;
+    let spring = id.spring_deflection;
+    // ĝ2's bases: 1, cos θ2, cos² θ2 (D22) or z2 (Section IV).
+    let bases = if periodic { 3 } else { 1 };
+    // The Coriolis products (D22).
+    let cor = if periodic { 3 } else { 0 };
+    let n2 = 1 + 2 * bases + 7 + cor;
+    let n4 = 3 + 4;
+    let mut rel = [0.0; 4];
+    for o in 0..2 {
+        let mut a2 = DMatrix::zeros(n, n2);
+        let mut b2 = DVector::zeros(n);
+        let mut a4 = DMatrix::zeros(n, n4);
+        let mut b4 = DVector::zeros(n);
+        for (r, x) in xs.iter().enumerate() {
+            let d = model.derivative_at(&State::from_column_slice(x), [0.0, 0.0], payload);
+            let z = id.logistic_inputs(&Vec8::from_column_slice(x));
+            let zh2 = Identifier::regressor_h2(&z);
+            let c = x[1].cos();
+            let basis = [if periodic { 1.0 } else { z[1] }, c, c * c];
+            a2[(r, 0)] = -x[2 + o];
+            for q in 0..2 {
+                let next = if spring {
+                    x[4 + q] - x[q] + id.beta2[q] * x[6 + q] - id.gamma2[q] * x[2 + q]
+                } else {
+                    x[4 + q]
+                };
+                for k in 0..bases {
+                    a2[(r, 1 + 2 * k + q)] = basis[k] * next;
+                }
+            }
+            for k in 0..7 {
+                a2[(r, 1 + 2 * bases + k)] = if fit_h { zh2[k] } else { 0.0 };
+            }
+            if periodic {
+                let v = Identifier::coriolis(x[1].sin(), x[2], x[3]);
+                for k in 0..3 {
+                    a2[(r, 8 + 2 * bases + k)] = v[k];
+                }
+            }
+            b2[r] = d[2 + o];
+            let zh4 = Identifier::regressor_h4(&z, o);
+            a4[(r, 0)] = -x[6 + o];
+            a4[(r, 1)] = if spring { x[o] - x[4 + o] } else { 0.0 };
+            a4[(r, 2)] = if spring { x[2 + o] } else { 0.0 };
+            for k in 0..4 {
+                a4[(r, 3 + k)] = if fit_h { zh4[k] } else { 0.0 };
+            }
+            b4[r] = d[6 + o];
+        }
+        let w2 = solve_ridge(&a2, &b2, 1e-10);
+        let w4 = solve_ridge(&a4, &b4, 1e-10);
+        rel[o] = (&a2 * &w2 - &b2).norm() / b2.norm();
+        rel[2 + o] = (&a4 * &w4 - &b4).norm() / b4.norm();
+        let fitted = &mut p.identifier;
+        fitted.a[1][o] = w2[0];
+        for q in 0..2 {
+            fitted.theta_g[1][o][q] = w2[1 + q];
+            if periodic {
+                fitted.theta_g2c[o][q] = w2[3 + q];
+                fitted.theta_g2cc[o][q] = w2[5 + q];
+            }
+        }
+        for k in 0..7 {
+            fitted.theta_h2[o][k] = w2[1 + 2 * bases + k];
+        }
+        for k in 0..cor {
+            fitted.theta_v[o][k] = w2[8 + 2 * bases + k];
+        }
+        fitted.a[3][o] = w4[0];
+        fitted.k4[o] = w4[1];
+        fitted.b4[o] = w4[2];
+        for k in 0..4 {
+            fitted.theta_h4[o][k] = w4[3 + k];
         }
     }
     FitReport {

@@ -84,6 +84,7 @@ impl HodnnController {
             (p.deadband > 0.0 && e[0].amax() < p.deadband) || (p.pause_saturated && saturated);
         if !paused && e.iter().all(|v| v[0].is_finite() && v[1].is_finite()) {
             let z = m.z;
+            let x1 = [self.x_hat[0], self.x_hat[1]];
             let id0 = &self.identifier0;
             let id = &mut self.identifier;
             let lt = p.leak_to_initial;
@@ -136,13 +137,46 @@ impl HodnnController {
                     continue;
                 }
                 let old = id.theta_g[i];
-                let zr = Identifier::regressor_g(&z, i);
+                // What ĝ_i multiplies: x_(i+1)d, or the deflection x3d − x̂1 in row 2 (D21).
+                let deflection = i == 1 && id.spring_deflection;
+                let next = |q: usize| {
+                    if deflection {
+                        xd[1][q] - x1[q]
+                    } else {
+                        xd[i][q]
+                    }
+                };
+                let periodic = i == 1 && id.periodic_regressors;
+                let zr = if periodic {
+                    1.0
+                } else {
+                    Identifier::regressor_g(&z, i)
+                };
                 for o in 0..2 {
                     for q in 0..2 {
                         let t0 = if lt { id0.theta_g[i][o][q] } else { 0.0 };
                         id.theta_g[i][o][q] += dt
                             * p.gamma_g
-                            * (zr * e[i][o] * xd[i][q] - p.sigma_g * (id.theta_g[i][o][q] - t0));
+                            * (zr * e[i][o] * next(q) - p.sigma_g * (id.theta_g[i][o][q] - t0));
+                    }
+                }
+                if periodic {
+                    // The cos θ2 and cos² θ2 weights of ĝ2 (D22), with their regressors.
+                    let c = 2.0 * z[0] - 1.0;
+                    for o in 0..2 {
+                        for q in 0..2 {
+                            let g = e[1][o] * next(q);
+                            let (t0c, t0cc) = if lt {
+                                (id0.theta_g2c[o][q], id0.theta_g2cc[o][q])
+                            } else {
+                                (0.0, 0.0)
+                            };
+                            id.theta_g2c[o][q] +=
+                                dt * p.gamma_g * (c * g - p.sigma_g * (id.theta_g2c[o][q] - t0c));
+                            id.theta_g2cc[o][q] += dt
+                                * p.gamma_g
+                                * (c * c * g - p.sigma_g * (id.theta_g2cc[o][q] - t0cc));
+                        }
                     }
                 }
                 if p.g_projection && (i == 1 || i == 3) {

@@ -189,12 +189,17 @@ impl HodnnController {
         let value =
             |m: &JM<3>| Matrix2::new(m[0][0].c[0], m[0][1].c[0], m[1][0].c[0], m[1][1].c[0]);
         let slope = |j: usize| z0[j] * (1.0 - z0[j]) / id.kappa[3];
-        let df2_dx4 = Matrix2::new(
+        let mut df2_dx4 = Matrix2::new(
             id.theta_h2[0][7] * slope(6),
             id.theta_h2[0][8] * slope(7),
             id.theta_h2[1][7] * slope(6),
             id.theta_h2[1][8] * slope(7),
         );
+        if id.spring_deflection {
+            // ĝ2 acts on β∘x4 too (D21).
+            df2_dx4 +=
+                value(&g[1]) * Matrix2::from_diagonal(&Vector2::new(id.beta2[0], id.beta2[1]));
+        }
         let x4d_du = match (value(&g[2]).try_inverse(), value(&g[1]).try_inverse()) {
             (Some(g3_inv), Some(g2_inv)) => -(g3_inv * g2_inv * df2_dx4 * value(&g[3])),
             _ => Matrix2::from_element(f64::NAN),
@@ -268,8 +273,9 @@ impl HodnnController {
     /// Actual control u of (8), with the chosen treatment of the u-dependence of x4d.
     /// Returns u, the chain of (8) it came from and the u held in that chain's model flow.
     pub(crate) fn control_law(&self, z0: &[f64; 8]) -> (Vector2<f64>, Chain, Vector2<f64>) {
-        let u0 = if self.u_applied[0].is_finite() {
-            self.u_applied
+        let u0 = self.model_input();
+        let u0 = if u0[0].is_finite() && u0[1].is_finite() {
+            u0
         } else {
             Vector2::zeros()
         };
@@ -300,19 +306,27 @@ impl HodnnController {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::hodnn::test_support::busy_identifier;
+    use crate::hodnn::test_support::{busy_identifier, structured_identifier};
     use crate::hodnn::{HodnnParams, Vec8};
 
     #[test]
     fn the_chain_moves_affinely_with_the_u_of_the_model_flow() {
         // chain_at (x4d + ∂x4d/∂u Δu) against a full evaluation of (8) with the other u, with
         // every regressor weight non-zero, the VSC terms and both cross terms.
-        for cross_term in [CrossTerm::ModelTranspose, CrossTerm::PaperBound] {
+        for (cross_term, structured) in [
+            (CrossTerm::ModelTranspose, false),
+            (CrossTerm::PaperBound, false),
+            (CrossTerm::PaperBound, true),
+        ] {
             let mut p = HodnnParams::recommended();
             p.backstepping.cross_term = cross_term;
             p.backstepping.vsc_enabled = true;
             let mut c = HodnnController::new(p, 1e-3, 15.0);
-            c.identifier = busy_identifier();
+            c.identifier = if structured {
+                structured_identifier(true, true)
+            } else {
+                busy_identifier()
+            };
             for i in 0..4 {
                 c.k_vsc[i] = [[0.3, 0.1, 0.2, 0.05, 0.07]; 2];
             }

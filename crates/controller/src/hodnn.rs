@@ -34,7 +34,7 @@ use crate::adaptation::AdaptationParams;
 use crate::backstepping::BacksteppingParams;
 use crate::governor::{GovernorParams, GovernorState};
 use crate::identifier::Identifier;
-use crate::observer::{observer_chain_gain, LogisticCache, ObserverParams};
+use crate::observer::{extended_chain_gain, observer_chain_gain, LogisticCache, ObserverParams};
 use crate::supervisor::SupervisorParams;
 use nalgebra::{SMatrix, SVector, Vector2, Vector4};
 
@@ -115,6 +115,10 @@ flexible_joint_common::codec_struct! {
         /// `observer_gain_dt`.
         pub(crate) observer_gain: Vector4<f64>,
         pub(crate) observer_gain_dt: f64,
+        /// The extended state's gain (D23; 0 without it).
+        pub(crate) observer_gain5: f64,
+        /// The extended state ŵ (N·m): the torque the model misses (D23; 0 without it).
+        pub w_hat: Vector2<f64>,
         /// Whether the control law has run once (the jerk and u filters start from it).
         pub(crate) controlled: bool,
         /// u applied over the last sample (after saturation and optional filter).
@@ -136,7 +140,7 @@ impl HodnnController {
     /// A controller with the parameters `params`, sampled every `dt` seconds, its output
     /// saturated at ±`u_max`.
     pub fn new(params: HodnnParams, dt: f64, u_max: f64) -> Self {
-        let observer_gain = observer_chain_gain(&params.observer.poles, dt);
+        let (observer_gain, observer_gain5) = Self::chain_gains(&params, dt);
         HodnnController {
             dt,
             u_max,
@@ -153,6 +157,8 @@ impl HodnnController {
             jerk_filter: [[0.0; 2]; 2],
             observer_gain,
             observer_gain_dt: dt,
+            observer_gain5,
+            w_hat: Vector2::zeros(),
             controlled: false,
             u_applied: Vector2::zeros(),
             xd_prev: [Vector2::zeros(); 4],
@@ -215,7 +221,10 @@ impl HodnnController {
         // is not moved before the next prediction or correction, by their first evaluations).
         let z0 = self.identifier.logistic_inputs(&self.x_hat);
         self.logistic_cache = LogisticCache::new(self.x_hat, z0);
-        let (u_raw, chain, u_flow) = self.control_law(&z0);
+        let (v_raw, chain, u_flow) = self.control_law(&z0);
+        // The law's u is the model's input: the torque to put out is that minus ŵ (D23).
+        let w = self.w_hat;
+        let u_raw = v_raw - w;
         let lim = self.governor.factor.map(|factor| self.u_max * factor);
         let u_sat = Vector2::new(
             u_raw[0].clamp(-lim[0], lim[0]),
@@ -227,7 +236,7 @@ impl HodnnController {
             Vector2::new(f64::NAN, f64::NAN)
         };
         let u_adapt = if u_sat[0].is_finite() {
-            u_sat
+            u_sat + w
         } else {
             Vector2::zeros()
         };
@@ -236,7 +245,7 @@ impl HodnnController {
             .zip(lim)
             .any(|(v, lim)| v.is_nan() || v.abs() >= lim);
         let chain = self.chain_at(&chain, &u_flow, &u_adapt);
-        self.adaptation(&u_sat, &z0, &chain, dt, saturated);
+        self.adaptation(&u_adapt, &z0, &chain, dt, saturated);
         let u_out = if self.params.u_filter_tau > 0.0 && self.controlled {
             let a = dt / (self.params.u_filter_tau + dt);
             self.u_applied + (u_sat - self.u_applied) * a
@@ -251,8 +260,19 @@ impl HodnnController {
     /// changes).
     pub(crate) fn set_observer_gain(&mut self, dt: f64) {
         if dt != self.observer_gain_dt && dt > 0.0 {
-            self.observer_gain = observer_chain_gain(&self.params.observer.poles, dt);
+            (self.observer_gain, self.observer_gain5) = Self::chain_gains(&self.params, dt);
             self.observer_gain_dt = dt;
+        }
+    }
+
+    /// The observer's chain gains K1..K4 and, with the extended state (D23), K5.
+    fn chain_gains(params: &HodnnParams, dt: f64) -> (Vector4<f64>, f64) {
+        let o = &params.observer;
+        if o.disturbance_pole > 0.0 {
+            let k = extended_chain_gain(&o.poles, o.disturbance_pole, dt);
+            (Vector4::new(k[0], k[1], k[2], k[3]), k[4])
+        } else {
+            (observer_chain_gain(&o.poles, dt), 0.0)
         }
     }
 
@@ -384,6 +404,22 @@ pub(crate) mod test_support {
                 id.theta_h4[o][k] = 0.7 * ((5 * k + 2 * o) as f64).cos();
             }
         }
+        id
+    }
+
+    /// [`busy_identifier`] with the spring deflection (D21) and/or the regressors periodic in
+    /// θ2 (D22), every weight of those non-zero too.
+    pub(crate) fn structured_identifier(spring: bool, periodic: bool) -> Identifier {
+        let mut id = busy_identifier();
+        id.spring_deflection = spring;
+        id.periodic_regressors = periodic;
+        id.theta_g2c = [[0.7, -1.1], [0.4, 2.3]];
+        id.theta_g2cc = [[-0.3, 0.5], [0.9, -1.4]];
+        id.k4 = [4.4, 5.3];
+        id.b4 = [0.2, -0.15];
+        id.beta2 = [0.04, 0.05];
+        id.gamma2 = [0.09, 0.1];
+        id.theta_v = [[0.3, -0.6, 0.2], [-0.5, 0.4, 0.8]];
         id
     }
 

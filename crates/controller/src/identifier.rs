@@ -37,6 +37,32 @@ flexible_joint_common::codec_struct! {
         /// chain (relative degree 4), u no longer enters x4d, and the plant's B1(x2 − x4) path is
         /// left to the robustness margin.
         pub f2_motor_rate_terms: bool,
+        /// The spring deflection (not in the paper; docs/paper-notes.md D21): ĝ2 acts on
+        /// ξ3 − ξ1 (f̂2 gains the term −ĝ2 ξ1), f̂4 gains the motor-side spring k4∘(ξ1 − ξ3), and
+        /// the logistic inputs of the motor angles z5, z6 become those of the deflections
+        /// s((ξ3o − ξ1o)/κ3). Eq. (1) depends on the angles θ1, θ5 only through θ1 − θ5 and on
+        /// θ2 only through cos θ2, sin θ2: with the logistic inputs of the angles (Section IV)
+        /// the model cannot follow the arm beyond the envelope it was fitted in.
+        pub spring_deflection: bool,
+        /// Regressors periodic in θ2 and free of θ1 (not in the paper; D22): the angle inputs
+        /// z1, z2 become (1 + cos θ2)/2, (1 + sin θ2)/2, and ĝ2 = θg2 + θg2c cos θ2 +
+        /// θg2cc cos² θ2 (Section IV: ĝ2 = θg2·z2).
+        pub periodic_regressors: bool,
+        /// The weights of cos θ2 and cos² θ2 in ĝ2 (D22).
+        pub theta_g2c: [[f64; 2]; 2],
+        pub theta_g2cc: [[f64; 2]; 2],
+        /// k4o of the motor-side spring k4∘(ξ1 − ξ3) in f̂4 (D21).
+        pub k4: [f64; 2],
+        /// The link-side damping of the spring, with `spring_deflection` (D21): ĝ2 acts on
+        /// (ξ3 − ξ1) + β∘ξ4 − γ∘ξ2, β = B1/K1 (the spring's damping), γ = (B1 + F1)/K1 (with the
+        /// link's friction), per joint (s).
+        pub beta2: [f64; 2],
+        pub gamma2: [f64; 2],
+        /// b4o of the link-rate term b4∘ξ2 in f̂4 (D21; eq. (1): B2/J).
+        pub b4: [f64; 2],
+        /// Weights θv_o of the Coriolis and centrifugal products of eq. (1)'s V(x1, x2)x2 in
+        /// f̂2o, [sin ξ12·ξ21², sin ξ12·ξ21ξ22, sin ξ12·ξ22²] (D22, with `periodic_regressors`).
+        pub theta_v: [[f64; 3]; 2],
     }
 }
 
@@ -65,14 +91,51 @@ fn sub(x: &Vec8, i: usize) -> Vector2<f64> {
 }
 
 impl Identifier {
-    /// z_j = s(ξ_io / κ_i), j = 2i + o (the paper's z1..z8).
+    /// The network's inputs z1..z8: z_j = s(ξ_io / κ_i), j = 2i + o (the paper's); with
+    /// `spring_deflection` z5, z6 = s((ξ3o − ξ1o)/κ3); with `periodic_regressors` z1 =
+    /// (1 + cos ξ12)/2, z2 = (1 + sin ξ12)/2.
     #[inline]
     pub fn logistic_inputs(&self, x: &Vec8) -> [f64; 8] {
         let mut z = [0.0; 8];
         for j in 0..8 {
-            z[j] = logistic(x[j] / self.kappa[j / 2]);
+            z[j] = logistic(self.input_argument(x, j) / self.kappa[j / 2]);
+        }
+        if self.periodic_regressors {
+            let (s, c) = x[1].sin_cos();
+            z[0] = 0.5 * (1.0 + c);
+            z[1] = 0.5 * (1.0 + s);
         }
         z
+    }
+    /// The argument of logistic input j before its scale: ξ_j, or the deflection ξ3o − ξ1o for
+    /// z5, z6 with `spring_deflection`.
+    #[inline]
+    fn input_argument(&self, x: &Vec8, j: usize) -> f64 {
+        if self.spring_deflection && (j == 4 || j == 5) {
+            x[j] - x[j - 4]
+        } else {
+            x[j]
+        }
+    }
+    /// The Coriolis regressors [s ω1², s ω1ω2, s ω2²] of f̂2 (D22), s = sin ξ12, ω = ξ2.
+    /// Generic over the number type (f64 and jets).
+    #[inline]
+    pub fn coriolis<T: Copy + std::ops::Mul<Output = T>>(s: T, w1: T, w2: T) -> [T; 3] {
+        let sw1 = s * w1;
+        [sw1 * w1, sw1 * w2, s * w2 * w2]
+    }
+    /// ĝ2 at the inputs z: θg2·z2 (Section IV), or θg2 + θg2c c + θg2cc c², c = cos ξ12 = 2 z1 − 1
+    /// (`periodic_regressors`).
+    #[inline]
+    pub fn g2_at(&self, z: &[f64; 8]) -> Matrix2<f64> {
+        let t = &self.theta_g[1];
+        if self.periodic_regressors {
+            let c = 2.0 * z[0] - 1.0;
+            let (tc, tcc) = (&self.theta_g2c, &self.theta_g2cc);
+            Matrix2::from_fn(|o, p| t[o][p] + c * (tc[o][p] + c * tcc[o][p]))
+        } else {
+            Matrix2::from_fn(|o, p| t[o][p] * z[1])
+        }
     }
     /// z_h2o = [z1, z2, z3, z4, z3 z4, z3², z4², z7, z8] (Section IV).
     /// Generic over the number type so the jet path ([`Identifier::terms_jet`]) builds the
@@ -127,12 +190,30 @@ impl Identifier {
             }
             f[3][o] = -self.a[3][o] * x[6 + o] + s4;
         }
-        for i in 0..4 {
-            let r = Self::regressor_g(&z, i);
+        for i in [0, 2, 3] {
             for o in 0..2 {
                 for p in 0..2 {
-                    g[i][(o, p)] = self.theta_g[i][o][p] * r;
+                    g[i][(o, p)] = self.theta_g[i][o][p];
                 }
+            }
+        }
+        g[1] = self.g2_at(&z);
+        if self.periodic_regressors {
+            let cor = Self::coriolis(2.0 * z[1] - 1.0, x[2], x[3]);
+            for o in 0..2 {
+                let v = &self.theta_v[o];
+                f[1][o] += v[0] * cor[0] + v[1] * cor[1] + v[2] * cor[2];
+            }
+        }
+        if self.spring_deflection {
+            let (b, c) = (&self.beta2, &self.gamma2);
+            let v = Vector2::new(
+                b[0] * x[6] - c[0] * x[2] - x[0],
+                b[1] * x[7] - c[1] * x[3] - x[1],
+            );
+            f[1] += g[1] * v;
+            for o in 0..2 {
+                f[3][o] += self.k4[o] * (x[o] - x[4 + o]) + self.b4[o] * x[2 + o];
             }
         }
         ModelTerms { z, f, g }
@@ -162,7 +243,21 @@ impl Identifier {
     ) -> ([[JetN<N>; 2]; 4], [[[JetN<N>; 2]; 2]; 4]) {
         let mut z = [JetN::<N>::cst(0.0); 8];
         for j in 0..8 {
-            z[j] = (x[j] * (1.0 / self.kappa[j / 2])).logistic_from(z0[j]);
+            let arg = if self.spring_deflection && (j == 4 || j == 5) {
+                x[j] - x[j - 4]
+            } else {
+                x[j]
+            };
+            z[j] = (arg * (1.0 / self.kappa[j / 2])).logistic_from(z0[j]);
+        }
+        let mut cos2 = JetN::<N>::cst(0.0);
+        let mut cor = [JetN::<N>::cst(0.0); 3];
+        if self.periodic_regressors {
+            let (s, c) = x[1].sin_cos_from(2.0 * z0[1] - 1.0, 2.0 * z0[0] - 1.0);
+            z[0] = (c + JetN::cst(1.0)) * 0.5;
+            z[1] = (s + JetN::cst(1.0)) * 0.5;
+            cos2 = c;
+            cor = Self::coriolis(s, x[2], x[3]);
         }
         let zh2 = Self::regressor_h2(&z);
         let mut f = [[JetN::<N>::cst(0.0); 2]; 4];
@@ -185,12 +280,32 @@ impl Identifier {
         for i in 0..4 {
             for o in 0..2 {
                 for p in 0..2 {
-                    g[i][o][p] = if i == 1 {
-                        z[1] * self.theta_g[i][o][p]
-                    } else {
+                    g[i][o][p] = if i != 1 {
                         JetN::<N>::cst(self.theta_g[i][o][p])
+                    } else if self.periodic_regressors {
+                        (cos2 * self.theta_g2cc[o][p] + JetN::cst(self.theta_g2c[o][p])) * cos2
+                            + JetN::cst(self.theta_g[1][o][p])
+                    } else {
+                        z[1] * self.theta_g[i][o][p]
                     };
                 }
+            }
+        }
+        if self.periodic_regressors {
+            for o in 0..2 {
+                let v = &self.theta_v[o];
+                f[1][o] = f[1][o] + cor[0] * v[0] + cor[1] * v[1] + cor[2] * v[2];
+            }
+        }
+        if self.spring_deflection {
+            let (b, c) = (&self.beta2, &self.gamma2);
+            let v = [
+                x[6] * b[0] - x[2] * c[0] - x[0],
+                x[7] * b[1] - x[3] * c[1] - x[1],
+            ];
+            for o in 0..2 {
+                f[1][o] = f[1][o] + g[1][o][0] * v[0] + g[1][o][1] * v[1];
+                f[3][o] = f[3][o] + (x[o] - x[4 + o]) * self.k4[o] + x[2 + o] * self.b4[o];
             }
         }
         (f, g)

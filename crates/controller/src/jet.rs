@@ -73,6 +73,27 @@ impl<const N: usize> JetN<N> {
         }
         JetN { c: s }
     }
+    /// sin and cos of this jet v, given sin and cos of `v.c[0]` (no transcendental call): from
+    /// sin' = cos·v', cos' = −sin·v', coefficient k ≥ 1 of each is (1/k) Σ_(j=1..k) j v_j times
+    /// coefficient k − j of the other (with the sign for cos).
+    #[inline]
+    pub fn sin_cos_from(self, sin: f64, cos: f64) -> (Self, Self) {
+        let mut s = [0.0; N];
+        let mut c = [0.0; N];
+        s[0] = sin;
+        c[0] = cos;
+        for k in 1..N {
+            let (mut ds, mut dc) = (0.0, 0.0);
+            for j in 1..=k {
+                let jv = j as f64 * self.c[j];
+                ds += jv * c[k - j];
+                dc += jv * s[k - j];
+            }
+            s[k] = ds / k as f64;
+            c[k] = -dc / k as f64;
+        }
+        (JetN { c: s }, JetN { c })
+    }
     pub fn atan(self) -> Self {
         let w = Self::cst(1.0) / (Self::cst(1.0) + self * self);
         let mut d = [0.0; N];
@@ -260,6 +281,19 @@ mod tests {
                 1.5 / q,
                 -2.0 * 0.3 * 1.5 * 1.5 / (q * q) / 2.0
             ]
+        ));
+    }
+
+    #[test]
+    fn sine_and_cosine_match_their_closed_form_derivatives() {
+        // v(t) = 0.3 + 1.5 t + 0.4 t²: sin(v)' = cos(v) v', sin(v)'' = −sin(v) v'² + cos(v) v''.
+        let v = JetN::<3> { c: [0.3, 1.5, 0.4] };
+        let (s, c) = v.sin_cos_from(0.3f64.sin(), 0.3f64.cos());
+        let (s0, c0) = (0.3f64.sin(), 0.3f64.cos());
+        assert!(close(s, [s0, c0 * 1.5, (-s0 * 1.5 * 1.5 + c0 * 0.8) / 2.0]));
+        assert!(close(
+            c,
+            [c0, -s0 * 1.5, (-c0 * 1.5 * 1.5 - s0 * 0.8) / 2.0]
         ));
     }
 

@@ -10,7 +10,7 @@
 use crate::hodnn::{HodnnController, Vec8};
 use crate::output_derivatives::solve_output_derivative_system;
 use flexible_joint_common::rk4::rk4_step;
-use nalgebra::{Matrix4, Vector2, Vector4};
+use nalgebra::{Matrix4, SMatrix, SVector, Vector2, Vector4};
 
 flexible_joint_common::int_enum! {
     /// How the observer (7) is discretised.
@@ -45,6 +45,12 @@ flexible_joint_common::codec_struct! {
         /// Start the observer and the identifier at x̂1(0) = ξ1(0) = y(0), the first measurement
         /// (Section IV: all initial values zero, x̂(0) = 0; identical when the arm starts at θ = 0).
         pub init_from_y: bool,
+        /// The extended state (not in the paper; docs/paper-notes.md D23): a fifth pole (1/s) of
+        /// each joint's chain, that of an estimate ŵ of the torque the model misses (a
+        /// disturbance, or the share of u an arm of another input gain answers with), held
+        /// constant by the prediction, corrected with the innovation and added to u in the
+        /// model; the control law then puts out its u minus ŵ. 0 = none (the paper).
+        pub disturbance_pole: f64,
     }
 }
 
@@ -113,11 +119,47 @@ pub(crate) fn observer_chain_gain(poles: &[f64; 4], dt: f64) -> Vector4<f64> {
     phid * oinv * Vector4::new(0.0, 0.0, 0.0, 1.0)
 }
 
+/// The discrete current-estimator gain of the chain of four integrators extended by a constant
+/// (ζ1..ζ4 and the y⁽⁴⁾ the model misses): eig((I − K C) Φ) = exp(−p dt) for the five poles.
+pub(crate) fn extended_chain_gain(poles: &[f64; 4], pole5: f64, dt: f64) -> SVector<f64, 5> {
+    let h = dt;
+    let mut phi = SMatrix::<f64, 5, 5>::identity();
+    for r in 0..5 {
+        let mut term = 1.0;
+        for c in r + 1..5 {
+            term *= h / (c - r) as f64;
+            phi[(r, c)] = term;
+        }
+    }
+    let mut phid = SMatrix::<f64, 5, 5>::identity();
+    for p in poles.iter().chain(std::iter::once(&pole5)) {
+        phid *= phi - SMatrix::<f64, 5, 5>::identity() * (-p * dt).exp();
+    }
+    let mut c = nalgebra::RowSVector::<f64, 5>::zeros();
+    c[0] = 1.0;
+    let mut o = SMatrix::<f64, 5, 5>::zeros();
+    let mut cp = c * phi;
+    for r in 0..5 {
+        o.set_row(r, &cp);
+        cp *= phi;
+    }
+    let oinv = o.try_inverse().expect("observability");
+    let mut e = SVector::<f64, 5>::zeros();
+    e[4] = 1.0;
+    phid * oinv * e
+}
+
 impl HodnnController {
+    /// The input of the model: the torque put out plus the extended state's ŵ (D23).
+    #[inline]
+    pub(crate) fn model_input(&self) -> Vector2<f64> {
+        self.u_applied + self.w_hat
+    }
+
     /// Observer prediction over one sample with the model (5) and the held u (sampled), or
     /// integration of (7) with y and u held (continuous). RK4.
     pub(crate) fn observer_predict(&mut self, h: f64) {
-        let u = self.u_applied;
+        let u = self.model_input();
         let id = &self.identifier;
         let p = &self.params.observer;
         let y = self.y_prev;
@@ -160,14 +202,16 @@ impl HodnnController {
             // logistic inputs are in the cache.
             let cached = self.logistic_cache.get(&self.x_hat);
             self.jacobian = match (p.jacobian_step > 0.0, cached) {
-                (false, Some(z)) => {
-                    self.identifier
-                        .output_derivative_jacobian_at(&self.x_hat, z, &self.u_applied)
-                }
-                _ => {
-                    self.identifier
-                        .observer_jacobian(&self.x_hat, &self.u_applied, p.jacobian_step)
-                }
+                (false, Some(z)) => self.identifier.output_derivative_jacobian_at(
+                    &self.x_hat,
+                    z,
+                    &self.model_input(),
+                ),
+                _ => self.identifier.observer_jacobian(
+                    &self.x_hat,
+                    &self.model_input(),
+                    p.jacobian_step,
+                ),
             };
             self.jacobian_age = 0;
         }
@@ -181,6 +225,17 @@ impl HodnnController {
             }
         }
         self.diag.singular_jacobian_at = None;
+        if p.disturbance_pole > 0.0 {
+            // ŵ: the y⁽⁴⁾ the model misses, K5 (y − x̂1) per joint, through the model's input
+            // gain B = ∂y⁽⁴⁾/∂u = ĝ1 ĝ2 ĝ3 ĝ4 (D23).
+            let z = self.identifier.logistic_inputs(&self.x_hat);
+            let m = self.identifier.terms_at(&self.x_hat, z);
+            let b = m.g[0] * m.g[1] * m.g[2] * m.g[3];
+            let ds = Vector2::new(y[0] - self.x_hat[0], y[1] - self.x_hat[1]) * self.observer_gain5;
+            if let Some(binv) = b.try_inverse() {
+                self.w_hat += binv * ds;
+            }
+        }
         match solve_output_derivative_system(&jac, &dz) {
             Some(dx) => self.x_hat += dx,
             None => {

@@ -53,6 +53,9 @@ impl Identifier {
         z: [f64; 8],
         u: &Vector2<f64>,
     ) -> Mat8 {
+        if self.spring_deflection || self.periodic_regressors {
+            return self.structured_jacobian(x, z, u);
+        }
         let mut dz = [0.0; 8];
         let mut ddz = [0.0; 8];
         for j in 0..8 {
@@ -113,6 +116,160 @@ impl Identifier {
             hess[(6, 6)] = w[7] * ddz[6];
             hess[(7, 7)] = w[8] * ddz[7];
             d_f2_dot[p] = hess * flow + a.tr_mul(&a.row(2 + p).transpose());
+        }
+        let mut j = Mat8::zeros();
+        for o in 0..2 {
+            let a1 = self.a[0][o];
+            let g1 = self.theta_g[0][o];
+            let r1 = a.row(o).transpose();
+            let r2 = r1 * -a1 + a.row(2).transpose() * g1[0] + a.row(3).transpose() * g1[1];
+            let r3 = r2 * -a1 + d_f2_dot[0] * g1[0] + d_f2_dot[1] * g1[1];
+            j[(4 * o, o)] = 1.0;
+            j.set_row(4 * o + 1, &r1.transpose());
+            j.set_row(4 * o + 2, &r2.transpose());
+            j.set_row(4 * o + 3, &r3.transpose());
+        }
+        j
+    }
+    /// [`Identifier::output_derivative_jacobian`] for the spring deflection (D21) and the
+    /// regressors periodic in θ2 (D22): the same rows (ζ, F1, −a1 ζ̇ + ĝ1 F2, −a1 ζ̈ + ĝ1 Ḟ2), with
+    /// ∇F2 and the Hessian of F2 of that model: F2o = −a2o x2o + θh2oᵀ z_h2 + θv_oᵀ cor +
+    /// Σp ĝ2op(θ2) v_p, v = (x3 − x1) + β∘x4 − γ∘x2 (or v = x3 without the deflection).
+    fn structured_jacobian(&self, x: &Vec8, z: [f64; 8], u: &Vector2<f64>) -> Mat8 {
+        let periodic = self.periodic_regressors;
+        let spring = self.spring_deflection;
+        // First and second derivatives of each input z_j with respect to the state it depends
+        // on, `dep[j]` (and, for the deflection inputs z5, z6, minus that of x1o).
+        let mut dz = [0.0; 8];
+        let mut ddz = [0.0; 8];
+        let mut dep = [0, 1, 2, 3, 4, 5, 6, 7];
+        for j in 0..8 {
+            let inv = 1.0 / self.kappa[j / 2];
+            let slope = z[j] * (1.0 - z[j]);
+            dz[j] = slope * inv;
+            ddz[j] = slope * (1.0 - 2.0 * z[j]) * inv * inv;
+        }
+        let (c, s) = if periodic {
+            (2.0 * z[0] - 1.0, 2.0 * z[1] - 1.0)
+        } else {
+            (0.0, 0.0)
+        };
+        if periodic {
+            // z1 = (1 + cos θ2)/2, z2 = (1 + sin θ2)/2, both of x12.
+            dep[0] = 1;
+            dz[0] = -0.5 * s;
+            ddz[0] = -0.5 * c;
+            dz[1] = 0.5 * c;
+            ddz[1] = -0.5 * s;
+        }
+        let flow = self.flow_at(x, z, u);
+        // ∂v_p/∂x.
+        let mut dv = [[0.0; 8]; 2];
+        for p in 0..2 {
+            dv[p][4 + p] = 1.0;
+            if spring {
+                dv[p][p] = -1.0;
+                dv[p][6 + p] = self.beta2[p];
+                dv[p][2 + p] = -self.gamma2[p];
+            }
+        }
+        let v = |p: usize| -> f64 { (0..8).map(|k| dv[p][k] * x[k]).sum::<f64>() };
+        let vv = [v(0), v(1)];
+        // ĝ2 and its first two derivatives in θ2.
+        let t = &self.theta_g[1];
+        let (g, dg, ddg) = if periodic {
+            let (tc, tcc) = (&self.theta_g2c, &self.theta_g2cc);
+            (
+                Matrix2::from_fn(|o, p| t[o][p] + c * (tc[o][p] + c * tcc[o][p])),
+                Matrix2::from_fn(|o, p| -s * (tc[o][p] + 2.0 * tcc[o][p] * c)),
+                Matrix2::from_fn(|o, p| -c * tc[o][p] - 2.0 * tcc[o][p] * (c * c - s * s)),
+            )
+        } else {
+            (
+                Matrix2::from_fn(|o, p| t[o][p] * z[1]),
+                Matrix2::from_fn(|o, p| t[o][p] * dz[1]),
+                Matrix2::from_fn(|o, p| t[o][p] * ddz[1]),
+            )
+        };
+        let (w1, w2) = (x[2], x[3]);
+        let cor = [w1 * w1, w1 * w2, w2 * w2];
+        let mut a = Mat8::zeros();
+        let mut hess = [Mat8::zeros(), Mat8::zeros()];
+        for o in 0..2 {
+            a[(o, o)] = -self.a[0][o];
+            a[(4 + o, 4 + o)] = -self.a[2][o];
+            for p in 0..2 {
+                a[(o, 2 + p)] = self.theta_g[0][o][p];
+                a[(4 + o, 6 + p)] = self.theta_g[2][o][p];
+            }
+            // F4o = −a4o x4o + θh4oᵀ [z_o, z_(2+o), z_(4+o), z_(6+o)] + k4o (x1o − x3o)
+            //       + b4o x2o + (ĝ4 u)_o
+            let w4 = &self.theta_h4[o];
+            a[(6 + o, 6 + o)] -= self.a[3][o];
+            a[(6 + o, dep[o])] += w4[0] * dz[o];
+            a[(6 + o, 2 + o)] += w4[1] * dz[2 + o];
+            a[(6 + o, 4 + o)] += w4[2] * dz[4 + o];
+            if spring {
+                a[(6 + o, o)] -= w4[2] * dz[4 + o];
+                a[(6 + o, o)] += self.k4[o];
+                a[(6 + o, 4 + o)] -= self.k4[o];
+                a[(6 + o, 2 + o)] += self.b4[o];
+            }
+            a[(6 + o, 6 + o)] += w4[3] * dz[6 + o];
+            // F2o: its gradient (row 2 + o of A) and its Hessian.
+            let w = &self.theta_h2[o];
+            let h = &mut hess[o];
+            let r = 2 + o;
+            a[(r, r)] -= self.a[1][o];
+            a[(r, dep[0])] += w[0] * dz[0];
+            h[(dep[0], dep[0])] += w[0] * ddz[0];
+            a[(r, dep[1])] += w[1] * dz[1];
+            h[(dep[1], dep[1])] += w[1] * ddz[1];
+            let s3 = w[2] + w[4] * z[3] + 2.0 * w[5] * z[2];
+            let s4 = w[3] + w[4] * z[2] + 2.0 * w[6] * z[3];
+            a[(r, 2)] += s3 * dz[2];
+            a[(r, 3)] += s4 * dz[3];
+            h[(2, 2)] += s3 * ddz[2] + 2.0 * w[5] * dz[2] * dz[2];
+            h[(3, 3)] += s4 * ddz[3] + 2.0 * w[6] * dz[3] * dz[3];
+            h[(2, 3)] += w[4] * dz[2] * dz[3];
+            h[(3, 2)] += w[4] * dz[2] * dz[3];
+            a[(r, 6)] += w[7] * dz[6];
+            a[(r, 7)] += w[8] * dz[7];
+            h[(6, 6)] += w[7] * ddz[6];
+            h[(7, 7)] += w[8] * ddz[7];
+            if periodic {
+                let tv = &self.theta_v[o];
+                let q = tv[0] * cor[0] + tv[1] * cor[1] + tv[2] * cor[2];
+                let d2 = 2.0 * tv[0] * w1 + tv[1] * w2;
+                let d3 = tv[1] * w1 + 2.0 * tv[2] * w2;
+                a[(r, 1)] += c * q;
+                a[(r, 2)] += s * d2;
+                a[(r, 3)] += s * d3;
+                h[(1, 1)] -= s * q;
+                h[(1, 2)] += c * d2;
+                h[(2, 1)] += c * d2;
+                h[(1, 3)] += c * d3;
+                h[(3, 1)] += c * d3;
+                h[(2, 2)] += 2.0 * s * tv[0];
+                h[(3, 3)] += 2.0 * s * tv[2];
+                h[(2, 3)] += s * tv[1];
+                h[(3, 2)] += s * tv[1];
+            }
+            // Σp ĝ2op(θ2) v_p; ĝ2 depends on x12 only.
+            for p in 0..2 {
+                a[(r, 1)] += dg[(o, p)] * vv[p];
+                h[(1, 1)] += ddg[(o, p)] * vv[p];
+                for k in 0..8 {
+                    a[(r, k)] += g[(o, p)] * dv[p][k];
+                    let cross = dg[(o, p)] * dv[p][k];
+                    h[(1, k)] += cross;
+                    h[(k, 1)] += cross;
+                }
+            }
+        }
+        let mut d_f2_dot = [Vec8::zeros(); 2];
+        for p in 0..2 {
+            d_f2_dot[p] = hess[p] * flow + a.tr_mul(&a.row(2 + p).transpose());
         }
         let mut j = Mat8::zeros();
         for o in 0..2 {
@@ -189,7 +346,7 @@ pub(crate) fn solve_output_derivative_system(j: &Mat8, dz: &Vec8) -> Option<Vec8
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::hodnn::test_support::{busy_identifier, linear_params};
+    use crate::hodnn::test_support::{busy_identifier, linear_params, structured_identifier};
     use crate::hodnn::HodnnParams;
 
     #[test]
@@ -269,6 +426,10 @@ mod tests {
             (HodnnParams::recommended().identifier, 1.0),
             (busy_identifier(), 1.0),
             (busy_identifier(), -1.7),
+            (structured_identifier(true, true), 1.0),
+            (structured_identifier(true, true), -1.7),
+            (structured_identifier(true, false), 1.3),
+            (structured_identifier(false, true), -0.6),
         ];
         for (id, sign) in cases {
             let x = Vec8::from_column_slice(&[0.8, -0.4, 1.1, -0.7, 0.9, -0.2, 2.0, -1.5]) * sign;

@@ -119,6 +119,7 @@ impl HodnnController {
         };
         self.x_hat = Vec8::from_column_slice(&[y[0], y[1], r[0], r[1], y[0], y[1], r[0], r[1]]);
         self.xi = self.x_hat;
+        self.w_hat = Vector2::zeros();
         self.jacobian_age = 0;
         self.logistic_cache = LogisticCache::empty();
         self.diag.singular_jacobian_at = None;

@@ -1,0 +1,613 @@
+//! A scratch harness for tuning (not part of the deliverable): runs named scenarios of the plain
+//! Rust loop with any communication step and an external command, judged by the yardstick.
+//!
+//! cargo run --release -p flexible-joint-loop --example tune -- SCENARIO... [--trace T0:T1]
+
+use flexible_joint_common::rng::SplitMix64;
+use flexible_joint_controller::reference::ReferenceSource;
+use flexible_joint_controller::{ControllerParams, Measurement, SampledController};
+use flexible_joint_loop::closed_loop::{reference_spec, Judged, BARS};
+use flexible_joint_plant::{Plant, PlantParams};
+use flexible_joint_yardstick::{Figures, UserReference};
+
+type Command = Box<dyn Fn(f64) -> [f64; 2]>;
+
+#[derive(Clone, Copy)]
+enum Steps {
+    Fixed(f64),
+    Random(f64, f64, u64),
+}
+
+struct Scenario {
+    plant: PlantParams,
+    controller: ControllerParams,
+    stop: f64,
+    since: f64,
+    steps: Steps,
+    command: Option<Command>,
+}
+
+fn knob(name: &str) -> Option<String> {
+    std::env::var(name).ok()
+}
+
+fn knobs(c: &mut ControllerParams) {
+    // Overrides from the environment, for quick experiments: CSET="a=1;b=2" by the struct path.
+    if let Some(s) = knob("CSET") {
+        for kv in s.split(';').filter(|s| !s.is_empty()) {
+            let (k, v) = kv.split_once('=').expect("k=v");
+            let f = |i: usize| -> f64 { v.split(',').nth(i).unwrap().parse().unwrap() };
+            let b = v == "true" || v == "1";
+            let h = &mut c.hodnn;
+            match k {
+                "c" => h.backstepping.c = [f(0), f(1), f(2), f(3)],
+                "poles" => h.observer.poles = [f(0), f(1), f(2), f(3)],
+                "gov" => h.governor.enabled = b,
+                "err" => h.supervisor.error_limit = f(0),
+                "limit" => c.reference.limit = f(0),
+                "gamma_h" => h.adaptation.gamma_h = f(0),
+                "sigma_h" => h.adaptation.sigma_h = f(0),
+                "gamma_g" => h.adaptation.gamma_g = f(0),
+                "sigma_g" => h.adaptation.sigma_g = f(0),
+                "jerk" => h.backstepping.reference_jerk_tau = f(0),
+                "ufilt" => h.u_filter_tau = f(0),
+                "jac" => h.observer.jacobian_step = f(0),
+                "cross" => {
+                    h.backstepping.cross_term = match f(0) as i32 {
+                        0 => flexible_joint_controller::backstepping::CrossTerm::PaperBound,
+                        1 => flexible_joint_controller::backstepping::CrossTerm::ModelTranspose,
+                        _ => flexible_joint_controller::backstepping::CrossTerm::None,
+                    }
+                }
+                "pscale" => h.observer.poles = h.observer.poles.map(|p| p * f(0)),
+                "deriv" => {
+                    h.backstepping.derivative_mode = if f(0) > 0.5 {
+                        flexible_joint_controller::backstepping::DerivativeMode::ModelFlowSolve
+                    } else {
+                        flexible_joint_controller::backstepping::DerivativeMode::ModelFlowPrevU
+                    }
+                }
+                "poles_abs" => h.observer.poles = [f(0), f(1), f(2), f(3)],
+                "dpole" => h.observer.disturbance_pole = f(0),
+                "spring" => h.identifier.spring_deflection = b,
+                "periodic" => h.identifier.periodic_regressors = b,
+                "fit" => {
+                    // fit=PAYLOAD[,FIT_H]: refit the identifier for its structure.
+                    let fit_h = v.split(',').nth(1).is_some_and(|x| x == "1");
+                    let r = flexible_joint_loop::fit::fit(
+                        h,
+                        &PlantParams::paper(),
+                        4000,
+                        7,
+                        f(0),
+                        fit_h,
+                    );
+                    if knob("SHOWFIT").is_some() {
+                        eprintln!(
+                            "fit residuals {:?}\n{:?}",
+                            r.relative_residual, h.identifier
+                        );
+                    }
+                }
+                _ => panic!("unknown knob {k}"),
+            }
+        }
+    }
+}
+
+fn base(atan: f64) -> (PlantParams, ControllerParams) {
+    let mut p = PlantParams::paper();
+    p.disturbance.atan_gain = atan;
+    let mut c = ControllerParams::default_configuration();
+    knobs(&mut c);
+    (p, c)
+}
+
+fn scenario(name: &str) -> Scenario {
+    let (plant, controller) = base(0.01);
+    let (head, tail) = name.split_once('@').unwrap_or((name, ""));
+    let steps = match tail {
+        "" => Steps::Fixed(1e-3),
+        "r" => Steps::Random(5e-4, 2e-3, 1),
+        t => Steps::Fixed(t.parse::<f64>().unwrap() * 1e-3),
+    };
+    let mut s = Scenario {
+        plant,
+        controller,
+        stop: 40.0,
+        since: 0.0,
+        steps,
+        command: None,
+    };
+    let external = |s: &mut Scenario, stop: f64, since: f64, f: Command| {
+        s.controller.reference.source = ReferenceSource::External;
+        s.stop = stop;
+        s.since = since;
+        s.command = Some(f);
+    };
+    if let Some(v) = knob("PAYLOAD") {
+        s.plant.payload.factor = v.parse().unwrap();
+    }
+    if let Some(v) = knob("ATAN") {
+        s.plant.disturbance.atan_gain = v.parse().unwrap();
+    }
+    match head {
+        "headline" => {}
+        "printed" => s.plant.disturbance.atan_gain = 1.0,
+        "sq24" => {
+            s.controller.reference.amplitude = 24.0;
+            s.stop = 42.0;
+            s.since = 32.0;
+        }
+        "step3" => external(&mut s, 20.0, 10.0, Box::new(|_| [3.0, -3.0])),
+        h if h.starts_with("step") => {
+            let a: f64 = h[4..].parse().unwrap();
+            external(&mut s, 20.0, 10.0, Box::new(move |_| [a, -a]))
+        }
+        "ramp" => external(
+            &mut s,
+            32.0,
+            22.0,
+            Box::new(|t| {
+                let top = 4.0 * std::f64::consts::PI;
+                let r = if t < 10.0 {
+                    top * t / 10.0
+                } else if t < 20.0 {
+                    top * (20.0 - t) / 10.0
+                } else {
+                    0.0
+                };
+                [r, 0.0]
+            }),
+        ),
+        "sine" => external(
+            &mut s,
+            30.0,
+            20.0,
+            Box::new(|t| {
+                use std::f64::consts::PI;
+                if t < 15.0 {
+                    [
+                        8.0 * (2.0 * PI * t / 12.0).sin(),
+                        -6.0 * (2.0 * PI * t / 9.0).sin(),
+                    ]
+                } else {
+                    [0.0, 0.0]
+                }
+            }),
+        ),
+        _ => panic!("unknown scenario {head}"),
+    }
+    s
+}
+
+/// A line of a --cases file of fmu-cosim (the robustness study's draws).
+fn case_line(line: &str) -> Scenario {
+    let (plant, controller) = base(0.01);
+    let mut s = Scenario {
+        plant,
+        controller,
+        stop: 40.0,
+        since: 0.0,
+        steps: Steps::Fixed(1e-3),
+        command: None,
+    };
+    let w: Vec<&str> = line.split_whitespace().collect();
+    let mut step = String::new();
+    let mut seed = 1u64;
+    let mut i = 0;
+    while i < w.len() {
+        match w[i] {
+            "--order" => {}
+            "--step" => step = w[i + 1].to_string(),
+            "--step-seed" => seed = w[i + 1].parse().unwrap(),
+            "--set" => {
+                let (k, v) = w[i + 1].split_once('=').unwrap();
+                let x: f64 = v.parse().unwrap();
+                let p = &mut s.plant;
+                let ix = |k: &str| -> usize {
+                    k[k.len() - 2..k.len() - 1].parse::<usize>().unwrap() - 1
+                };
+                match k {
+                    "plant.payload.factor" => p.payload.factor = x,
+                    "plant.payload.first_on" => p.payload.first_on = x,
+                    "plant.payload.duration" => p.payload.duration = x,
+                    "plant.payload.period" => p.payload.period = x,
+                    "plant.disturbance.sin_gain" => p.disturbance.sin_gain = x,
+                    "plant.disturbance.atan_gain" => p.disturbance.atan_gain = x,
+                    "plant.noise.seed" => p.noise.seed = x as i64,
+                    "plant.M.m11_const" => p.m11_const = x,
+                    "plant.M.m11_cos" => p.m11_cos = x,
+                    "plant.M.m12_cos" => p.m12_cos = x,
+                    "plant.M.m12_const" => p.m12_const = x,
+                    "plant.M.m22" => p.m22 = x,
+                    "plant.V.coefficient" => p.v_coeff = x,
+                    "controller.reference.amplitude" => s.controller.reference.amplitude = x,
+                    "controller.reference.period" => s.controller.reference.period = x,
+                    k if k.starts_with("plant.K1[") => p.k1[ix(k)] = x,
+                    k if k.starts_with("plant.K2[") => p.k2[ix(k)] = x,
+                    k if k.starts_with("plant.J[") => p.j[ix(k)] = x,
+                    k if k.starts_with("plant.F1[") => p.f1[ix(k)] = x,
+                    k if k.starts_with("plant.F2[") => p.f2[ix(k)] = x,
+                    k if k.starts_with("plant.B1[") => p.b1[ix(k)] = x,
+                    k if k.starts_with("plant.B2[") => p.b2[ix(k)] = x,
+                    _ => panic!("unknown --set {k}"),
+                }
+            }
+            o => panic!("unknown option {o}"),
+        }
+        i += 2;
+    }
+    s.steps = match step.split_once(':') {
+        Some((a, b)) => Steps::Random(a.parse().unwrap(), b.parse().unwrap(), seed),
+        None => Steps::Fixed(step.parse().unwrap()),
+    };
+    s
+}
+
+/// Every line of a cases file on two threads: the counts and the runs outside.
+fn study(file: &str, verbose: bool) {
+    let text = std::fs::read_to_string(file).unwrap();
+    let lines: Vec<String> = text.lines().map(String::from).collect();
+    let limit: usize = knob("LIMIT").map_or(lines.len(), |v| v.parse().unwrap());
+    let lines = &lines[..limit.min(lines.len())];
+    let threads: usize = knob("THREADS").map_or(2, |v| v.parse().unwrap());
+    let results: Vec<(usize, (Judged, Extra))> = std::thread::scope(|sc| {
+        let handles: Vec<_> = (0..threads)
+            .map(|k| {
+                sc.spawn(move || {
+                    (k..lines.len())
+                        .step_by(threads)
+                        .map(|i| (i, run_x(&case_line(&lines[i]), None)))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        let mut all: Vec<_> = handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect();
+        all.sort_by_key(|r| r.0);
+        all
+    });
+    let (mut w1, mut w2, mut div, mut moved) = (0, 0, 0, 0);
+    let mut why = [0usize; 5];
+    let (mut se, mut st, mut s0, mut runs_edge_only) = (0, 0, 0, 0);
+    for (i, (m, x)) in &results {
+        se += x.sat_edge;
+        st += x.sat_total;
+        s0 += x.sat_start;
+        if x.sat_total > 0 && x.sat_total == x.sat_edge {
+            runs_edge_only += 1;
+        }
+        w1 += m.within(&BARS, 1.0) as usize;
+        w2 += m.within(&BARS, 2.0) as usize;
+        div += m.diverged() as usize;
+        moved += m.reference_moved() as usize;
+        if !m.within(&BARS, 2.0) {
+            let mx = |a: [f64; 2]| a[0].max(a[1]);
+            why[0] += (mx(m.saturated) > 0.0) as usize;
+            why[1] += (mx(m.du_per_ms) > 0.04) as usize;
+            why[2] += (mx(m.rms) > 0.01) as usize;
+            why[3] += (mx(m.max_after_settle) > 0.04) as usize;
+            why[4] += m.reference_moved() as usize;
+            if verbose {
+                show(&format!("run {i}"), m);
+                println!("    {x:?}");
+            }
+        }
+    }
+    println!("saturated points {st}, within 0.1 s after a payload edge {se}, before 2 s {s0}; runs saturated only there {runs_edge_only}");
+    println!(
+        "{} runs: within bars {w1}, within 2x {w2}, diverged {div}, moved {moved}; outside by sat {} du {} rms {} max {} moved {}",
+        results.len(),
+        why[0],
+        why[1],
+        why[2],
+        why[3],
+        why[4]
+    );
+}
+
+/// The loop of fmu-cosim (Gauss-Seidel; the controller's outputs depend on no input of the
+/// same instant), any steps, an external command held over each step.
+fn run(s: &Scenario, trace: Option<(f64, f64)>) -> Judged {
+    run_x(s, trace).0
+}
+
+#[derive(Default, Clone, Copy, Debug)]
+struct Extra {
+    sat_total: u32,
+    sat_edge: u32,
+    sat_start: u32,
+}
+
+fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
+    let mut extra = Extra::default();
+    let oracle = knob("ORACLE").is_some();
+    let base_fit: f64 = knob("ORACLE").map_or(1.3, |v| v.parse().unwrap_or(1.3));
+    let id0 = &s.controller.hodnn.identifier;
+    let (g2_0, g2c_0, g2cc_0) = (id0.theta_g[1], id0.theta_g2c, id0.theta_g2cc);
+    let mut last_scale = 1.0;
+    let mut edge = -1.0;
+    let mut plant = Plant::new(s.plant.clone());
+    let mut c = SampledController::new(s.controller.clone());
+    let mut figures = Figures::new(c.params.u_max).since(s.since);
+    let y0 = *plant.state();
+    let mut reference =
+        UserReference::new(reference_spec(&c.params.reference), 0.0, [y0[0], y0[1]]);
+    let mut rng = match s.steps {
+        Steps::Random(_, _, seed) => SplitMix64::new(seed),
+        _ => SplitMix64::new(0),
+    };
+    let mut t = 0.0;
+    let mut k = 0u64;
+    loop {
+        let x = *plant.state();
+        let y = [x[0], x[1]];
+        let command = s.command.as_ref().map_or([0.0; 2], |f| f(t));
+        let u = c.state.output;
+        let r = reference.at(t);
+        reference.hold(command);
+        let scale = plant.params.payload.scale(t);
+        if scale != last_scale {
+            edge = t;
+            last_scale = scale;
+        }
+        if u.iter().any(|v| v.abs() >= c.params.u_max) {
+            extra.sat_total += 1;
+            if edge >= 0.0 && t - edge < 0.1 {
+                extra.sat_edge += 1;
+            }
+            if t < 2.0 {
+                extra.sat_start += 1;
+            }
+        }
+        figures.add(t, y, u, c.state.theta_d, r);
+        if let Some((a, b)) = trace {
+            if t >= a && t <= b {
+                let h = &c.state.hodnn;
+                println!(
+                    "{t:.4} e {:+.5} {:+.5} u {:+8.3} {:+8.3} w {:+7.3} {:+7.3} xh {:.3?} x {:.3?} lam {:.2?}",
+                    y[0] - r[0],
+                    y[1] - r[1],
+                    u[0],
+                    u[1],
+                    h.w_hat[0],
+                    h.w_hat[1],
+                    h.x_hat.as_slice(),
+                    x.as_slice(),
+                    h.governor.factor
+                );
+            }
+        }
+        if s.stop - t <= 1e-12 * s.stop.max(1.0) {
+            break;
+        }
+        let h = match s.steps {
+            Steps::Fixed(h) => h,
+            Steps::Random(lo, hi, _) => lo + (hi - lo) * rng.uniform(),
+        };
+        let h = if t + h > s.stop - 1e-9 { s.stop - t } else { h };
+        if oracle {
+            let f = base_fit / plant.params.payload.scale(t);
+            let id = &mut c.state.hodnn.identifier;
+            id.theta_g[1] = g2_0.map(|r| r.map(|v| v * f));
+            id.theta_g2c = g2c_0.map(|r| r.map(|v| v * f));
+            id.theta_g2cc = g2cc_0.map(|r| r.map(|v| v * f));
+        }
+        if c.advance(t, h, &Measurement { y, command }).is_err() {
+            return (figures.judged(false), extra);
+        }
+        plant.set_input(u);
+        if plant.step(h).is_err() {
+            return (figures.judged(false), extra);
+        }
+        k += 1;
+        t = match s.steps {
+            Steps::Fixed(h0) if t + h < s.stop - 1e-9 => k as f64 * h0,
+            _ => t + h,
+        };
+    }
+    (figures.judged(true), extra)
+}
+
+fn show(name: &str, m: &Judged) {
+    let v = if m.within(&BARS, 1.0) {
+        "1x"
+    } else if m.within(&BARS, 2.0) {
+        "2x"
+    } else if m.diverged() {
+        "DIV"
+    } else {
+        "out"
+    };
+    println!(
+        "{name:14} {v:3} rms {:.4}/{:.4} max {:.4}/{:.4} sat {:.4}/{:.4} du {:.4}/{:.4} stray {:.2e}/{:.2e}",
+        m.rms[0],
+        m.rms[1],
+        m.max_after_settle[0],
+        m.max_after_settle[1],
+        m.saturated[0],
+        m.saturated[1],
+        m.du_per_ms[0],
+        m.du_per_ms[1],
+        m.stray[0],
+        m.stray[1]
+    );
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut trace = None;
+    let mut names = vec![];
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        if a == "--trace" {
+            let v = it.next().unwrap();
+            let (x, y) = v.split_once(':').unwrap();
+            trace = Some((x.parse().unwrap(), y.parse().unwrap()));
+        } else {
+            names.push(a.clone());
+        }
+    }
+    if names.first().map(String::as_str) == Some("study") {
+        study(&names[1], names.len() > 2);
+        return;
+    }
+    if let Some(spec) = names.first().and_then(|n| n.strip_prefix("case:")) {
+        let (file, i) = spec.rsplit_once(':').unwrap();
+        let line = std::fs::read_to_string(file)
+            .unwrap()
+            .lines()
+            .nth(i.parse().unwrap())
+            .unwrap()
+            .to_string();
+        let m = run(&case_line(&line), trace);
+        show(spec, &m);
+        return;
+    }
+    if names.first().map(String::as_str) == Some("fitres") {
+        for (label, b1, v, f1) in [
+            ("all", 1.0, 1.0, 1.0),
+            ("no B1", 0.0, 1.0, 1.0),
+            ("no V", 1.0, 0.0, 1.0),
+            ("no B1,V,F1", 0.0, 0.0, 0.0),
+        ] {
+            let mut pp = PlantParams::paper();
+            pp.b1 = pp.b1.map(|x| x * b1);
+            pp.b2 = pp.b2.map(|x| x * b1);
+            pp.v_coeff *= v;
+            pp.f1 = pp.f1.map(|x| x * f1);
+            for fit_h in [false, true] {
+                let mut c = ControllerParams::default_configuration();
+                c.hodnn.identifier.spring_deflection = true;
+                c.hodnn.identifier.periodic_regressors = true;
+                let r = flexible_joint_loop::fit::fit(&mut c.hodnn, &pp, 4000, 7, 1.3, fit_h);
+                println!("{label:12} fit_h {fit_h}: {:?}", r.relative_residual);
+            }
+        }
+        return;
+    }
+    if names.first().map(String::as_str) == Some("score") {
+        score(&names[1..]);
+        return;
+    }
+    if names.first().map(String::as_str) == Some("compare") {
+        compare();
+        return;
+    }
+    if names.is_empty() {
+        names = [
+            "headline",
+            "headline@4",
+            "headline@r",
+            "printed",
+            "sq24",
+            "step3",
+            "ramp",
+            "sine",
+        ]
+        .map(String::from)
+        .to_vec();
+    }
+    for n in &names {
+        let s = scenario(n);
+        let m = run(&s, trace);
+        show(n, &m);
+    }
+}
+
+/// How far a run is from the bars: the largest of its figures over its bar (1 = at the bar),
+/// 10 + for a sample at ±u_max, 100 for a moved reference or a divergence.
+fn badness(m: &Judged) -> f64 {
+    if m.diverged() || m.reference_moved() {
+        return 100.0;
+    }
+    let mut b: f64 = 0.0;
+    for j in 0..2 {
+        b = b
+            .max(m.rms[j] / BARS.rms)
+            .max(m.max_after_settle[j] / BARS.max_after_settle)
+            .max(m.du_per_ms[j] / BARS.du_per_ms);
+        if m.saturated[j] > 0.0 {
+            b = b.max(10.0 + 1000.0 * m.saturated[j]);
+        }
+    }
+    if b.is_nan() {
+        100.0
+    } else {
+        b
+    }
+}
+
+/// score SCENARIO,... CASES_FILE N: one line, the named scenarios' badness and the first N
+/// cases of the file, on two threads.
+fn score(args: &[String]) {
+    let scen: Vec<String> = args[0].split(',').map(String::from).collect();
+    let file = &args[1];
+    let n: usize = args[2].parse().unwrap();
+    let lines: Vec<String> = std::fs::read_to_string(file)
+        .unwrap()
+        .lines()
+        .take(n)
+        .map(String::from)
+        .collect();
+    let jobs: Vec<Result<String, String>> = scen
+        .iter()
+        .cloned()
+        .map(Ok)
+        .chain(lines.iter().cloned().map(Err))
+        .collect();
+    let threads = 2;
+    let jobs = &jobs;
+    let mut results: Vec<(usize, f64)> = std::thread::scope(|sc| {
+        let hs: Vec<_> = (0..threads)
+            .map(|k| {
+                sc.spawn(move || {
+                    (k..jobs.len())
+                        .step_by(threads)
+                        .map(|i| {
+                            let s = match &jobs[i] {
+                                Ok(name) => scenario(name),
+                                Err(line) => case_line(line),
+                            };
+                            (i, badness(&run(&s, None)))
+                        })
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        hs.into_iter().flat_map(|h| h.join().unwrap()).collect()
+    });
+    results.sort_by_key(|r| r.0);
+    let b: Vec<f64> = results.iter().map(|r| r.1).collect();
+    let ns = scen.len();
+    let within = |v: &[f64]| v.iter().filter(|b| **b <= 2.0).count();
+    let cost: f64 = b.iter().map(|x| (x - 1.0).max(0.0).powi(2) + 0.1 * x).sum();
+    let named: Vec<String> = scen
+        .iter()
+        .zip(&b)
+        .map(|(n, v)| format!("{n}={v:.2}"))
+        .collect();
+    println!(
+        "cost {cost:.2} scen2x {}/{} cases2x {}/{} | {}",
+        within(&b[..ns]),
+        ns,
+        within(&b[ns..]),
+        b.len() - ns,
+        named.join(" ")
+    );
+}
+
+#[allow(dead_code)]
+fn compare() {
+    let s = scenario("headline");
+    let m = flexible_joint_loop::closed_loop::simulate(
+        &mut Plant::new(s.plant.clone()),
+        &mut SampledController::new(s.controller.clone()),
+        40.0,
+        0.0,
+    );
+    show("simulate()", &m);
+}
