@@ -84,6 +84,8 @@
     <Integer name="output_timing" start="0" min="0" max="1"
              description="Which observer state u uses: 0 = the state predicted with the model to the instant u is put out (u for t+h computed at the end of the step from t), 1 = the state corrected at t (one step of computational delay; for comparison)"/>
     <Real name="u_max" unit="N.m" start="15" paper="15" min="0" description="Input saturation limit +-u_max"/>
+    <Real name="u_slew_rate" deviation="D24" unit="N.m/s" start="210" paper="0" min="0"
+          description="The largest change of the torque put out per second (0 = none): an actuator slew limit, which the observer is told (the torque it predicts with is the one put out)"/>
     <Real name="error_threshold" unit="rad" start="1" min="0"
           description="Tracking error abs(y - theta_d) that raises tracking_alarm and a warning"/>
 
@@ -95,7 +97,7 @@
             description="Amplitude of the zero-mean square wave (theta_d = amplitude/pole^3 = 1.25 rad)"/>
       <Real name="reference.period" unit="s" start="20" paper="20" min="0" description="Period of the square wave"/>
       <Real name="reference.pole" unit="1/s" start="2" paper="2" min="0" description="Pole p of the prefilter 1/(s+p)^3"/>
-      <Real name="reference.limit" unit="rad" start="2" paper="0" deviation="D17" min="0"
+      <Real name="reference.limit" unit="rad" start="0" paper="0" deviation="D17" min="0"
             description="The prefilter's input is clamped so that abs(theta_d) stays within this (0 = no limit): the envelope the identifier's model was fitted in; a warning the first time the reference passes it"/>
       <Boolean name="reference.init_from_y" start="true" paper="false" deviation="D18"
                description="The prefilter starts at rest at the first measurement, theta_d(0) = y(0) (Section IV: at 0; identical when the arm starts at 0)"/>
@@ -105,7 +107,7 @@
       <!-- The identifier (4)-(5): xi'_i = f^_i + g^_i xi_(i+1), f^_io = -a_io xi_io + theta_hio^T z_hio, g^_iop = theta_giop^T z_giop. -->
       <Struct field="identifier" type="Identifier">
         <Real name="identifier.a" size="4,2" unit="1/s"
-              start="0 0 0.1815624918413956 1.479939603384679 0 0 3.452623238694103 4.286702584535317"
+              start="0 0 0.002097423308290965 0.008613030823281879 0 0 3.4707274012945417 4.214285714161346"
               paper="15" deviation="D1 D1 D2 D2 D1 D1 D2 D2"
               description="a_{I}{J} of eq. (5)"/>
         <Real name="identifier.kappa" size="4" unit="rad rad/s rad rad/s" start="8 2 4 4" paper="1" deviation="D4" min="1e-9"
@@ -127,10 +129,10 @@
               unitNote="g^1 x2 is dx1: rad/s from rad/s, so g^1 is dimensionless"
               description="Initial weight of g^1{I}{J} = theta * 1"/>
         <Real name="identifier.theta_g2" size="2,2" field="theta_g[1]" unit="1/s2"
-              start="3.3120658356870494 -5.6584973259252545 -5.589933430945459 29.619826472839407"
+              start="1.9963165727767258 -2.002391453411323 -1.9884557967071688 15.110066868555728"
               paper="6 -5 2 20" deviation="D3"
               unitNote="g^2 x3 is dx2: rad/s2 from a motor angle in rad, with g^2 = theta_g2 z2 and z2 dimensionless: 1/s2"
-              description="Initial weight of g^2{I}{J} = theta * z2"/>
+              description="Initial weight of g^2{I}{J} = theta * z2 (Section IV), or the constant term of g^2{I}{J} with identifier.periodic_regressors"/>
         <Real name="identifier.theta_g3" size="2,2" field="theta_g[2]" unit="1" start="1 0 0 1" paper="0" deviation="D1"
               description="Initial weight of g^3{I}{J} = theta * 1"/>
         <Real name="identifier.theta_g4" size="2,2" field="theta_g[3]" unit="rad/(kg.m2)"
@@ -139,25 +141,25 @@
               description="Initial weight of g^4{I}{J} = theta * 1"/>
         <Boolean name="identifier.f2_motor_rate_terms" start="true" paper="true"
                  description="Keep z7, z8 (motor rates) in the regressors of f^2"/>
-        <Boolean name="identifier.spring_deflection" start="false" paper="false"
+        <Boolean name="identifier.spring_deflection" deviation="D21" start="true" paper="false"
                  description="The spring deflection (D21): g^2 acts on xi3 - xi1 (f^2 gains -g^2 xi1), f^4 gains the motor-side spring k4 (xi1 - xi3), and the logistic inputs of the motor angles become those of the deflections s((xi3 - xi1)/kappa3). Eq. (1) depends on theta1, theta5 only through theta1 - theta5"/>
-        <Boolean name="identifier.periodic_regressors" start="false" paper="false"
+        <Boolean name="identifier.periodic_regressors" deviation="D22" start="true" paper="false"
                  description="Regressors periodic in theta2 and free of theta1 (D22): z1 = (1 + cos xi12)/2, z2 = (1 + sin xi12)/2, and g^2 = theta_g2 + theta_g2c cos xi12 + theta_g2cc cos^2 xi12 (Section IV: g^2 = theta_g2 z2)"/>
-        <Real name="identifier.theta_g2c" size="2,2" unit="1/s2" start="0" paper="0"
+        <Real name="identifier.theta_g2c" deviation="D22" size="2,2" unit="1/s2" start="0.008589967067185426 -2.65382363961861 -2.691001435985234 5.305096689989432" paper="0"
               description="Initial weight of cos(theta2) in g^2{I}{J} (identifier.periodic_regressors)"/>
-        <Real name="identifier.theta_g2cc" size="2,2" unit="1/s2" start="0" paper="0"
+        <Real name="identifier.theta_g2cc" deviation="D22" size="2,2" unit="1/s2" start="0.4907718170530269 -0.4750406936249711 -0.5206256500676918 3.629145343992987" paper="0"
               description="Initial weight of cos(theta2)^2 in g^2{I}{J} (identifier.periodic_regressors)"/>
-        <Real name="identifier.beta2" size="2" unit="s" start="0" paper="0"
+        <Real name="identifier.beta2" deviation="D21" size="2" unit="s" start="0.04 0.04" paper="0"
               description="Damping beta{I} of the spring of joint {I} in the row of the link rates: g^2 acts on (xi3 - xi1) + beta (xi4) - gamma (xi2) (identifier.spring_deflection; eq. (1): B1/K1)"/>
-        <Real name="identifier.gamma2" size="2" unit="s" start="0" paper="0"
+        <Real name="identifier.gamma2" deviation="D21" size="2" unit="s" start="0.09 0.09" paper="0"
               description="Damping gamma{I} of the link rate of joint {I} in what g^2 acts on (identifier.spring_deflection; eq. (1): (B1 + F1)/K1)"/>
-        <Real name="identifier.b4" size="2" unit="1/s" start="0" paper="0"
+        <Real name="identifier.b4" deviation="D21" size="2" unit="1/s" start="0.18422202714844607 0.2142857141352989" paper="0"
               description="Link-rate term b4{I} xi2{I} of f^4{I} (identifier.spring_deflection; eq. (1): B2/J)"/>
-        <Real name="identifier.theta_v" size="2,3" unit="1" start="0" paper="0"
+        <Real name="identifier.theta_v" deviation="D22" size="2,3" unit="1" start="0.18450458028238836 0.36833342083880743 0.17992299676952705 -1.3833584582904153 -0.3768926446660889 -0.17569525107990536" paper="0"
               labels="sin(theta2)*dtheta1^2 sin(theta2)*dtheta1*dtheta2 sin(theta2)*dtheta2^2 sin(theta2)*dtheta1^2 sin(theta2)*dtheta1*dtheta2 sin(theta2)*dtheta2^2"
               unitNote="weights of products of two rates (rad2/s2) in f^2 (rad/s2): 1/rad"
               description="Weight of {label} in f^2{I}: the Coriolis and centrifugal terms of eq. (1) (identifier.periodic_regressors)"/>
-        <Real name="identifier.k4" size="2" unit="1/s2" start="0" paper="0"
+        <Real name="identifier.k4" deviation="D21" size="2" unit="1/s2" start="4.413373639287327 5.357142856806956" paper="0"
               description="Motor-side spring k4{I} of f^4{I}: k4 (xi1{I} - xi3{I}) (identifier.spring_deflection)"/>
       </Struct>
 
@@ -170,22 +172,22 @@
               description="Observer gain l{I} of eq. (7), used when observer.mode = 0"/>
         <Real name="observer.eta" unit="1" start="0.1" paper="0.1" min="1e-9" max="1"
               description="Observer high-gain parameter eta of eq. (7), used when observer.mode = 0"/>
-        <Real name="observer.pole" size="4" field="poles" unit="1/s" start="150 180 210 240" min="1e-9" deviation="D5"
+        <Real name="observer.pole" size="4" field="poles" unit="1/s" start="178.5 214.2 249.9 285.6" min="1e-9" deviation="D5"
               description="Pole {I} of the sampled observer's output-derivative chain, -observer.pole[{I}] (used when observer.mode = 1; deviation D5)"/>
         <Real name="observer.jacobian_step" unit="1" start="0" min="0"
               unitNote="one step for every state, each in its own unit (rad or rad/s)"
               description="Jacobian of H^ in the observer (7): 0 = analytic (exact); a positive value = central differences of H^ with this step (a cross-check, 16 evaluations of H^ per sample)"/>
         <Integer name="observer.jacobian_period" start="1" min="1" max="1000"
                  description="Recompute the observer's Jacobian of H^ every this many samples (eq. (7): every sample, 1; larger values trade accuracy of the correction for speed, see docs/performance.md)"/>
-        <Real name="observer.disturbance_pole" unit="1/s" start="0" paper="0" min="0"
+        <Real name="observer.disturbance_pole" deviation="D23" unit="1/s" start="0" paper="0" min="0"
               description="The extended state (D23): the fifth pole of each joint's output-derivative chain, that of an estimate w^ of the torque the model misses (a disturbance, or the share of u an arm of another input gain answers with); the model gets u + w^, the control law puts out its u - w^ (0 = none)"/>
         <Boolean name="observer.init_from_y" start="true" paper="false" deviation="D10"
-                 description="Start the observer and the identifier at x^1(0) = xi1(0) = y(0), the first measurement (Section IV: all initial values zero; identical when the arm starts at theta = 0)"/>
+                 description="Start the observer and the identifier at x^1(0) = xi1(0) = y(0), the first measurement, and with identifier.spring_deflection the motor angles there too, x^3(0) = xi3(0) = y(0) (Section IV: all initial values zero; identical when the arm starts at theta = 0)"/>
       </Struct>
 
       <!-- Backstepping with the smooth VSC terms (8). -->
       <Struct field="backstepping" type="BacksteppingParams">
-        <Real name="backstepping.c" size="4" unit="1/s" start="12 6 5 4" paper="50" deviation="D6" min="0"
+        <Real name="backstepping.c" size="4" unit="1/s" start="4.97 17.9 17.2 3.6" paper="50" deviation="D6" min="0"
               description="Backstepping gain c{I} of eq. (8)"/>
         <Real name="backstepping.mu" size="4" unit="rad rad/s rad rad/s" start="0.1" paper="0.1" min="1e-12"
               unitNote="atan(e_i/mu_i) in phi of eq. (8) needs a dimensionless argument: mu_i has the unit of e_i"
@@ -199,11 +201,11 @@
               description="Bound g_3U{I}{J} of abs(g_3{I}{J}) in the cross term of eq. (8)"/>
         <Integer name="backstepping.cross_term" start="0" paper="0" min="0" max="2"
                  description="Cross term of eq. (8): 0 = g_(i-1)U e_(i-1) as printed, 1 = g^_(i-1)^T e_(i-1), 2 = none"/>
-        <Integer name="backstepping.derivative_mode" start="0" min="0" max="1"
+        <Integer name="backstepping.derivative_mode" start="1" min="0" max="1"
                  description="How the derivatives of the virtual controls in eq. (8) are formed (the paper does not say): 0 = exact along the model flow with the previous u, 1 = the same with one Newton step on the algebraic loop in u"/>
         <Boolean name="backstepping.vsc_enabled" start="false" paper="true" deviation="D7"
                  description="Smooth variable structure terms K^T phi of eq. (8) and their adaptation (9)"/>
-        <Real name="backstepping.reference_jerk_tau" unit="s" start="0.02" paper="0" deviation="D8" min="0"
+        <Real name="backstepping.reference_jerk_tau" unit="s" start="0.0138" paper="0" deviation="D8" min="0"
               description="Time constant of the critically damped filter on the reference jerk used in the feed-forward of x4d and u (0 = none)"/>
       </Struct>
 
@@ -255,7 +257,7 @@
               description="Largest abs(y - x^1) before x^ is re-initialised from y (and abs(y - zeta) before xi is re-synchronised to x^)"/>
         <Real name="supervisor.rate_limit" unit="rad/s" start="1000" min="0"
               description="Largest estimated link or motor rate abs(x^2), abs(x^4) before x^ is re-initialised from y"/>
-        <Real name="supervisor.error_limit" unit="rad" start="0.1" paper="0" deviation="D14" min="0"
+        <Real name="supervisor.error_limit" unit="rad" start="0" paper="0" deviation="D14" min="0"
               description="Tracking restart (0 = off): when abs(y - theta_d) exceeds this at a sample, the weights go back to their initial values and the reference restarts from the arm (theta_d = y, its rate = x^2)"/>
         <Real name="supervisor.holdoff" unit="s" start="0.2" min="0"
               description="The least time between two tracking restarts"/>
@@ -265,7 +267,7 @@
 
       <!-- The loop-gain governor, not in the paper. -->
       <Struct field="governor" type="GovernorParams">
-        <Boolean name="governor.enabled" start="true" paper="false" deviation="D19"
+        <Boolean name="governor.enabled" start="false" paper="false" deviation="D19"
                  description="Loop-gain governor: while the chatter level of u1 or u2 (the mean of abs(du)/dt over governor.window) is above governor.threshold, the input gain of that joint that the control law (8) divides by (its row of g^4) is raised by a factor lambda (input_gain_factor1, input_gain_factor2): u/lambda is put out, the law saturating at +-lambda*u_max; the observer keeps g^4 and sees the torque put out. lambda returns to 1 otherwise. Each episode logged with the time and counted in supervisor_actions"/>
         <Real name="governor.threshold" unit="N.m/s" start="500" min="0"
               description="The chatter level mean abs(du)/dt above which lambda rises (500 N.m/s = 0.5 N.m per 1 ms sample)"/>

@@ -68,6 +68,7 @@ fn knobs(c: &mut ControllerParams) {
                     }
                 }
                 "poles_abs" => h.observer.poles = [f(0), f(1), f(2), f(3)],
+                "slew" => c.u_slew_rate = f(0),
                 "dpole" => h.observer.disturbance_pole = f(0),
                 "spring" => h.identifier.spring_deflection = b,
                 "periodic" => h.identifier.periodic_regressors = b,
@@ -127,6 +128,9 @@ fn scenario(name: &str) -> Scenario {
     };
     if let Some(v) = knob("PAYLOAD") {
         s.plant.payload.factor = v.parse().unwrap();
+    }
+    if let Some(v) = knob("NOISESEED") {
+        s.plant.noise.seed = v.parse().unwrap();
     }
     if let Some(v) = knob("ATAN") {
         s.plant.disturbance.atan_gain = v.parse().unwrap();
@@ -489,8 +493,42 @@ fn main() {
         }
         return;
     }
+    if names.first().map(String::as_str) == Some("csvstudy") {
+        let text = std::fs::read_to_string(&names[1]).unwrap();
+        let cases = flexible_joint_loop::study::read_csv(&text).unwrap();
+        let n: usize = knob("LIMIT").map_or(cases.len(), |v| v.parse().unwrap());
+        let (_, c) = base(0.01);
+        let res = flexible_joint_loop::study::run_cases(&cases[..n], &c, 2);
+        let w2 = res.iter().filter(|m| m.within(&BARS, 2.0)).count();
+        let div = res.iter().filter(|m| m.diverged()).count();
+        println!("{n} runs: within 2x {w2}, diverged {div}");
+        return;
+    }
     if names.first().map(String::as_str) == Some("score") {
         score(&names[1..]);
+        return;
+    }
+    if names.first().map(String::as_str) == Some("printfit") {
+        let (_, c) = base(0.01);
+        let id = &c.hodnn.identifier;
+        let j = |v: &[f64]| {
+            v.iter()
+                .map(|x| format!("{x:?}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
+        println!("identifier.a {}", j(&id.a.concat()));
+        println!("identifier.theta_g2 {}", j(&id.theta_g[1].concat()));
+        println!("identifier.theta_g2c {}", j(&id.theta_g2c.concat()));
+        println!("identifier.theta_g2cc {}", j(&id.theta_g2cc.concat()));
+        println!("identifier.theta_g4 {}", j(&id.theta_g[3].concat()));
+        println!("identifier.k4 {}", j(&id.k4));
+        println!("identifier.beta2 {}", j(&id.beta2));
+        println!("identifier.gamma2 {}", j(&id.gamma2));
+        println!("identifier.b4 {}", j(&id.b4));
+        println!("identifier.theta_v {}", j(&id.theta_v.concat()));
+        println!("identifier.theta_h2 {}", j(&id.theta_h2.concat()));
+        println!("identifier.theta_h4 {}", j(&id.theta_h4.concat()));
         return;
     }
     if names.first().map(String::as_str) == Some("compare") {

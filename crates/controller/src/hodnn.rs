@@ -435,6 +435,9 @@ pub(crate) mod test_support {
     /// of ĝ2 = θg2·z2 sits at s(0) = 1/2 because κ1 is huge.
     pub(crate) fn linear_params() -> HodnnParams {
         let mut p = HodnnParams::recommended();
+        // Section IV's structure: ĝ2 on ξ3 (no deflection), logistic angle inputs.
+        p.identifier.spring_deflection = false;
+        p.identifier.periodic_regressors = false;
         p.identifier.a = [[0.0; 2]; 4];
         p.identifier.theta_h2 = [[0.0; 9]; 2];
         p.identifier.theta_h4 = [[0.0; 4]; 2];

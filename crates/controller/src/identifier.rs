@@ -436,8 +436,10 @@ mod tests {
         for i in [0, 2, 3] {
             assert_eq!(Identifier::regressor_g(&z, i), 1.0);
         }
-        // z_j = s(ξ/κ): s(0) = 1/2, s(κ ln 3) = 3/4, symmetric, no overflow far out.
-        let id = HodnnParams::recommended().identifier;
+        // z_j = s(ξ/κ): s(0) = 1/2, s(κ ln 3) = 3/4, symmetric, no overflow far out (Section
+        // IV's structure, the default's scales).
+        let mut id = HodnnParams::paper().identifier;
+        id.kappa = HodnnParams::recommended().identifier.kappa;
         let mut x = Vec8::zeros();
         x[6] = 4.0 * 3f64.ln();
         x[7] = -1e6;
@@ -458,5 +460,46 @@ mod tests {
             .flatten()
             .flatten()
             .all(|j| j.c.iter().all(|c| c.is_finite())));
+    }
+}
+
+#[cfg(test)]
+mod structured_tests {
+    use super::*;
+    use crate::hodnn::HodnnParams;
+
+    #[test]
+    fn the_default_model_is_free_of_theta1_periodic_in_theta2_and_acts_on_the_deflection() {
+        // D21, D22: shifting θ1 and θ5 together, or θ2 and θ6 by a whole turn, changes nothing
+        // in the model's flow; the angle inputs follow cos θ2, sin θ2; the deflection inputs
+        // θm − θ.
+        let id = HodnnParams::recommended().identifier;
+        assert!(id.spring_deflection && id.periodic_regressors);
+        let x = Vec8::from_column_slice(&[0.3, -0.8, 1.1, -0.4, 1.0, -0.2, 2.0, -1.5]);
+        let u = Vector2::new(0.7, -0.3);
+        let f = id.flow(&x, &u);
+        let mut turned = x;
+        turned[0] += 4.0 * std::f64::consts::PI; // two turns of θ1, and its motor with it
+        turned[4] += 4.0 * std::f64::consts::PI;
+        turned[1] += 2.0 * std::f64::consts::PI; // one turn of θ2 and its motor
+        turned[5] += 2.0 * std::f64::consts::PI;
+        let g = id.flow(&turned, &u);
+        assert!((f - g).amax() < 1e-9 * f.amax(), "{f} {g}");
+        let z = id.logistic_inputs(&x);
+        assert!((z[0] - 0.5 * (1.0 + (-0.8f64).cos())).abs() < 1e-15);
+        assert!((z[1] - 0.5 * (1.0 + (-0.8f64).sin())).abs() < 1e-15);
+        assert!((z[4] - logistic((1.0 - 0.3) / id.kappa[2])).abs() < 1e-15);
+        // The same model with the Section IV structure is not invariant: the test can fail.
+        let mut plain = id.clone();
+        plain.spring_deflection = false;
+        plain.periodic_regressors = false;
+        let (f, g) = (plain.flow(&x, &u), plain.flow(&turned, &u));
+        assert!((f - g).amax() > 1e-3 * f.amax());
+        // The jets of the trajectory agree with the flow at their first coefficient.
+        let xj = id.trajectory_jets(&x, &id.logistic_inputs(&x), &u);
+        let flow = id.flow(&x, &u);
+        for i in 0..8 {
+            assert!((xj[i].c[1] - flow[i]).abs() < 1e-12 * (1.0 + flow[i].abs()));
+        }
     }
 }

@@ -50,7 +50,9 @@ mod tests {
     fn the_presets_carry_the_declared_values() {
         let d = ControllerParams::default_configuration();
         let p = ControllerParams::paper_literal();
-        assert_eq!(d.hodnn.backstepping.c, [12.0, 6.0, 5.0, 4.0]);
+        assert_eq!(d.hodnn.backstepping.c, [4.97, 17.9, 17.2, 3.6]);
+        assert!(d.hodnn.identifier.spring_deflection && d.hodnn.identifier.periodic_regressors);
+        assert!(!p.hodnn.identifier.spring_deflection && !p.hodnn.identifier.periodic_regressors);
         assert_eq!(p.hodnn.backstepping.c, [50.0; 4]);
         assert_eq!(d.hodnn.identifier.theta_g[3][1][1], 71.42857142857143);
         assert_eq!(p.hodnn.identifier.theta_g[1], [[6.0, -5.0], [2.0, 20.0]]);

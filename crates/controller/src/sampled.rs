@@ -55,6 +55,9 @@ flexible_joint_common::codec_struct! {
         pub output_timing: OutputTiming,
         /// ±u_max (Section IV: 15 N·m).
         pub u_max: f64,
+        /// The largest change of the torque put out per second (N·m/s; 0 = none, the paper;
+        /// docs/paper-notes.md D24): an actuator's slew limit, which the observer is told.
+        pub u_slew_rate: f64,
         /// |θi − θdi| above which the tracking alarm is raised (rad).
         pub error_threshold: f64,
         /// θd: the square wave of Section IV or an external command, through the prefilter.
@@ -471,8 +474,14 @@ impl SampledController {
             // governor acts: the law then saturates at ±λ·u_max).
             let previous = s.output;
             let mut saturated = false;
+            let slew = if p.u_slew_rate > 0.0 && s.samples > 0 {
+                p.u_slew_rate * dt_u
+            } else {
+                f64::INFINITY
+            };
             for (o, raw) in raw.iter().enumerate() {
                 let u = (raw / s.hodnn.governor.factor[o]).clamp(-p.u_max, p.u_max);
+                let u = u.clamp(previous[o] - slew, previous[o] + slew);
                 saturated |= u.abs() >= p.u_max;
                 s.output[o] = u;
             }

@@ -143,6 +143,11 @@ impl HodnnController {
             for (o, &y) in y.iter().enumerate() {
                 self.x_hat[o] = y;
                 self.xi[o] = y;
+                if self.identifier.spring_deflection {
+                    // The motors start aligned with the links (no deflection, D21).
+                    self.x_hat[4 + o] = y;
+                    self.xi[4 + o] = y;
+                }
             }
         }
         // The backward difference of y for a re-initialisation (0 across a jump of y, which is

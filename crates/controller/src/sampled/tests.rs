@@ -79,7 +79,11 @@ fn the_u_put_out_at_an_instant_is_fixed_before_its_measurement_arrives() {
 
 /// A controller after one step, its supervisor on.
 fn started() -> (SampledController, Measurement) {
-    let mut c = default_controller();
+    started_with(ControllerParams::default_configuration())
+}
+
+fn started_with(p: ControllerParams) -> (SampledController, Measurement) {
+    let mut c = SampledController::new(p);
     let m = still([0.1, -0.2]);
     c.advance(0.0, 0.001, &m).unwrap();
     (c, m)
@@ -184,7 +188,11 @@ fn without_the_supervisor_a_failure_is_reported_and_nothing_changes() {
 
 #[test]
 fn the_tracking_error_stays_within_its_limit_through_restarts() {
-    let (mut c, _) = started();
+    // The tracking restart (D14) is off by default: switched on here.
+    let mut p = ControllerParams::default_configuration();
+    assert_eq!(p.hodnn.supervisor.error_limit, 0.0);
+    p.hodnn.supervisor.error_limit = 0.1;
+    let (mut c, _) = started_with(p);
     let limit = c.params.hodnn.supervisor.error_limit;
     c.state.hodnn.identifier.theta_h2[0][0] += 3.0; // adapted weights the restart undoes
                                                     // The arm and the observer agree (no innovation); only the reference is far away.
@@ -246,7 +254,10 @@ fn the_identifier_output_stays_near_the_measurement() {
 
 #[test]
 fn the_reference_stays_within_its_limit_and_starts_at_the_arm() {
+    // The reference limit (D17) is off by default: switched on here.
     let mut p = ControllerParams::default_configuration();
+    assert_eq!(p.reference.limit, 0.0);
+    p.reference.limit = 2.0;
     p.reference.source = ReferenceSource::External;
     let limit = p.reference.limit;
     let mut c = SampledController::new(p);
@@ -344,7 +355,11 @@ fn a_reinitialisation_takes_the_rates_from_the_difference_of_y() {
 #[test]
 fn the_governor_divides_the_torque_by_its_factor_and_keeps_the_full_range() {
     let m = still([0.1, -0.2]);
-    let (mut a, _) = started();
+    // The governor (D19) on, the slew limit (D24) off: the factor alone divides the torque.
+    let mut p = ControllerParams::default_configuration();
+    p.hodnn.governor.enabled = true;
+    p.u_slew_rate = 0.0;
+    let (mut a, _) = started_with(p);
     let mut b = a.clone();
     b.state.hodnn.governor.factor = [2.0, 4.0];
     a.advance(0.001, 0.001, &m).unwrap();
@@ -363,18 +378,25 @@ fn the_governor_divides_the_torque_by_its_factor_and_keeps_the_full_range() {
     // Far from the reference the law saturates at ±λ·u_max: the arm still gets ±u_max.
     // (The reference at 0, not restarted at the arm.)
     let mut p = ControllerParams::default_configuration();
+    p.hodnn.governor.enabled = true;
     p.hodnn.supervisor.error_limit = 0.0;
     p.reference.init_from_y = false;
     let mut c = SampledController::new(p);
     c.state.hodnn.governor.factor = [2.0, 4.0];
-    c.advance(0.0, 0.001, &still([-5.0, 5.0])).unwrap();
-    assert_eq!(c.state.output, [15.0, -15.0]);
+    c.advance(0.0, 0.001, &still([-5.0, 2.5])).unwrap();
+    // Joint 1: the law asks for more than 2 × 15 N·m, the arm gets 15 N·m.
+    assert_eq!(c.state.output[0], 15.0);
     assert!(c.state.saturated);
 }
 
 #[test]
 fn a_chattering_torque_starts_a_governor_episode_logged_as_a_supervisor_action() {
+    // The governor (D19) is off by default: switched on here, and the slew limit (D24), which
+    // keeps a torque from chattering at all, off.
     let mut p = ControllerParams::default_configuration();
+    assert!(!p.hodnn.governor.enabled);
+    p.hodnn.governor.enabled = true;
+    p.u_slew_rate = 0.0;
     p.hodnn.supervisor.error_limit = 0.0;
     let mut c = SampledController::new(p.clone());
     c.advance(0.0, 0.001, &still([0.0, 0.0])).unwrap();
@@ -446,4 +468,43 @@ fn a_square_wave_edge_inside_a_step_is_taken_at_its_time() {
             "{coarse:?} vs {fine:?}"
         );
     }
+}
+
+#[test]
+fn the_torque_put_out_changes_at_most_by_the_slew_rate_and_the_observer_is_told() {
+    let p = ControllerParams::default_configuration();
+    let slew = p.u_slew_rate;
+    assert!(slew > 0.0);
+    // The arm at rest at the reference (an external command of 0), then its measured angles
+    // jump by 0.05 rad: the law answers with a jump of u.
+    let run = |slew: f64| {
+        let mut q = p.clone();
+        q.u_slew_rate = slew;
+        q.reference.source = crate::reference::ReferenceSource::External;
+        let mut c = SampledController::new(q);
+        let mut out = vec![];
+        for k in 0..20 {
+            let y = if k < 5 { [0.0, 0.0] } else { [0.05, -0.05] };
+            c.advance(k as f64 * 0.002, 0.002, &still(y)).unwrap();
+            out.push(c.state.output);
+            assert_eq!(
+                c.state.hodnn.u_applied,
+                nalgebra::Vector2::new(c.state.output[0], c.state.output[1])
+            );
+        }
+        out
+    };
+    let limited = run(slew);
+    for w in limited.windows(2) {
+        for j in 0..2 {
+            assert!((w[1][j] - w[0][j]).abs() <= slew * 0.002 * (1.0 + 1e-12) + 1e-12);
+        }
+    }
+    // Without the limit the same law jumps by more than the limit allows at some step.
+    let free = run(0.0);
+    assert!(
+        free.windows(2)
+            .any(|w| (0..2).any(|j| (w[1][j] - w[0][j]).abs() > 2.0 * slew * 0.002)),
+        "{free:?}"
+    );
 }
