@@ -97,9 +97,9 @@ fn study_cell(params: &ControllerParams, cases: &[study::Case]) -> String {
 }
 
 /// The identifier refitted for its structure, as the default's weights were (fit.rs, 4000
-/// states, seed 7, M and V ×1.14).
+/// states, seed 7, M and V ×1.49).
 fn refit(p: &mut ControllerParams) {
-    fit(&mut p.hodnn, &PlantParams::paper(), 4000, 7, 1.14, false);
+    fit(&mut p.hodnn, &PlantParams::paper(), 4000, 7, 1.49, false);
 }
 
 fn main() {

@@ -84,7 +84,7 @@
     <Integer name="output_timing" start="0" min="0" max="1"
              description="Which observer state u uses: 0 = the state predicted with the model to the instant u is put out (u for t+h computed at the end of the step from t), 1 = the state corrected at t (one step of computational delay; for comparison)"/>
     <Real name="u_max" unit="N.m" start="15" paper="15" min="0" description="Input saturation limit +-u_max"/>
-    <Real name="u_slew_rate" deviation="D24" unit="N.m/s" start="210" paper="0" min="0"
+    <Real name="u_slew_rate" deviation="D24" unit="N.m/s" start="274" paper="0" min="0"
           description="The largest change of the torque put out per second (0 = none): an actuator slew limit, which the observer is told (the torque it predicts with is the one put out)"/>
     <Real name="error_threshold" unit="rad" start="1" min="0"
           description="Tracking error abs(y - theta_d) that raises tracking_alarm and a warning"/>
@@ -107,7 +107,7 @@
       <!-- The identifier (4)-(5): xi'_i = f^_i + g^_i xi_(i+1), f^_io = -a_io xi_io + theta_hio^T z_hio, g^_iop = theta_giop^T z_giop. -->
       <Struct field="identifier" type="Identifier">
         <Real name="identifier.a" size="4,2" unit="1/s"
-              start="0 0 0.002097423308290965 0.008613030823281879 0 0 3.4707274012945417 4.214285714161346"
+              start="0 0 0.0014900868266694684 0.0069269332703745376 0 0 3.4707274012945417 4.214285714161346"
               paper="15" deviation="D1 D1 D2 D2 D1 D1 D2 D2"
               description="a_{I}{J} of eq. (5)"/>
         <Real name="identifier.kappa" size="4" unit="rad rad/s rad rad/s" start="8 2 4 4" paper="1" deviation="D4" min="1e-9"
@@ -129,7 +129,7 @@
               unitNote="g^1 x2 is dx1: rad/s from rad/s, so g^1 is dimensionless"
               description="Initial weight of g^1{I}{J} = theta * 1"/>
         <Real name="identifier.theta_g2" size="2,2" field="theta_g[1]" unit="1/s2"
-              start="1.9963165727767258 -2.002391453411323 -1.9884557967071688 15.110066868555728"
+              start="1.5269359683976704 -1.5331793260294257 -1.5193509691221314 11.56213263938569"
               paper="6 -5 2 20" deviation="D3"
               unitNote="g^2 x3 is dx2: rad/s2 from a motor angle in rad, with g^2 = theta_g2 z2 and z2 dimensionless: 1/s2"
               description="Initial weight of g^2{I}{J} = theta * z2 (Section IV), or the constant term of g^2{I}{J} with identifier.periodic_regressors"/>
@@ -145,9 +145,9 @@
                  description="The spring deflection (D21): g^2 acts on xi3 - xi1 (f^2 gains -g^2 xi1), f^4 gains the motor-side spring k4 (xi1 - xi3), and the logistic inputs of the motor angles become those of the deflections s((xi3 - xi1)/kappa3). Eq. (1) depends on theta1, theta5 only through theta1 - theta5"/>
         <Boolean name="identifier.periodic_regressors" deviation="D22" start="true" paper="false"
                  description="Regressors periodic in theta2 and free of theta1 (D22): z1 = (1 + cos xi12)/2, z2 = (1 + sin xi12)/2, and g^2 = theta_g2 + theta_g2c cos xi12 + theta_g2cc cos^2 xi12 (Section IV: g^2 = theta_g2 z2)"/>
-        <Real name="identifier.theta_g2c" deviation="D22" size="2,2" unit="1/s2" start="0.008589967067185426 -2.65382363961861 -2.691001435985234 5.305096689989432" paper="0"
+        <Real name="identifier.theta_g2c" deviation="D22" size="2,2" unit="1/s2" start="0.008080826441760046 -2.029700335770299 -2.064165984384191 4.056329999060673" paper="0"
               description="Initial weight of cos(theta2) in g^2{I}{J} (identifier.periodic_regressors)"/>
-        <Real name="identifier.theta_g2cc" deviation="D22" size="2,2" unit="1/s2" start="0.4907718170530269 -0.4750406936249711 -0.5206256500676918 3.629145343992987" paper="0"
+        <Real name="identifier.theta_g2cc" deviation="D22" size="2,2" unit="1/s2" start="0.3774203939503454 -0.3610294797164633 -0.4063128030196368 2.772238087103777" paper="0"
               description="Initial weight of cos(theta2)^2 in g^2{I}{J} (identifier.periodic_regressors)"/>
         <Real name="identifier.beta2" deviation="D21" size="2" unit="s" start="0.04 0.04" paper="0"
               description="Damping beta{I} of the spring of joint {I} in the row of the link rates: g^2 acts on (xi3 - xi1) + beta (xi4) - gamma (xi2) (identifier.spring_deflection; eq. (1): B1/K1)"/>
@@ -155,7 +155,7 @@
               description="Damping gamma{I} of the link rate of joint {I} in what g^2 acts on (identifier.spring_deflection; eq. (1): (B1 + F1)/K1)"/>
         <Real name="identifier.b4" deviation="D21" size="2" unit="1/s" start="0.18422202714844607 0.2142857141352989" paper="0"
               description="Link-rate term b4{I} xi2{I} of f^4{I} (identifier.spring_deflection; eq. (1): B2/J)"/>
-        <Real name="identifier.theta_v" deviation="D22" size="2,3" unit="1" start="0.18450458028238836 0.36833342083880743 0.17992299676952705 -1.3833584582904153 -0.3768926446660889 -0.17569525107990536" paper="0"
+        <Real name="identifier.theta_v" deviation="D22" size="2,3" unit="1" start="0.18485699816209972 0.3680095446939158 0.17981737272328568 -1.384315185093338 -0.376786874072502 -0.17505355510331208" paper="0"
               labels="sin(theta2)*dtheta1^2 sin(theta2)*dtheta1*dtheta2 sin(theta2)*dtheta2^2 sin(theta2)*dtheta1^2 sin(theta2)*dtheta1*dtheta2 sin(theta2)*dtheta2^2"
               unitNote="weights of products of two rates (rad2/s2) in f^2 (rad/s2): 1/rad"
               description="Weight of {label} in f^2{I}: the Coriolis and centrifugal terms of eq. (1) (identifier.periodic_regressors)"/>
@@ -172,7 +172,7 @@
               description="Observer gain l{I} of eq. (7), used when observer.mode = 0"/>
         <Real name="observer.eta" unit="1" start="0.1" paper="0.1" min="1e-9" max="1"
               description="Observer high-gain parameter eta of eq. (7), used when observer.mode = 0"/>
-        <Real name="observer.pole" size="4" field="poles" unit="1/s" start="178.5 214.2 249.9 285.6" min="1e-9" deviation="D5"
+        <Real name="observer.pole" size="4" field="poles" unit="1/s" start="191 229.2 267.4 305.6" min="1e-9" deviation="D5"
               description="Pole {I} of the sampled observer's output-derivative chain, -observer.pole[{I}] (used when observer.mode = 1; deviation D5)"/>
         <Real name="observer.jacobian_step" unit="1" start="0" min="0"
               unitNote="one step for every state, each in its own unit (rad or rad/s)"
@@ -187,7 +187,7 @@
 
       <!-- Backstepping with the smooth VSC terms (8). -->
       <Struct field="backstepping" type="BacksteppingParams">
-        <Real name="backstepping.c" size="4" unit="1/s" start="4.97 17.9 17.2 3.6" paper="50" deviation="D6" min="0"
+        <Real name="backstepping.c" size="4" unit="1/s" start="5.94 21.2 14.8 4.03" paper="50" deviation="D6" min="0"
               description="Backstepping gain c{I} of eq. (8)"/>
         <Real name="backstepping.mu" size="4" unit="rad rad/s rad rad/s" start="0.1" paper="0.1" min="1e-12"
               unitNote="atan(e_i/mu_i) in phi of eq. (8) needs a dimensionless argument: mu_i has the unit of e_i"
@@ -205,7 +205,7 @@
                  description="How the derivatives of the virtual controls in eq. (8) are formed (the paper does not say): 0 = exact along the model flow with the previous u, 1 = the same with one Newton step on the algebraic loop in u"/>
         <Boolean name="backstepping.vsc_enabled" start="false" paper="true" deviation="D7"
                  description="Smooth variable structure terms K^T phi of eq. (8) and their adaptation (9)"/>
-        <Real name="backstepping.reference_jerk_tau" unit="s" start="0.0138" paper="0" deviation="D8" min="0"
+        <Real name="backstepping.reference_jerk_tau" unit="s" start="0.0116" paper="0" deviation="D8" min="0"
               description="Time constant of the critically damped filter on the reference jerk used in the feed-forward of x4d and u (0 = none)"/>
       </Struct>
 

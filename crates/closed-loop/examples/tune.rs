@@ -459,6 +459,40 @@ fn main() {
         study(&names[1], names.len() > 2);
         return;
     }
+    if let Some(idx) = names.first().and_then(|n| n.strip_prefix("csvcase:")) {
+        let text = std::fs::read_to_string("docs/figures/robustness.csv").unwrap();
+        let cases = flexible_joint_loop::study::read_csv(&text).unwrap();
+        let case = &cases[idx.parse::<usize>().unwrap()];
+        let (_, c) = base(0.01);
+        let mut p = c.clone();
+        p.reference.amplitude = case.amplitude;
+        p.reference.period = case.period;
+        let s = Scenario {
+            plant: case.plant.clone(),
+            controller: p,
+            stop: 40.0,
+            since: 0.0,
+            steps: match case.steps {
+                flexible_joint_loop::study::Steps::Fixed(h) => Steps::Fixed(h),
+                flexible_joint_loop::study::Steps::Random { low, high, seed } => {
+                    Steps::Random(low, high, seed)
+                }
+            },
+            command: None,
+        };
+        let m = run(&s, trace);
+        show(idx, &m);
+        println!(
+            "payload factor {} first_on {} duration {} period {}; amplitude {} period {}",
+            case.plant.payload.factor,
+            case.plant.payload.first_on,
+            case.plant.payload.duration,
+            case.plant.payload.period,
+            case.amplitude,
+            case.period
+        );
+        return;
+    }
     if let Some(spec) = names.first().and_then(|n| n.strip_prefix("case:")) {
         let (file, i) = spec.rsplit_once(':').unwrap();
         let line = std::fs::read_to_string(file)

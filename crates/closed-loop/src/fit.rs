@@ -9,6 +9,12 @@
 //! Kinematic rows: a1 = a3 = 0, θh1 = θh3 = 0, ĝ1 = ĝ3 = I. Row 2: a2o, θh2o (optional) and
 //! θg2 (ĝ2 = θg2·z2). Row 4: a4o, θh4o (optional), θg4 = J⁻¹ fixed. The states are drawn
 //! uniformly from |θ| ≤ 1.6, |θ̇| ≤ 2.5, |θm − θ| ≤ 4, |θ̇m| ≤ 6.
+//!
+//! With the spring deflection (D21) and the regressors periodic in θ2 (D22), the default
+//! since issue 19: row 2 fits a2o, ĝ2's weights θg2, θg2c, θg2cc on the deflection with the
+//! spring's damping (β = B1/K1, γ = (B1 + F1)/K1 set from eq. (1)) and the Coriolis weights θv;
+//! row 4 fits a4o, k4o, b4o; the states cover a whole turn of θ2 (θ1 does not enter), link rates
+//! ±3 rad/s, deflections ±4 rad, motor rates within ±6 rad/s of the link rates.
 
 use flexible_joint_common::rng::SplitMix64;
 use flexible_joint_controller::hodnn::{HodnnParams, Vec8};
@@ -36,8 +42,12 @@ fn solve_ridge(a: &DMatrix<f64>, b: &DVector<f64>, lambda: f64) -> DVector<f64> 
 
 /// Fits `p` to the plant `plant` at payload factor `payload` from `n` sample states drawn with
 /// `seed`; with `fit_h` false, θh2 = θh4 = 0 (the paper's initial values) and only a2o, θg2,
-/// a4o are fitted. The default configuration came from `fit(&mut p, &paper plant, 4000, 7,
-/// 1.3, false)` with the sample states of the fit's first generator (docs/paper-notes.md, D2).
+/// a4o are fitted. With the spring deflection (D21) or the regressors periodic in θ2 (D22) of
+/// `p.identifier` it fits that structure (`fit_structured`): the default configuration's
+/// weights are `fit(&mut default, &PlantParams::paper(), 4000, 7, 1.49, false)`, bit for bit
+/// (test `the_default_weights_are_the_fit_of_the_default_structure_bit_for_bit`). With the
+/// Section IV regressors, the weights before issue 19 came from `fit(.., 4000, 7, 1.3, false)`
+/// with the sample states of the fit's first generator (docs/paper-notes.md, D2).
 pub fn fit(
     p: &mut HodnnParams,
     plant: &PlantParams,
@@ -269,6 +279,28 @@ mod tests {
     use super::*;
     use crate::closed_loop::{simulate, BARS};
     use flexible_joint_controller::{ControllerParams, SampledController};
+
+    #[test]
+    fn the_default_weights_are_the_fit_of_the_default_structure_bit_for_bit() {
+        // The committed start values of the identifier (modelDescription/
+        // FlexibleJointController.xml) are what this fit gives for the default's structure (the
+        // spring deflection, D21, and the regressors periodic in θ2, D22) with the Section IV
+        // plant, 4000 states of seed 7 and M, V ×1.49.
+        let d = ControllerParams::default_configuration();
+        assert!(d.hodnn.identifier.spring_deflection && d.hodnn.identifier.periodic_regressors);
+        let mut p = d.hodnn.clone();
+        // Start the fit from other weights: it must write every weight it owns.
+        p.identifier.theta_g[1] = [[1.0; 2]; 2];
+        p.identifier.theta_g2c = [[1.0; 2]; 2];
+        p.identifier.theta_v = [[1.0; 3]; 2];
+        p.identifier.k4 = [1.0; 2];
+        fit(&mut p, &PlantParams::paper(), 4000, 7, 1.49, false);
+        assert_eq!(p.identifier, d.hodnn.identifier);
+        // Another payload gives other weights: the comparison can fail.
+        let mut q = d.hodnn.clone();
+        fit(&mut q, &PlantParams::paper(), 4000, 7, 1.3, false);
+        assert_ne!(q.identifier, d.hodnn.identifier);
+    }
 
     #[test]
     fn refits_from_other_sample_sets_control_as_well_as_the_default_weights() {

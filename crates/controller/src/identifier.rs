@@ -97,13 +97,16 @@ impl Identifier {
     #[inline]
     pub fn logistic_inputs(&self, x: &Vec8) -> [f64; 8] {
         let mut z = [0.0; 8];
-        for j in 0..8 {
-            z[j] = logistic(self.input_argument(x, j) / self.kappa[j / 2]);
-        }
-        if self.periodic_regressors {
+        let first = if self.periodic_regressors {
             let (s, c) = x[1].sin_cos();
             z[0] = 0.5 * (1.0 + c);
             z[1] = 0.5 * (1.0 + s);
+            2
+        } else {
+            0
+        };
+        for j in first..8 {
+            z[j] = logistic(self.input_argument(x, j) / self.kappa[j / 2]);
         }
         z
     }
@@ -242,7 +245,8 @@ impl Identifier {
         z0: &[f64; 8],
     ) -> ([[JetN<N>; 2]; 4], [[[JetN<N>; 2]; 2]; 4]) {
         let mut z = [JetN::<N>::cst(0.0); 8];
-        for j in 0..8 {
+        let first = if self.periodic_regressors { 2 } else { 0 };
+        for j in first..8 {
             let arg = if self.spring_deflection && (j == 4 || j == 5) {
                 x[j] - x[j - 4]
             } else {

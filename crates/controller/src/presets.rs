@@ -50,7 +50,7 @@ mod tests {
     fn the_presets_carry_the_declared_values() {
         let d = ControllerParams::default_configuration();
         let p = ControllerParams::paper_literal();
-        assert_eq!(d.hodnn.backstepping.c, [4.97, 17.9, 17.2, 3.6]);
+        assert_eq!(d.hodnn.backstepping.c, [5.94, 21.2, 14.8, 4.03]);
         assert!(d.hodnn.identifier.spring_deflection && d.hodnn.identifier.periodic_regressors);
         assert!(!p.hodnn.identifier.spring_deflection && !p.hodnn.identifier.periodic_regressors);
         assert_eq!(p.hodnn.backstepping.c, [50.0; 4]);
