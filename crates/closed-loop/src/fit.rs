@@ -9,8 +9,13 @@
 //! Kinematic rows: a1 = a3 = 0, θh1 = θh3 = 0, ĝ1 = ĝ3 = I. Row 2: a2o, θh2o (optional) and
 //! θg2 (ĝ2 = θg2·z2). Row 4: a4o, θh4o (optional), θg4 = J⁻¹ fixed. The states are drawn
 //! uniformly from |θ| ≤ 1.6, |θ̇| ≤ 2.5, |θm − θ| ≤ 4, |θ̇m| ≤ 6.
+//!
+//! The default configuration's start values are [`default_fit`] of the default configuration,
+//! bit for bit: `cargo run --release --example fit_weights -- --write` writes them into
+//! modelDescription/FlexibleJointController.xml, and a test checks that they are what it gives.
+//! So the default controller knows the nominal plant at t = 0 (Section IV's constants, payload
+//! ×1.3): θg4 = J⁻¹ exactly, a2o, a4o and θg2 by least squares.
 
-use flexible_joint_common::rng::SplitMix64;
 use flexible_joint_controller::hodnn::{HodnnParams, Vec8};
 use flexible_joint_controller::identifier::Identifier;
 use flexible_joint_plant::{Plant, PlantParams, State};
@@ -34,10 +39,35 @@ fn solve_ridge(a: &DMatrix<f64>, b: &DVector<f64>, lambda: f64) -> DVector<f64> 
         .unwrap_or_else(|| DVector::zeros(n))
 }
 
+/// The xorshift64* generator the fit draws its sample states with (its own, not the project's
+/// SplitMix64: the committed weights were drawn with it, and it keeps drawing them).
+struct Xorshift(u64);
+
+impl Xorshift {
+    fn new(seed: u64) -> Self {
+        Xorshift(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+    }
+
+    /// Uniform in (0, 1).
+    fn uniform(&mut self) -> f64 {
+        let mut x = self.0;
+        x ^= x >> 12;
+        x ^= x << 25;
+        x ^= x >> 27;
+        self.0 = x;
+        ((x.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+}
+
+/// The fit behind the default configuration: [`fit`] to the plant of Section IV at payload
+/// ×1.3 from 4000 sample states of seed 7, θh2 = θh4 = 0 (docs/paper-notes.md, D2, D3).
+pub fn default_fit(p: &mut HodnnParams) -> FitReport {
+    fit(p, &PlantParams::paper(), 4000, 7, 1.3, false)
+}
+
 /// Fits `p` to the plant `plant` at payload factor `payload` from `n` sample states drawn with
 /// `seed`; with `fit_h` false, θh2 = θh4 = 0 (the paper's initial values) and only a2o, θg2,
-/// a4o are fitted. The default configuration came from `fit(&mut p, &paper plant, 4000, 7,
-/// 1.3, false)` with the sample states of the fit's first generator (docs/paper-notes.md, D2).
+/// a4o are fitted (θg4 = J⁻¹).
 pub fn fit(
     p: &mut HodnnParams,
     plant: &PlantParams,
@@ -46,23 +76,42 @@ pub fn fit(
     payload: f64,
     fit_h: bool,
 ) -> FitReport {
+    let mut rng = Xorshift::new(seed);
+    let xs = sample_states(n, || rng.uniform());
+    fit_to_states(p, plant, &xs, payload, fit_h)
+}
+
+/// `n` sample states drawn with `uniform` (a generator of (0, 1)) from |θ| ≤ 1.6, |θ̇| ≤ 2.5,
+/// |θm − θ| ≤ 4, |θ̇m| ≤ 6.
+pub fn sample_states(n: usize, mut uniform: impl FnMut() -> f64) -> Vec<[f64; 8]> {
+    let mut xs = Vec::with_capacity(n);
+    for _ in 0..n {
+        let mut x = [0.0; 8];
+        for o in 0..2 {
+            x[o] = 3.2 * (uniform() - 0.5);
+            x[2 + o] = 5.0 * (uniform() - 0.5);
+            x[4 + o] = x[o] + 8.0 * (uniform() - 0.5);
+            x[6 + o] = 12.0 * (uniform() - 0.5);
+        }
+        xs.push(x);
+    }
+    xs
+}
+
+/// The fit of [`fit`] on given sample states.
+pub fn fit_to_states(
+    p: &mut HodnnParams,
+    plant: &PlantParams,
+    xs: &[[f64; 8]],
+    payload: f64,
+    fit_h: bool,
+) -> FitReport {
+    let n = xs.len();
     // As in the study that chose these numbers: the deterministic sin term of d_a1, d_a4 is in
     // the fitted plant, the arctan term and the white noise are not.
     let mut nominal = plant.clone();
     nominal.disturbance.atan_gain = 0.0;
     let model = Plant::new(nominal);
-    let mut rng = SplitMix64::new(seed);
-    let mut xs = Vec::with_capacity(n);
-    for _ in 0..n {
-        let mut x = [0.0; 8];
-        for o in 0..2 {
-            x[o] = 3.2 * (rng.uniform() - 0.5);
-            x[2 + o] = 5.0 * (rng.uniform() - 0.5);
-            x[4 + o] = x[o] + 8.0 * (rng.uniform() - 0.5);
-            x[6 + o] = 12.0 * (rng.uniform() - 0.5);
-        }
-        xs.push(x);
-    }
     let id = &mut p.identifier;
     id.a[0] = [0.0; 2];
     id.a[2] = [0.0; 2];
@@ -124,14 +173,25 @@ mod tests {
     use flexible_joint_controller::{ControllerParams, SampledController};
 
     #[test]
+    fn the_default_weights_are_the_fit_bit_for_bit() {
+        let committed = ControllerParams::default_configuration();
+        let mut fitted = committed.clone();
+        let report = default_fit(&mut fitted.hodnn);
+        assert_eq!(
+            fitted.hodnn.identifier, committed.hodnn.identifier,
+            "modelDescription/FlexibleJointController.xml is not the fit: \
+             cargo run --release --example fit_weights -- --write"
+        );
+        assert!(report.relative_residual.iter().all(|r| *r < 1.0));
+    }
+
+    #[test]
     fn refits_from_other_sample_sets_control_as_well_as_the_default_weights() {
-        // The default weights came from this fit with the sample states of its first version
-        // (xorshift64*, seed 7); the fit now draws them with the project's generator. The
-        // weights move with the sample set (a21 by up to a third), but every fit is a working
-        // controller: the Fig. 3 headline within the bars of docs/paper-notes.md.
+        // The weights move with the sample set (a21 by up to half), but every fit is a working
+        // controller: the Fig. 3 headline within the bars.
         let mut headline = PlantParams::paper();
         headline.disturbance.atan_gain = 0.01;
-        for seed in [7, 1, 2] {
+        for seed in [1, 2, 3] {
             let mut p = ControllerParams::default_configuration();
             let report = fit(&mut p.hodnn, &PlantParams::paper(), 4000, seed, 1.3, false);
             println!(
@@ -150,7 +210,7 @@ mod tests {
                 &mut Plant::new(headline.clone()),
                 &mut SampledController::new(p),
                 40.0,
-                2.0,
+                0.0,
             );
             assert!(m.within(&BARS, 1.0), "seed {seed}: {m:?}");
         }
