@@ -38,7 +38,8 @@ def test_simulate_fmu_runs_the_container_like_the_two_fmus(container):
     master = simulate(stop=5.0, plant_params={"disturbance.atan_gain": 0.01})
     t = res["time"]
     for j in (1, 2):
-        assert np.abs((res[f"theta{j}"] - res[f"theta_d{j}"])[t >= 2.0]).max() < 0.05
+        ref = np.interp(t, master["time"], master[f"theta_ref{j}"])  # the user's reference
+        assert np.abs((res[f"theta{j}"] - ref)[t >= 2.0]).max() < 0.05
         diff = np.abs(res[f"theta{j}"] - np.interp(t, master["time"], master[f"theta{j}"])).max()
         print(f"joint {j}: max |theta_container - theta_two_fmus| = {diff:.2e} rad")
         assert diff < 0.01

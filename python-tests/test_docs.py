@@ -35,3 +35,22 @@ def test_readme_fmpy_example_runs(monkeypatch, capsys):
     exec(compile(code, "README.md", "exec"), {})
     theta1, theta2 = (float(x) for x in capsys.readouterr().out.split())
     assert theta1 > 0.1 and theta2 < -0.1  # the torques turn the links their way
+
+
+DOCS = [REPO / "README.md", *sorted((REPO / "docs").glob("*.md"))]
+
+
+def test_the_documents_speak_to_users_and_name_no_machine_path():
+    for path in DOCS:
+        text = path.read_text()
+        assert not re.findall(r"\b[Ii]ssues? \d+\b", text), path.name  # a reader has no issues
+        assert not re.findall(r"/work/|/tmp/[A-Za-z]|/home/|/root/", text), path.name
+        assert not re.findall(r"\]\(\.\./|`\.\./", text), path.name  # no file outside the repository
+
+
+def test_where_the_deviations_are_counted_they_are_all_counted():
+    notes = (REPO / "docs" / "paper-notes.md").read_text()
+    last = max(int(n) for n in re.findall(r"^\| D(\d+) \| `", notes, re.M))
+    for path in DOCS:
+        for n in re.findall(r"D1[–-]D(\d+)\b", path.read_text()):
+            assert int(n) == last, (path.name, f"D1–D{n}", f"the deviations go to D{last}")

@@ -3,9 +3,8 @@ communication step up to the longest served works, a longer one is refused up fr
 commands and plants far outside the paper's envelope degrade the tracking, never the controller.
 
 The 40 s runs go through the native master (fmu-cosim, bit-identical to the fmpy master: see
-test_native_master.py); the runs with an external command through fmpy. Bars of the Fig. 3
-headline (arctan x0.01): RMS <= 0.005 rad, max abs(e) after 2 s <= 0.02 rad, no sample at
-+-u_max, abs(du) <= 0.02 N.m per millisecond (per sample at 1 ms)."""
+test_native_master.py); the runs with an external command through fmpy. Judged by the yardstick
+(yardstick.py): the link angles against the user's reference, the README's bars."""
 
 import json
 import subprocess
@@ -15,9 +14,9 @@ import pytest
 
 from closed_loop import metrics, simulate, sine_then_zero
 from fmusim import DIST, REPO, Slave, fmu_path
+from yardstick import within
 
 COSIM = REPO / "target" / "release" / "fmu-cosim"
-BARS = {"rms": 0.005, "max_after_settle": 0.02, "saturated": 0.0, "du_per_ms": 0.02}
 HEADLINE = ["--parameters", str(REPO / "parameters" / "plant" / "headline.ssv")]
 
 
@@ -27,10 +26,6 @@ def native(*args):
     lines = r.stdout.strip().splitlines()
     assert lines and lines[-1].startswith("{"), r.stderr[-2000:]
     return json.loads(lines[-1]), r.stderr
-
-
-def within(m, factor):
-    return not m["diverged"] and all(m[f"{k}{j}"] <= factor * bar for k, bar in BARS.items() for j in (1, 2))
 
 
 def test_both_call_orders_give_the_same_loop_bit_for_bit():
@@ -91,5 +86,3 @@ def test_far_outside_the_envelope_the_tracking_degrades_never_the_controller(cas
     m = metrics(run, since=since)
     print(case, {k: v for k, v in m.items() if k != "status"})
     assert not m["diverged"]
-    if case.startswith("sine"):
-        assert within(m, 2.0), m

@@ -1,5 +1,7 @@
 """The native master (native-master/, `fmu-cosim`) gives the fmpy master's closed loop, bit for
-bit, in both master orders and with fixed or random steps, and the same figures of merit."""
+bit, in both master orders and with fixed or random steps, and the same figures of merit: its
+yardstick (crates/yardstick) and python-tests/yardstick.py, two implementations, compute the same
+user's reference and the same figures."""
 
 import json
 import subprocess
@@ -30,14 +32,19 @@ def test_native_master_runs_the_fmpy_loop_bit_for_bit(tmp_path, order, step):
     assert len(native) == len(run.data)
     for name in ["time", "theta1", "theta2", "u1", "u2", "theta_d1", "theta_d2"]:
         assert np.array_equal(native[name], run[name]), (name, np.abs(native[name] - run[name]).max())
+    for name in ["theta_ref1", "theta_ref2"]:
+        assert np.abs(native[name] - run[name]).max() < 1e-12, name
     assert np.abs(run["theta1"]).max() > 0.01  # the loop moved the arm
     if steps:
         h = np.diff(native["time"])
         assert h[:-1].min() >= 0.0005 and h.max() <= 0.002 and h.std() > 1e-4
     figures, expected = json.loads(r.stdout.strip().splitlines()[-1]), metrics(run)
+    assert set(expected) <= set(figures)
     for key, value in expected.items():
-        if key in ("status", "diverged"):
+        if isinstance(value, (bool, str)):
             assert figures[key] == value, key
+        elif "stray" in key:
+            assert figures[key] == pytest.approx(value, abs=1e-12), key
         else:
             assert figures[key] == pytest.approx(value, rel=1e-9, abs=1e-15), key
 

@@ -70,8 +70,8 @@ def test_fmpy_simulates_the_ssp_and_agrees_with_the_master_bit_for_bit(fmpy_ssp_
     for j in (1, 2):
         assert np.array_equal(r[f"plant.theta{j}"][:n], m[f"theta{j}"][1:n + 1]), j
         assert np.array_equal(r[f"controller.u{j}"][:n], m[f"u{j}"][1:n + 1]), j
-        e = r[f"plant.theta{j}"] - r[f"controller.theta_d{j}"]
-        assert np.abs(e[r["time"] + 0.001 >= 2.0]).max() < 0.02, j
+        e = r[f"plant.theta{j}"][:n] - m[f"theta_ref{j}"][1:n + 1]  # the user's reference
+        assert np.abs(e[m["time"][1:n + 1] >= 2.0]).max() < 0.02, j
 
 
 def test_libcosim_loads_and_simulates_the_ssp(master_run, capfd):

@@ -169,3 +169,33 @@ def bars_text(factor=1.0):
     b = {k: v * (factor if k != "saturated" else 1.0) for k, v in BARS.items()}
     return (f"RMS ≤ {b['rms']:g} rad, max ≤ {b['max_after_settle']:g} rad after {SETTLE:g} s, "
             f"no sample at ±u_max, mean abs(du) ≤ {b['du_per_ms']:g} N·m per ms")
+
+
+# The columns of the tables that report runs (README, docs), with `cells` and `verdict`.
+COLUMNS = ("RMS (rad) j1 / j2 | max after 2 s (rad) | at ±u_max | abs(du) per ms (N·m) "
+           "| θd − θref of the controller (rad)")
+
+
+def cells(m):
+    """The cells of COLUMNS for the figures `m` of judge."""
+    if m["diverged"] and m["status"] != "finished":
+        return f"**stopped**: {m['status']} | | | | "
+    pair = lambda k, f: " / ".join(format(m[f"{k}{j}"], f) for j in (1, 2))  # noqa: E731
+    head = "**diverges** (error > 2π rad): " if m["diverged"] else ""
+    return (f"{head}{pair('rms', '.4f')} | {pair('max_after_settle', '.4f')} | {pair('saturated', '.1%')} | "
+            f"{pair('du_per_ms', '.4f')} | {pair('reference_stray', '.1e')}")
+
+
+def verdict(m, factor=1.0):
+    """'yes', or '**no**' with what put the run outside `factor` times the bars."""
+    if within(m, factor):
+        return "yes"
+    if m["diverged"]:
+        return "**no**: diverged" if m["status"] == "finished" else "**no**: stopped"
+    why = ["θd moved"] if m["reference_moved"] else []
+    names = {"rms": "RMS", "max_after_settle": "max", "saturated": "±u_max", "du_per_ms": "du"}
+    for key, bar in BARS.items():
+        limit = bar if key == "saturated" else factor * bar
+        if any(not m[f"{key}{j}"] <= limit for j in (1, 2)):
+            why.append(names[key])
+    return "**no**: " + ", ".join(why)

@@ -2,7 +2,9 @@
 at a 1 ms communication step for 40 s (deadzone, backlash, white noise, payload x3 windows).
 
 Writes out/closed_loop.csv and out/closed_loop_fig3.png (the twelve panels of Fig. 3) and prints
-the figures of merit (error = theta_i - theta_di of the plant's link angles).
+the figures of merit (python-tests/yardstick.py: the plant's link angles against the reference the
+user asked for, theta_ref, computed by the master from what the controller was given; beside it
+how far the controller's own theta_d strayed from it).
 
     .venv/bin/python tools/closed_loop.py [--atan-gain 0.01|1] [--stop 40] [--seed 1] [--out out]
                                           [--parameters parameters/COMPONENT/FILE.ssv ...]
@@ -34,10 +36,11 @@ def fig3(run, path, title):
     for j, col in ((1, 0), (2, 1)):
         a = ax[0, col]
         a.plot(t, run[f"theta{j}"], label=f"θ{j}")
-        a.plot(t, run[f"theta_d{j}"], "--", label=f"θ{j}d")
+        a.plot(t, run[f"theta_ref{j}"], "--", label=f"θ{j}d, the reference asked for")
+        a.plot(t, run[f"theta_d{j}"], ":", label=f"θ{j}d of the controller")
         a.set_title(f"({'ac'[j - 1]}) θ{j} versus θ{j}d (rad)")
         a = ax[1, col]
-        a.plot(t, run[f"theta{j}"] - run[f"theta_d{j}"])
+        a.plot(t, run[f"theta{j}"] - run[f"theta_ref{j}"])
         a.set_title(f"({'bd'[j - 1]}) tracking error θ{j} − θ{j}d (rad)")
         a = ax[2, col]
         a.plot(t, run[f"f2{j}"], label=f"f2{j} (plant)")

@@ -18,6 +18,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "python-tests"))
 
 from closed_loop import load_parameter_sets, metrics, simulate  # noqa: E402
 from fmusim import REPO  # noqa: E402
+from yardstick import COLUMNS, cells, verdict  # noqa: E402
 
 DEFAULT_CONFIGS = [
     ("default (FMU start values)", []),
@@ -29,16 +30,12 @@ DEFAULT_CONFIGS = [
 
 
 def row(name, reading, m):
-    def pair(key, fmt):
-        return " / ".join(format(m[f"{key}{j}"], fmt) for j in (1, 2))
-
     if m["status"] != "finished":
         cause = m["status"].split("fmi2DoStep: ", 1)[-1].split(";")[0].split(" (largest")[0]
-        return (f"| {name} | {reading} | no: {m['status'].split(':')[0]}: fmi2Discard, {cause} | — | — | — | — |")
-    else:
-        finished = "no (error > 2π rad)" if m["diverged"] else "yes"
-    return (f"| {name} | {reading} | {finished} | {pair('rms', '.4f')} | {pair('max_after_settle', '.3f')} | "
-            f"{pair('saturated', '.1%')} | {pair('mean_du', '.4f')} |")
+        return (f"| {name} | {reading} | no: {m['status'].split(':')[0]}: fmi2Discard, {cause} "
+                "| — | — | — | — | — | no |")
+    finished = "no (error > 2π rad)" if m["diverged"] else "yes"
+    return f"| {name} | {reading} | {finished} | {cells(m)} | {verdict(m)} |"
 
 
 def main():
@@ -51,9 +48,8 @@ def main():
     args = ap.parse_args()
     configs = [(name, paths.split("+")) for name, paths in (c.split("=", 1) for c in args.config)]
     configs = configs or DEFAULT_CONFIGS
-    lines = ["| controller | arctan term | 40 s without divergence | RMS error (rad) j1 / j2 | "
-             "max error after 2 s (rad) | samples at ±u_max | mean abs(u_k − u_(k−1)) (N·m) |",
-             "|---|---|---|---|---|---|---|"]
+    lines = [f"| controller | arctan term | 40 s without divergence | {COLUMNS} | within the bars |",
+             "|---|---|---|---|---|---|---|---|---|"]
     print("\n".join(lines))
     for name, paths in configs:
         plant, controller = load_parameter_sets(paths)

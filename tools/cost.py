@@ -3,11 +3,12 @@ the native closed loop's real-time factor, on this machine (named from /proc/cpu
 Prints a Markdown table and, with --write, puts it into README.md and docs/performance.md between
 the markers `<!-- cost: begin -->` and `<!-- cost: end -->`, and the table of
 `observer.jacobian_period` (speed and figures of the native loop) into docs/performance.md
-(`<!-- jacobian-period: ... -->`). With --before DIST (the dist/ of
-another build) it also times that build's controller against this one's in one run, alternating
-batches (`fmu-cosim --compare-cost`).
+(`<!-- jacobian-period: ... -->`). With --before REV (a git revision: a commit, a tag) it
+builds that revision's FMUs in a temporary worktree (its build cached in target/before/) and
+times its controller against this one's in one run, alternating batches
+(`fmu-cosim --compare-cost`).
 
-    .venv/bin/python tools/cost.py [--before OTHER_DIST] [--write]
+    .venv/bin/python tools/cost.py [--before REV] [--write]
 
 Timings move with the host's load: the load average at the start is printed with the figures, and
 a before/after comparison is only made inside one run.
@@ -81,10 +82,26 @@ def jacobian_period() -> str:
     return "\n".join(lines)
 
 
+def compare_with(commit: str) -> str:
+    """`fmu-cosim --compare-cost` against the FMUs of `commit`, built in a temporary worktree."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        tree = Path(tmp) / "tree"
+        subprocess.run(["git", "worktree", "add", "-q", "--detach", str(tree), commit], cwd=REPO, check=True)
+        try:
+            env = dict(os.environ, CARGO_TARGET_DIR=str(REPO / "target" / "before"))
+            subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack", "--", "--out", str(tree / "dist")],
+                           cwd=tree, env=env, check=True, stdout=subprocess.DEVNULL)
+            return subprocess.run([str(COSIM), "--compare-cost", str(tree / "dist")], cwd=REPO, check=True,
+                                  capture_output=True, text=True).stdout
+        finally:
+            subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=REPO, check=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--before", help="the dist/ of another build, timed against this one")
-    ap.add_argument("--before-name", help="what the --before build is, for the table (e.g. its commit)")
+    ap.add_argument("--before", metavar="REV", help="a git revision whose build is timed against this one")
     ap.add_argument("--write", action="store_true", help="write the block into README.md and docs/performance.md")
     args = ap.parse_args()
     where = machine()
@@ -119,19 +136,20 @@ def main() -> None:
     rows.append(("40 s Fig. 3 closed loop, native master, both FMI 2.0 FMUs `dlopen`ed (fastest of 5)",
                  f"{float(m[1]):.3f} s: {m[2]}× real time",
                  "`cargo run --release -p fmu-cosim -- --repeat 5 --set plant.disturbance.atan_gain=0.01`"))
+    commit = None
     if args.before:
-        out = subprocess.run([str(COSIM), "--compare-cost", args.before], cwd=REPO, check=True,
-                             capture_output=True, text=True).stdout
+        commit = subprocess.run(["git", "rev-parse", "--short", args.before], cwd=REPO, check=True,
+                                capture_output=True, text=True).stdout.strip()
+        out = compare_with(commit)
         print(out, end="")
         medians = re.findall(r"median ([\d.]+) us", out)
         ratio = re.search(r"ratio of the medians.*: ([\d.]+)", out)[1]
-        rows.append((f"controller per step (set y, get u, `fmi2DoStep`): this build / `{args.before}`, "
-                     "alternating batches in one run",
+        rows.append((f"controller per step (set y, get u, `fmi2DoStep`): this build / the build of commit "
+                     f"{commit}, alternating batches in one run",
                      f"{float(medians[0]):.2f} / {float(medians[1]):.2f} µs: ratio {float(ratio):.3f}",
-                     f"`target/release/fmu-cosim --compare-cost {args.before}`"))
-    before = f" --before {args.before}" if args.before else ""
-    table = [f"Machine: {where}. Written by `.venv/bin/python tools/cost.py --write{before}`"
-             + (f" ({args.before}: {args.before_name})" if args.before and args.before_name else "") + ".", "",
+                     f"`.venv/bin/python tools/cost.py --before {commit}`"))
+    before = f" --before {commit}" if commit else ""
+    table = [f"Machine: {where}. Written by `.venv/bin/python tools/cost.py --write{before}`.", "",
              "| what | measured | command |", "|---|---|---|"]
     table += [f"| {what} | {value} | {command} |" for what, value, command in rows]
     text = "\n".join(table)

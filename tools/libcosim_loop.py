@@ -37,7 +37,8 @@ def simulate(stop):
         ex.connect_real_variables(ctrl, cv[f"u{j}"], plant, pv[f"u{j}"])
     obs = CosimObserver.create_last_value()
     ex.add_observer(observer=obs)
-    rows = []
+    # The start: the plant at rest at its initial angles (0), u = 0, the controller's theta_d 0.
+    rows = [[0.0] * 7]
     for k in range(int(round(stop / 0.001))):
         if not ex.step(step_count=1):
             return Run(["time", "theta1", "theta2", "theta_d1", "theta_d2", "u1", "u2"], np.array(rows),

@@ -7,9 +7,10 @@ commands and plants far outside the paper's envelope. Prints a Markdown table an
 
     .venv/bin/python tools/masters.py [--stop 40] [--write]
 
-Bars of the headline (issue 11): RMS <= 0.005 rad, max abs(e) after 2 s <= 0.02 rad, no sample at
-+-u_max, abs(du) <= 0.02 N.m per ms; "within" is 1x the bars for the 1 ms headline rows, 2x for
-the other steps and for the last 10 s of the excursions.
+Judged by the yardstick (python-tests/yardstick.py: the link angles against the user's
+reference, computed by the master from what the controller was given; the README's bars);
+"within" is 1x the bars for the 1 ms headline rows, 2x for the other steps and for the last 10 s
+of the excursions.
 """
 
 import argparse
@@ -27,8 +28,7 @@ sys.path.append(str(HERE))
 
 from closed_loop import Run, metrics, simulate, sine_then_zero  # noqa: E402
 from fmusim import DIST, Slave, fmu_path  # noqa: E402
-
-BARS = {"rms": 0.005, "max_after_settle": 0.02, "saturated": 0.0, "du_per_ms": 0.02}
+from yardstick import COLUMNS, cells, verdict  # noqa: E402
 COSIM = REPO / "target" / "release" / "fmu-cosim"
 HEADLINE = {"disturbance.atan_gain": 0.01}
 
@@ -37,7 +37,8 @@ def native(stop, *args):
     r = subprocess.run([str(COSIM), "--dist", str(DIST), "--stop", str(stop), "--metrics",
                         "--parameters", str(REPO / "parameters" / "plant" / "headline.ssv"), *args],
                        capture_output=True, text=True)
-    return json.loads(r.stdout.strip().splitlines()[-1]), r.stderr.count("supervisor action")
+    m = json.loads(r.stdout.strip().splitlines()[-1])
+    return m, m.get("supervisor_actions", "–")
 
 
 def fmpy_run(stop, **kw):
@@ -59,9 +60,12 @@ def ssp_run(stop):
                     p.name = f"{component.name}.{p.name}"
                     ps.parameters.append(p)
     r = simulate_ssp(str(ssp), stop_time=stop, step_size=0.001, parameter_set=ps)
+    # simulate_ssp records each row after the step from `time`; the first row is the start, the
+    # plant at rest at its initial angles (0), u = 0.
     data = np.column_stack([r["time"] + 0.001] + [r[f"plant.theta{j}"] for j in (1, 2)]
                            + [r[f"controller.theta_d{j}"] for j in (1, 2)]
                            + [r[f"controller.u{j}"] for j in (1, 2)])
+    data = np.vstack([np.zeros(data.shape[1]), data])
     return Run(["time", "theta1", "theta2", "theta_d1", "theta_d2", "u1", "u2"], data)
 
 
@@ -83,19 +87,8 @@ def refused_step():
         c.free()
 
 
-def within(m, factor):
-    return not m["diverged"] and all(m[f"{k}{j}"] <= factor * bar for k, bar in BARS.items() for j in (1, 2))
-
-
 def row(name, m, actions, factor, command):
-    pair = lambda k, f: " / ".join(format(m[f"{k}{j}"], f) for j in (1, 2))  # noqa: E731
-    if m["diverged"]:
-        cells = f"**diverges** ({m['status']}) | | | "
-    else:
-        cells = (f"{pair('rms', '.4f')} | {pair('max_after_settle', '.4f')} | "
-                 f"{pair('saturated', '.1%')} | {pair('du_per_ms', '.4f')}")
-    ok = "yes" if within(m, factor) else "**no**"
-    return f"| {name} | {cells} | {actions} | {ok} ({factor:g}x) | `{command}` |"
+    return f"| {name} | {cells(m)} | {actions} | {verdict(m, factor)} ({factor:g}x) | `{command}` |"
 
 
 def main():
@@ -104,8 +97,8 @@ def main():
     ap.add_argument("--write", action="store_true", help="write the table into README.md")
     args = ap.parse_args()
     stop = args.stop
-    lines = ["| master, step, case | RMS (rad) j1 / j2 | max after 2 s (rad) | at ±u_max | abs(du) per ms (N·m) "
-             "| supervisor actions | within the bars | command |", "|---|---|---|---|---|---|---|---|"]
+    lines = [f"| master, step, case | {COLUMNS} | supervisor actions | within the bars | command |",
+             "|---|---|---|---|---|---|---|---|---|"]
     py = ".venv/bin/python"
     for order in ("gauss-seidel", "jacobi"):
         run, a = fmpy_run(stop, order=order)
@@ -128,7 +121,7 @@ def main():
         label = "random steps in [0.5, 2] ms" if ":" in step else f"{float(step) * 1e3:g} ms steps"
         lines.append(row(f"fmu-cosim, jacobi, {label}", m, a, 2,
                          f"cargo run --release -p fmu-cosim -- --order jacobi --step {step} --parameters parameters/plant/headline.ssv"))
-    lines.append(f"| 5 ms steps | refused: \"{refused_step()}\" | | | | | | |")
+    lines.append(f"| 5 ms steps | refused: \"{refused_step()}\" | | | | | | | |")
     excursions = [
         ("command 8 sin(2πt/12), −6 sin(2πt/9) rad for 15 s, then 0 (last 10 s)", 30.0, 20.0,
          dict(controller_params={"reference.source": 1}, command=sine_then_zero)),

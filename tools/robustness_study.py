@@ -288,7 +288,7 @@ def summary(rows):
                    f"payload x{r['payload.factor']:.2f}, atan gain {r['disturbance.atan_gain']:.4f}, "
                    f"amplitude {r['reference.amplitude']:.1f}, period {r['reference.period']:.1f} s; "
                    f"RMS {r['rms1']:.4f}/{r['rms2']:.4f}, max {r['max_after_settle1']:.3f}/"
-                   f"{r['max_after_settle2']:.3f}, at limit {r['saturated1']:.3f}/{r['saturated2']:.3f}, "
+                   f"{r['max_after_settle2']:.3f}, at ±u_max {r['saturated1']:.2%}/{r['saturated2']:.2%}, "
                    f"abs(du) per ms {r['du_per_ms1']:.3f}/{r['du_per_ms2']:.3f}, "
                    f"theta_d strayed {r['reference_stray1']:.3g}/{r['reference_stray2']:.3g} rad, "
                    f"{r.get('supervisor_actions', 0):.0f} supervisor actions, governor on "

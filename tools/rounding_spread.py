@@ -34,7 +34,7 @@ from closed_loop import Run, metrics  # noqa: E402
 sys.path.append(str(REPO / "tools"))
 from blocks import write_block  # noqa: E402
 
-COLUMNS = ["time", "theta1", "theta2", "u1", "u2", "theta_d1", "theta_d2"]  # fmu-cosim --csv
+COLUMNS = ["time", "theta1", "theta2", "u1", "u2", "theta_d1", "theta_d2", "theta_ref1", "theta_ref2"]  # fmu-cosim --csv
 COSIM = REPO / "target" / "release" / "fmu-cosim"
 DIST = REPO / "dist"
 HEADLINE = ["plant.disturbance.atan_gain=0.01"]
@@ -52,7 +52,7 @@ VARIANTS = [
 
 
 def run(sets, stop):
-    """One native closed-loop run; returns its columns (time, theta1, theta2, u1, u2, theta_d1, theta_d2)."""
+    """One native closed-loop run; returns its columns (COLUMNS: fmu-cosim --csv)."""
     with tempfile.TemporaryDirectory() as tmp:
         csv = Path(tmp) / "run.csv"
         cmd = [str(COSIM), "--dist", str(DIST), "--stop", str(stop), "--csv", str(csv)]

@@ -1,6 +1,6 @@
-"""One controller configuration, unchanged, on scenarios other than Fig. 3's, against twice the
-headline bars of issue 3 (RMS 0.02 rad, max 0.10 rad after 2 s, 5 % of samples at the limit,
-mean |du| 0.05 N.m per sample). Prints a Markdown table; with --write (and no --parameters) it
+"""One controller configuration, unchanged, on scenarios other than Fig. 3's, judged by the
+yardstick (python-tests/yardstick.py: the link angles against the user's reference) with twice
+the README's bars. Prints a Markdown table; with --write (and no --parameters) it
 goes into README.md, block `scenarios`. The masters and communication steps are tools/masters.py's.
 
     .venv/bin/python tools/scenarios.py [--parameters parameters/COMPONENT/FILE.ssv] [--stop 40] [--write]
@@ -14,8 +14,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "python-tests"))
 
 from closed_loop import load_parameter_sets, metrics, simulate  # noqa: E402
-
-BARS = {"rms": 0.02, "max_after_settle": 0.10, "saturated": 0.05, "mean_du": 0.05}
+from yardstick import COLUMNS, cells, verdict  # noqa: E402
 
 SCENARIOS = [
     ("Fig. 3, arctan x0.01 (headline)", {}, {}, None, 0.001),
@@ -36,17 +35,13 @@ def main():
     args = ap.parse_args()
     base_plant, base_controller = load_parameter_sets(args.parameters)
     base_plant = dict({"disturbance.atan_gain": 0.01}, **base_plant)
-    lines = ["| scenario | RMS (rad) j1 / j2 | max after 2 s (rad) | at ±u_max | mean abs(du) (N·m) | within 2× the headline bars |",
-             "|---|---|---|---|---|---|"]
+    lines = [f"| scenario | {COLUMNS} | within twice the bars |", "|---|---|---|---|---|---|---|"]
     print("\n".join(lines))
     for name, plant, controller, command, step in SCENARIOS:
         run = simulate(stop=args.stop, step=step, plant_params=dict(base_plant, **plant),
                        controller_params=dict(base_controller, **controller), command=command)
         m = metrics(run)
-        ok = not m["diverged"] and all(m[f"{k}{j}"] <= 2 * bar for k, bar in BARS.items() for j in (1, 2))
-        pair = lambda k, f: " / ".join(format(m[f"{k}{j}"], f) for j in (1, 2))  # noqa: E731
-        lines.append(f"| {name} | {pair('rms', '.4f')} | {pair('max_after_settle', '.3f')} | "
-                     f"{pair('saturated', '.1%')} | {pair('mean_du', '.4f')} | {'yes' if ok else 'no'} |")
+        lines.append(f"| {name} | {cells(m)} | {verdict(m, 2.0)} |")
         print(lines[-1], flush=True)
     if args.write:
         sys.path.insert(0, str(Path(__file__).resolve().parent))
