@@ -10,10 +10,11 @@
        description="Output-feedback backstepping HODNN controller of the flexible-joint manipulator from the link angles only (Chatlatanagulchai and Meckl, Section III): identifier (4)-(5), observer (7), backstepping (8), adaptation (9), saturation, the Section IV reference"
        stopTime="40" stepSize="0.001">
   <LogCategory name="logEvents" description="Initialization and other events"/>
-  <LogCategory name="logStatusWarning" description="Warnings: supervisor actions (with the time and the cause), a command beyond reference.limit, the tracking alarm"/>
+  <LogCategory name="logStatusWarning" description="Warnings"/>
   <LogCategory name="logStatusDiscard" description="Steps that could not be completed (Discard; only with supervisor.enabled = false), with the matrix or state that failed and the time"/>
   <LogCategory name="logStatusError" description="Errors: refused calls and bad arguments (always logged)"/>
   <LogCategory name="logStatusFatal" description="Fatal errors (always logged)"/>
+  <LogCategory name="logSupervisor" description="What a step that did its work reports (status OK): supervisor and governor actions with the time and the cause (the first 100; all are counted in supervisor_actions), the reference passing reference.limit, the tracking alarm"/>
 
   <Inputs>
     <Real name="y{I}" size="2" unit="rad" start="0" set="self.measurement.y[{i}]"

@@ -37,6 +37,7 @@ class Run:
     messages: list = field(default_factory=list)
     status: str = "finished"
     spec: dict | None = None
+    supervisor_actions: int | None = None
 
     def __getitem__(self, name):
         return self.data[:, self.columns.index(name)]
@@ -50,7 +51,7 @@ class Run:
                    else np.zeros((len(self.data), 2)))
         ref = yardstick.user_reference(self["time"], [self["theta1"][0], self["theta2"][0]], spec, command)
         return Run(self.columns + ["theta_ref1", "theta_ref2"], np.column_stack([self.data, ref]),
-                   self.messages, self.status, spec)
+                   self.messages, self.status, spec, self.supervisor_actions)
 
 
 MASK64 = (1 << 64) - 1
@@ -98,10 +99,14 @@ def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, c
     kind = Slave if version == 2 else Slave3
     plant = kind(plant_fmu, instance_name="plant")
     ctrl = kind(ctrl_fmu, instance_name="controller")
+    # The controller's reports (its supervisor's actions, status OK) reach run.messages.
+    if any(c.name == "logSupervisor" for c in ctrl.md.logCategories):
+        ctrl.fmu.setDebugLogging(True, ["logSupervisor"])
     extra = [n for n in OPTIONAL_CTRL_OUT if n in ctrl.vr]
     columns = ["time"] + PLANT_OUT + CTRL_OUT + extra + (["r1", "r2"] if command is not None else [])
     rows = []
     status = "finished"
+    actions = None
     points = schedule(stop, step, steps)
     try:
         plant.initialize(stop_time=stop, **(plant_params or {}))
@@ -129,12 +134,14 @@ def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, c
                 why = [m[2] for m in plant.messages + ctrl.messages if m[0] >= 2]
                 status = f"stopped at t = {t:.3f}: {why[-1] if why else e}"
                 break
+        if "supervisor_actions" in ctrl.vr:
+            actions = int(ctrl.get_integer([ctrl.vr["supervisor_actions"]])[0])
     finally:
         messages = plant.messages + ctrl.messages
         plant.free()
         ctrl.free()
     spec = yardstick.reference_spec(ctrl_fmu, controller_params)
-    return Run(columns, np.array(rows), messages, status, spec).with_reference()
+    return Run(columns, np.array(rows), messages, status, spec, actions).with_reference()
 
 
 def metrics(run: Run, since=None):

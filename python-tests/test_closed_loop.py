@@ -45,11 +45,12 @@ def test_u_comes_from_the_measurement_of_the_step_before_whatever_the_call_order
     assert us[1] - us[0] == pytest.approx(kp1 * 1.0, rel=1e-6)
 
 
-def test_the_tracking_alarm_is_a_warning_with_the_time():
+def test_the_tracking_alarm_is_reported_once_with_the_time():
     run = simulate(stop=3.0, controller_params={"error_threshold": 0.05, "control_law": 1},
                    plant_params={"disturbance.atan_gain": 0.01})
-    warnings = [m for m in run.messages if m[0] == 1]
-    assert len(warnings) == 1 and "error_threshold = 0.05" in warnings[0][2] and "t = " in warnings[0][2]
+    assert [m for m in run.messages if m[0] != 0] == []  # the steps did their work: OK
+    reports = [m for m in run.messages if m[1] == "logSupervisor"]
+    assert len(reports) == 1 and "error_threshold = 0.05" in reports[0][2] and "t = " in reports[0][2]
 
 
 def test_external_command_through_the_unit_gain_prefilter():

@@ -104,8 +104,9 @@ def test_the_closed_loop_runs_under_libcosim(capfd):
 def test_simulate_fmu_runs_the_controller_alone_and_its_supervisor_says_what_it_does():
     """fmpy's simulate_fmu with an input signal for y (open loop: the controller only computes).
     The measured ramp does not answer the controller's u as its model says an arm would: the
-    supervisor re-initialises the observer from y, and says so (warning with the time, counted
-    in supervisor_actions); the outputs stay finite and within the limits."""
+    supervisor re-initialises the observer from y; every step answers OK (it did its work), and
+    with logging on the controller reports each action under logSupervisor with the time
+    (counted in supervisor_actions); the outputs stay finite and within the limits."""
     from fmpy import simulate_fmu
 
     from fmusim import fmu_path
@@ -116,11 +117,11 @@ def test_simulate_fmu_runs_the_controller_alone_and_its_supervisor_says_what_it_
     res = simulate_fmu(str(fmu_path("FlexibleJointController")), stop_time=2.0, output_interval=0.001,
                        input=signal, output=["u1", "u2", "theta_d1", "xhat11", "supervisor_actions"],
                        start_values={"error_threshold": 10.0, "supervisor.error_limit": 0.0},
-                       logger=lambda *a: messages.append(a))
-    warnings = [m[4].decode() for m in messages if m[2] >= 1]
-    assert warnings and all("supervisor action" in w and " at t = " in w for w in warnings)
-    assert [m for m in messages if m[2] >= 2] == []
-    assert res["supervisor_actions"][-1] >= len(warnings)
+                       debug_logging=True, logger=lambda *a: messages.append(a))
+    assert [m for m in messages if m[2] != 0] == []  # no Warning, no Discard, no Error
+    reports = [m[4].decode() for m in messages if m[3] == b"logSupervisor"]
+    assert reports and all(r.startswith("fmi2DoStep: supervisor action") and " at t = " in r for r in reports)
+    assert res["supervisor_actions"][-1] >= len(reports)
     assert np.all(np.isfinite(res["u1"])) and np.all(np.abs(res["u1"]) <= 15.0)
     assert res["theta_d1"][-1] == pytest.approx(1.25 * (1 - np.exp(-4) * 13), rel=1e-6)
     assert abs(res["xhat11"][-1] - 1.0) < 0.05  # the observer follows the measured angle

@@ -47,7 +47,7 @@ pub enum Initial {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Variable {
     pub name: &'static str,
-    /// The value reference; equal to the 0-based index (checked by build.rs).
+    /// The value reference: the 1-based position in `<ModelVariables>` (checked by build.rs).
     pub vr: u32,
     pub base: BaseType,
     pub causality: Causality,
@@ -85,7 +85,7 @@ pub struct ModelDescription {
 
 impl ModelDescription {
     pub fn variable(&self, vr: u32) -> Option<&'static Variable> {
-        self.variables.get(vr as usize)
+        self.variables.get((vr as usize).checked_sub(1)?)
     }
 
     pub fn by_name(&self, name: &str) -> Option<&'static Variable> {

@@ -6,7 +6,8 @@ use crate::fmi3::Fmi3LogMessageCallback;
 use crate::status::Status;
 use std::ffi::{c_void, CString};
 
-/// The log categories every model description declares (checked by a test of each model).
+/// A log category: the five every model description declares (checked by a test of each
+/// model), or one a model declares for itself (its `<LogCategories>`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Category {
     Events,
@@ -14,7 +15,18 @@ pub enum Category {
     Discard,
     Error,
     Fatal,
+    /// A category of the model's own, by its declared name.
+    Model(&'static str),
 }
+
+/// The names of the five categories every model declares.
+pub const GENERIC_CATEGORIES: [&str; 5] = [
+    "logEvents",
+    "logStatusWarning",
+    "logStatusDiscard",
+    "logStatusError",
+    "logStatusFatal",
+];
 
 impl Category {
     pub const ALL: [Category; 5] = [
@@ -27,11 +39,12 @@ impl Category {
 
     pub fn name(self) -> &'static str {
         match self {
-            Category::Events => "logEvents",
-            Category::Warning => "logStatusWarning",
-            Category::Discard => "logStatusDiscard",
-            Category::Error => "logStatusError",
-            Category::Fatal => "logStatusFatal",
+            Category::Events => GENERIC_CATEGORIES[0],
+            Category::Warning => GENERIC_CATEGORIES[1],
+            Category::Discard => GENERIC_CATEGORIES[2],
+            Category::Error => GENERIC_CATEGORIES[3],
+            Category::Fatal => GENERIC_CATEGORIES[4],
+            Category::Model(name) => name,
         }
     }
 
@@ -45,8 +58,12 @@ impl Category {
         }
     }
 
-    fn index(self) -> usize {
-        self as usize
+    /// Whether the category is one of a status other than OK (always delivered in FMI 2.0).
+    fn is_status(self) -> bool {
+        matches!(
+            self,
+            Category::Warning | Category::Discard | Category::Error | Category::Fatal
+        )
     }
 }
 
@@ -64,12 +81,13 @@ enum Sink {
     },
 }
 
-/// The logger of one instance.
+/// The logger of one instance, with the categories its model declares.
 pub struct Logger {
     sink: Sink,
     instance_name: CString,
-    category_names: [CString; 5],
-    enabled: [bool; 5],
+    declared: &'static [&'static str],
+    category_names: Vec<CString>,
+    enabled: Vec<bool>,
 }
 
 // SAFETY: the environment pointer is the importer's; the FMU only passes it back to the
@@ -77,12 +95,13 @@ pub struct Logger {
 unsafe impl Send for Logger {}
 
 impl Logger {
-    /// An FMI 2.0 logger.
+    /// An FMI 2.0 logger with the categories `declared` (the model's `<LogCategories>`).
     pub fn new(
         callback: Fmi2CallbackLogger,
         environment: Fmi2ComponentEnvironment,
         instance_name: &str,
         logging_on: bool,
+        declared: &'static [&'static str],
     ) -> Self {
         Self::with_sink(
             Sink::Fmi2 {
@@ -91,15 +110,17 @@ impl Logger {
             },
             instance_name,
             logging_on,
+            declared,
         )
     }
 
-    /// An FMI 3.0 logger.
+    /// An FMI 3.0 logger with the categories `declared`.
     pub fn fmi3(
         callback: Option<Fmi3LogMessageCallback>,
         environment: *mut c_void,
         instance_name: &str,
         logging_on: bool,
+        declared: &'static [&'static str],
     ) -> Self {
         Self::with_sink(
             Sink::Fmi3 {
@@ -108,16 +129,33 @@ impl Logger {
             },
             instance_name,
             logging_on,
+            declared,
         )
     }
 
-    fn with_sink(sink: Sink, instance_name: &str, logging_on: bool) -> Self {
+    fn with_sink(
+        sink: Sink,
+        instance_name: &str,
+        logging_on: bool,
+        declared: &'static [&'static str],
+    ) -> Self {
         Logger {
             sink,
             instance_name: to_c_string(instance_name),
-            category_names: Category::ALL.map(|c| to_c_string(c.name())),
-            enabled: [logging_on; 5],
+            declared,
+            category_names: declared.iter().map(|c| to_c_string(c)).collect(),
+            enabled: vec![logging_on; declared.len()],
         }
+    }
+
+    /// The categories this logger knows (the model's declared ones).
+    pub fn categories(&self) -> &'static [&'static str] {
+        self.declared
+    }
+
+    fn index(&self, category: Category) -> Option<usize> {
+        let name = category.name();
+        self.declared.iter().position(|c| *c == name)
     }
 
     pub fn instance_name(&self) -> &str {
@@ -131,15 +169,13 @@ impl Logger {
         on: bool,
         categories: &[&'a str],
     ) -> Result<(), &'a str> {
-        let mut picked = [false; 5];
         for name in categories {
-            match Category::ALL.iter().find(|c| c.name() == *name) {
-                Some(c) => picked[c.index()] = true,
-                None => return Err(name),
+            if !self.declared.contains(name) {
+                return Err(name);
             }
         }
-        for (i, enabled) in self.enabled.iter_mut().enumerate() {
-            if categories.is_empty() || picked[i] {
+        for (declared, enabled) in self.declared.iter().zip(self.enabled.iter_mut()) {
+            if categories.is_empty() || categories.contains(declared) {
                 *enabled = on;
             }
         }
@@ -150,7 +186,8 @@ impl Logger {
     ///
     /// FMI 2.0: every message that comes with a status other than fmi2OK always does (2.1.3:
     /// `loggingOn` switches debug logging only), so that a refused call or a failed step always
-    /// says why; the events (fmi2OK) follow `fmi2SetDebugLogging`. For fmi2Discard the standard
+    /// says why; the events and the model's own categories (fmi2OK) follow `loggingOn` and
+    /// `fmi2SetDebugLogging`. For fmi2Discard the standard
     /// suggests showing the message only in debug mode; a discarded step names its cause here
     /// regardless, since the master gets no other explanation.
     ///
@@ -158,9 +195,10 @@ impl Logger {
     /// is disabled and the logMessage callback function is not called by the FMU"; every
     /// category follows `loggingOn` and `fmi3SetDebugLogging`.
     pub fn is_enabled(&self, category: Category) -> bool {
+        let on = self.index(category).is_some_and(|i| self.enabled[i]);
         match self.sink {
-            Sink::Fmi2 { .. } => category != Category::Events || self.enabled[category.index()],
-            Sink::Fmi3 { callback, .. } => callback.is_some() && self.enabled[category.index()],
+            Sink::Fmi2 { .. } => category.is_status() || on,
+            Sink::Fmi3 { callback, .. } => callback.is_some() && on,
         }
     }
 
@@ -184,7 +222,14 @@ impl Logger {
     fn send(&self, status: Status, category: Category, message: &str) {
         let escaped = message.replace('#', "##");
         let text = to_c_string(&escaped);
-        let category = self.category_names[category.index()].as_ptr();
+        let fallback;
+        let category = match self.index(category) {
+            Some(i) => self.category_names[i].as_ptr(),
+            None => {
+                fallback = to_c_string(category.name());
+                fallback.as_ptr()
+            }
+        };
         // SAFETY: the importer's callback, called with valid C strings that outlive the call.
         unsafe {
             match self.sink {

@@ -43,8 +43,7 @@ def native(stop, *args):
 
 def fmpy_run(stop, **kw):
     run = simulate(stop=stop, plant_params=dict(HEADLINE, **kw.pop("plant_params", {})), **kw)
-    actions = sum("supervisor action" in m[2] for m in run.messages)
-    return run, actions
+    return run, run.supervisor_actions
 
 
 def ssp_run(stop):

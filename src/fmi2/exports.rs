@@ -79,6 +79,7 @@ pub unsafe fn instantiate<M: FmuModel>(
             callbacks.component_environment,
             name.unwrap_or("?"),
             logging_on != FMI2_FALSE,
+            M::description().log_categories,
         );
         const F: &str = "fmi2Instantiate";
         let fail = |msg: String| {

@@ -39,7 +39,13 @@ fn test_logger() -> Logger {
     );
     // SAFETY: see `logger`.
     let callback = unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(logger) };
-    Logger::new(callback, std::ptr::null_mut(), "test", false)
+    Logger::new(
+        callback,
+        std::ptr::null_mut(),
+        "test",
+        false,
+        &crate::logger::GENERIC_CATEGORIES,
+    )
 }
 
 /// A component of `M`, initialized (in stepComplete at t = 0).
@@ -68,7 +74,7 @@ fn the_error_state_allows_what_the_standard_allows_and_nothing_else() {
         assert_eq!(do_step::<M>(c, 0.0, 0.001), Fmi2Status::Error);
         assert_eq!(terminate::<M>(c), Fmi2Status::Error);
         assert_eq!(
-            set_real::<M>(c, [0u32].as_ptr(), 1, [1.0].as_ptr()),
+            set_real::<M>(c, [1u32].as_ptr(), 1, [1.0].as_ptr()),
             Fmi2Status::Error
         );
         let mut t = 0.0;
@@ -79,7 +85,7 @@ fn the_error_state_allows_what_the_standard_allows_and_nothing_else() {
         // Allowed: debug reads, logging, FMU state, reset, free.
         let mut y = [1.0];
         assert_eq!(
-            get_real::<M>(c, [0u32].as_ptr(), 1, y.as_mut_ptr()),
+            get_real::<M>(c, [1u32].as_ptr(), 1, y.as_mut_ptr()),
             Fmi2Status::Ok
         );
         assert_eq!(
@@ -125,7 +131,7 @@ fn a_panic_is_caught_logged_and_answered_with_fatal() {
         assert_eq!(reset::<M>(c), Fmi2Status::Error);
         let mut y = [0.0];
         assert_eq!(
-            get_real::<M>(c, [0u32].as_ptr(), 1, y.as_mut_ptr()),
+            get_real::<M>(c, [1u32].as_ptr(), 1, y.as_mut_ptr()),
             Fmi2Status::Error
         );
         free_instance::<M>(c);

@@ -61,6 +61,7 @@ pub unsafe fn instantiate_co_simulation<M: FmuModel>(r: CoSimulationRequest) -> 
             r.instance_environment,
             name.unwrap_or("?"),
             r.logging_on,
+            M::description().log_categories,
         );
         let fail = |msg: String| {
             logger.log_always(
@@ -113,7 +114,14 @@ pub unsafe fn instantiate_other(
 ) -> Fmi3Instance {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         let name = shared::instance_name(instance_name).unwrap_or("?");
-        Logger::fmi3(log_message, instance_environment, name, true).log_always(
+        Logger::fmi3(
+            log_message,
+            instance_environment,
+            name,
+            true,
+            &crate::logger::GENERIC_CATEGORIES,
+        )
+        .log_always(
             Fmi3Status::Error,
             Category::Error,
             &format!(

@@ -26,7 +26,13 @@ unsafe extern "C" fn log_message(
 
 /// An instance of `M` in Step Mode at t = 0.
 fn initialized<M: FmuModel>() -> Fmi3Instance {
-    let logger = Logger::fmi3(Some(log_message), std::ptr::null_mut(), "test", true);
+    let logger = Logger::fmi3(
+        Some(log_message),
+        std::ptr::null_mut(),
+        "test",
+        true,
+        &crate::logger::GENERIC_CATEGORIES,
+    );
     let c = new_component(Instance::<M, Fmi3>::new(logger));
     unsafe {
         assert_eq!(

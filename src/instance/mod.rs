@@ -71,10 +71,15 @@ pub trait FmuModel: Send + Clone + Codec + 'static {
     fn check_step(&self, _h: f64) -> Result<(), String> {
         Ok(())
     }
-    /// A warning raised by the last step (logged, and the step answers Warning).
-    fn take_warning(&mut self) -> Option<String> {
-        None
-    }
+    /// The category, declared in the model's `<LogCategories>`, of what a step that did its
+    /// work reports while it goes on (an action of the model's own, a limit it met): the step
+    /// answers OK, and the report reaches the importer only where that category is on.
+    const REPORT_CATEGORY: Option<&'static str> = None;
+    /// Hands what the last step has to report to `log`, one message at a time, or, with
+    /// `None` (the category is off), only forgets it: the model keeps a report as plain data and
+    /// formats it only when asked, so a step nobody listens to formats nothing. Called after
+    /// every step that did its work.
+    fn report(&mut self, _log: Option<&mut dyn FnMut(&str)>) {}
 }
 
 /// The tolerance for `currentCommunicationPoint` against the FMU's own time: a master that adds
@@ -200,7 +205,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         match self.logger.set_debug_logging(on, categories) {
             Ok(()) => Status::Ok,
             Err(unknown) => {
-                let known: Vec<&str> = Category::ALL.iter().map(|c| c.name()).collect();
+                let known = self.logger.categories();
                 self.refuse(
                     Status::Error,
                     f,
@@ -380,10 +385,18 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         match self.model.do_step(current, step) {
             Ok(()) => {
                 self.time = current + step;
-                match self.model.take_warning() {
-                    None => Status::Ok,
-                    Some(w) => self.refuse(Status::Warning, f, format_args!("{w}")),
+                if let Some(name) = M::REPORT_CATEGORY {
+                    let category = Category::Model(name);
+                    if self.logger.is_enabled(category) {
+                        let logger = &self.logger;
+                        self.model.report(Some(&mut |text: &str| {
+                            logger.log(Status::Ok, category, &format!("{f}: {text}"))
+                        }));
+                    } else {
+                        self.model.report(None);
+                    }
                 }
+                Status::Ok
             }
             Err(failure) => {
                 self.set_state(V::after_failed_step(failure.status));

@@ -10,7 +10,7 @@ use crate::status::Status;
 impl<M: FmuModel, V: Standard> Instance<M, V> {
     /// The value reference of the independent variable `time`, if the standard declares it.
     pub fn time_value_reference(&self) -> Option<u32> {
-        V::INDEPENDENT_TIME.then(|| self.description().variables.len() as u32)
+        V::INDEPENDENT_TIME.then(|| self.description().variables.len() as u32 + 1)
     }
     /// The variable behind `vr`, checked to exist and to be of `base`.
     fn lookup(&self, function: &str, vr: u32, base: BaseType) -> Result<&'static Variable, Status> {
@@ -170,7 +170,10 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         }
         for (&vr, &x) in vrs.iter().zip(values) {
             if !write(&mut self.model, vr, x) {
-                return self.not_implemented(function, &self.description().variables[vr as usize]);
+                return match self.description().variable(vr) {
+                    Some(var) => self.not_implemented(function, var),
+                    None => Status::Error,
+                };
             }
         }
         Status::Ok

@@ -75,7 +75,7 @@ impl Draw {
             .map(|_| match rng.below(20) {
                 0 => time.unwrap_or_else(|| rng.next() as u32),
                 1 => rng.next() as u32,
-                _ => rng.below(N_VARS as u64) as u32,
+                _ => rng.below(N_VARS as u64 + 1) as u32, // 0 is no variable, 1..=N_VARS are
             })
             .collect();
         if n > 0 && rng.chance(3) {
@@ -339,7 +339,7 @@ pub fn run<T: Target>() {
         }
         drop(log);
         // Every Real the FMU hands out is finite.
-        for vr in 0..N_VARS {
+        for vr in 1..=N_VARS {
             let v = &mut 0.0;
             if unsafe { T::get_real(fmu.c, vr, v) } == Status::Ok {
                 assert!(

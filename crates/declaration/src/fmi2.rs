@@ -116,12 +116,13 @@ pub fn check(m: &Model) -> Result<(), String> {
 }
 
 /// The 1-based index of variable `name`.
+/// The 1-based index of a variable in `<ModelVariables>`: its value reference.
 fn index_of(m: &Model, name: &str) -> usize {
     m.variables
         .iter()
-        .position(|v| v.name == name)
+        .find(|v| v.name == name)
         .expect("checked")
-        + 1
+        .vr as usize
 }
 
 /// The FMI 2.0 modelDescription.xml, with `guid` and the version number `version`.
@@ -157,7 +158,7 @@ pub fn model_description(m: &Model, guid: &str, version: &str) -> String {
     categories_and_experiment(w, m);
     let _ = writeln!(w, "  <ModelVariables>");
     for v in &m.variables {
-        let _ = writeln!(w, "    <!-- index {} -->", v.vr + 1);
+        let _ = writeln!(w, "    <!-- index {} -->", v.vr);
         let _ = writeln!(
             w,
             r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{}>"#,
@@ -180,14 +181,14 @@ pub fn model_description(m: &Model, guid: &str, version: &str) -> String {
             let _ = writeln!(
                 w,
                 r#"      <Unknown index="{}" dependencies="{dependencies}"/>"#,
-                v.vr + 1
+                v.vr
             );
         }
         let _ = writeln!(w, "    </Outputs>");
         // Outputs with initial="calculated" (FMI 2.0.4, 2.2.8): all of them.
         let _ = writeln!(w, "    <InitialUnknowns>");
         for (v, _) in &outputs {
-            let _ = writeln!(w, r#"      <Unknown index="{}"/>"#, v.vr + 1);
+            let _ = writeln!(w, r#"      <Unknown index="{}"/>"#, v.vr);
         }
         let _ = writeln!(w, "    </InitialUnknowns>");
     }

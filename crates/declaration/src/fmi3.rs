@@ -1,8 +1,10 @@
 //! The FMI 3.0 `modelDescription.xml` of a declaration (FMI 3.0.2, 2.4 and 4.3): the same
 //! variables, names, units, causality, variability, start values and structure as the FMI 2.0
 //! one ([`crate::fmi2`], whose checks it relies on), in the types of 3.0 (Float64, Int32,
-//! Boolean), with the independent variable `time` that 3.0 requires, its value reference the
-//! one after the model's variables.
+//! Boolean), with the independent variable `time` that 3.0 requires, last in `<ModelVariables>`
+//! with the value reference after the model's variables: every value reference is the
+//! variable's 1-based position there, as in FMI 2.0, so that an importer that reads 3.0's
+//! `dependencies` (value references) as 2.0's indices names the same variables.
 
 use crate::parse::Model;
 use crate::xml::{
@@ -24,7 +26,7 @@ pub fn type_name(base: &str) -> &'static str {
 
 /// The value reference of the independent variable `time`.
 pub fn time_value_reference(m: &Model) -> u32 {
-    m.variables.len() as u32
+    m.variables.len() as u32 + 1
 }
 
 /// The FMI 3.0 modelDescription.xml, with `token` as the instantiation token and the version
@@ -68,11 +70,6 @@ pub fn model_description(m: &Model, token: &str, version: &str) -> String {
     unit_definitions(w, used);
     categories_and_experiment(w, m);
     let _ = writeln!(w, "  <ModelVariables>");
-    let _ = writeln!(
-        w,
-        r#"    <Float64 name="time" valueReference="{}" causality="independent" variability="continuous" unit="s" description="Simulation time: the communication point the last fmi3DoStep reached"/>"#,
-        time_value_reference(m)
-    );
     for v in &m.variables {
         let _ = writeln!(
             w,
@@ -87,6 +84,11 @@ pub fn model_description(m: &Model, token: &str, version: &str) -> String {
             typed_attributes(v)
         );
     }
+    let _ = writeln!(
+        w,
+        r#"    <Float64 name="time" valueReference="{}" causality="independent" variability="continuous" unit="s" description="Simulation time: the communication point the last fmi3DoStep reached"/>"#,
+        time_value_reference(m)
+    );
     let _ = writeln!(w, "  </ModelVariables>");
     let _ = writeln!(w, "  <ModelStructure>");
     let vr_of = |name: &str| {

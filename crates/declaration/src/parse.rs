@@ -11,6 +11,7 @@ use std::collections::HashMap;
 pub struct Var {
     pub name: String,
     /// The value reference: the 0-based position.
+    /// The value reference: the variable's 1-based position in `<ModelVariables>`.
     pub vr: u32,
     /// "Real", "Integer" or "Boolean".
     pub base: String,
@@ -295,7 +296,10 @@ fn expand(
         }
         vars.push(Var {
             name: full_name,
-            vr: vars.len() as u32,
+            // The 1-based position in <ModelVariables>: FMI 2.0's index of the variable, and in
+            // FMI 3.0 (where `time` comes last) the same number, so that a reader of 3.0
+            // `dependencies` as 2.0 indices names the same variables.
+            vr: vars.len() as u32 + 1,
             base: base.to_string(),
             causality: section.causality.to_string(),
             variability: variability.clone(),

@@ -8,12 +8,15 @@
 //! at t, predicts it to t + h with the u held, and puts out u for t + h
 //! ([`SampledController::advance`]). A master that sets y before it reads u and one that reads
 //! every output first give the same loop. Every supervisor action is counted
-//! (`supervisor_actions`) and logged as a warning with its time and cause (the first
-//! [`SUPERVISOR_LOG_LIMIT`]). With the supervisor off, a step whose u is not finite is not
-//! taken: the outputs keep the last good sample and the step answers Discard naming the cause
-//! and the time.
+//! (`supervisor_actions`); the step that took it answers OK (it did its work) and reports the
+//! action with its time and cause under the log category `logSupervisor` (the first
+//! [`SUPERVISOR_LOG_LIMIT`]), as it reports the reference passing `reference.limit` and the
+//! tracking alarm: plain data until the importer, having switched the category on, is handed
+//! the text. With the supervisor off, a step whose u is not finite is not taken: the outputs
+//! keep the last good sample and the step answers Discard naming the cause and the time.
 
 use flexible_joint_common::codec::{Codec, DecodeError, Reader};
+use flexible_joint_controller::supervisor::SupervisorCause;
 use flexible_joint_controller::{ControllerParams, Measurement, SampledController};
 use flexible_joint_fmu::description::ModelDescription;
 use flexible_joint_fmu::md::flexible_joint_controller::DESCRIPTION;
@@ -25,7 +28,8 @@ pub struct ControllerFmu {
     measurement: Measurement,
     time: f64,
     initialized: bool,
-    warning: Option<String>,
+    /// What the last step has to report (see [`FmuModel::report`]).
+    pending: Report,
     /// Supervisor actions logged so far (the log stops at [`SUPERVISOR_LOG_LIMIT`]; the count
     /// goes on).
     supervisor_logged: u64,
@@ -33,6 +37,21 @@ pub struct ControllerFmu {
 
 /// The most supervisor actions logged one by one.
 pub const SUPERVISOR_LOG_LIMIT: u64 = 100;
+
+/// The log category of the controller's reports (declared in its `<LogCategories>`).
+pub const REPORT_CATEGORY: &str = "logSupervisor";
+
+/// What one step has to report, as plain data (formatted only when the importer listens).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Report {
+    /// The time the reference first passed `reference.limit`.
+    clamped: Option<f64>,
+    /// The tracking alarm: its time and the errors of both joints.
+    alarm: Option<(f64, [f64; 2])>,
+    /// The first supervisor action of the step: its number, time, cause, the measurement, and
+    /// how many actions the step took.
+    action: Option<(u64, f64, SupervisorCause, [f64; 2], u32)>,
+}
 
 /// A time for a message: at most nine decimals, no trailing zeros (0.059, not
 /// 0.059000000000000004).
@@ -46,7 +65,8 @@ fn saturating_i32(n: u64) -> i32 {
     i32::try_from(n).unwrap_or(i32::MAX)
 }
 
-/// The FMU state: everything but a pending warning (already logged when the state is taken).
+/// The FMU state: everything but a pending report (every step hands its report on before it
+/// returns, so none is pending when the state is taken).
 impl Codec for ControllerFmu {
     fn encode(&self, out: &mut Vec<u8>) {
         self.controller.encode(out);
@@ -62,7 +82,7 @@ impl Codec for ControllerFmu {
             time: Codec::decode(r)?,
             initialized: Codec::decode(r)?,
             supervisor_logged: Codec::decode(r)?,
-            warning: None,
+            pending: Report::default(),
         })
     }
 }
@@ -72,14 +92,6 @@ impl ControllerFmu {
         if !self.initialized {
             self.controller.initialize(self.time);
         }
-    }
-
-    /// Adds `text` to the warning of this step.
-    fn warn(&mut self, text: String) {
-        self.warning = Some(match self.warning.take() {
-            Some(w) => format!("{w}; {text}"),
-            None => text,
-        });
     }
 }
 
@@ -97,7 +109,7 @@ impl FmuModel for ControllerFmu {
             },
             time: 0.0,
             initialized: false,
-            warning: None,
+            pending: Report::default(),
             supervisor_logged: 0,
         }
     }
@@ -145,32 +157,48 @@ impl FmuModel for ControllerFmu {
             })?;
         self.time = t + h;
         let s = &self.controller.state;
+        self.pending = Report {
+            clamped: s.reference_clamped_time.filter(|_| !clamped_before),
+            alarm: (s.alarm && !alarm_before)
+                .then(|| (s.alarm_time.unwrap_or(t), s.tracking_error)),
+            // The number of the step's first action: the count before the step, plus one.
+            action: report.first.map(|(time, cause)| {
+                let first = s.supervisor_actions + 1 - u64::from(report.actions);
+                (first, time, cause, s.y_sampled, report.actions)
+            }),
+        };
+        Ok(())
+    }
+
+    const REPORT_CATEGORY: Option<&'static str> = Some(REPORT_CATEGORY);
+
+    fn report(&mut self, log: Option<&mut dyn FnMut(&str)>) {
+        let pending = std::mem::take(&mut self.pending);
+        let Some(log) = log else {
+            return;
+        };
         let p = &self.controller.params;
-        if let (Some(at), false) = (s.reference_clamped_time, clamped_before) {
+        if let Some(at) = pending.clamped {
             let limit = p.reference.limit;
-            let text = format!(
+            log(&format!(
                 "the reference passed reference.limit = {limit} rad at t = {}: theta_d is held within +-{limit} rad, the envelope the identifier's model serves",
                 time_text(at)
-            );
-            self.warn(text);
+            ));
         }
-        let s = &self.controller.state;
-        if s.alarm && !alarm_before {
-            let text = format!(
+        if let Some((at, e)) = pending.alarm {
+            log(&format!(
                 "tracking error passed error_threshold = {} rad at t = {} (joint 1: {:.4} rad, joint 2: {:.4} rad)",
-                self.controller.params.error_threshold,
-                time_text(s.alarm_time.unwrap_or(t)),
-                s.tracking_error[0],
-                s.tracking_error[1]
-            );
-            self.warn(text);
+                p.error_threshold,
+                time_text(at),
+                e[0],
+                e[1]
+            ));
         }
-        if let Some((time, cause)) = report.first {
+        if let Some((number, time, cause, y, actions)) = pending.action {
             if self.supervisor_logged < SUPERVISOR_LOG_LIMIT {
                 self.supervisor_logged += 1;
-                let s = &self.controller.state;
-                let more = if report.actions > 1 {
-                    format!(" ({} actions in this step)", report.actions)
+                let more = if actions > 1 {
+                    format!(" ({actions} actions in this step)")
                 } else {
                     String::new()
                 };
@@ -179,21 +207,14 @@ impl FmuModel for ControllerFmu {
                 } else {
                     ""
                 };
-                let text = format!(
-                    "supervisor action {} at t = {}: {cause} (y = [{:.4}, {:.4}]){more}{last}",
-                    s.supervisor_actions,
+                log(&format!(
+                    "supervisor action {number} at t = {}: {cause} (y = [{:.4}, {:.4}]){more}{last}",
                     time_text(time),
-                    s.y_sampled[0],
-                    s.y_sampled[1]
-                );
-                self.warn(text);
+                    y[0],
+                    y[1]
+                ));
             }
         }
-        Ok(())
-    }
-
-    fn take_warning(&mut self) -> Option<String> {
-        self.warning.take()
     }
 }
 

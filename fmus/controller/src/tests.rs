@@ -1,7 +1,14 @@
-//! The controller FMU's model: its binding, its timing as a master sees it, its warnings.
+//! The controller FMU's model: its binding, its timing as a master sees it, its reports.
 
 use super::*;
 use flexible_joint_fmu::md::flexible_joint_controller::vr;
+
+/// What the last step reports, with the report category on.
+fn reported(m: &mut ControllerFmu) -> Vec<String> {
+    let mut out = Vec::new();
+    m.report(Some(&mut |text: &str| out.push(text.to_string())));
+    out
+}
 
 fn initialized() -> ControllerFmu {
     let mut m = ControllerFmu::new();
@@ -77,7 +84,7 @@ fn every_field_the_validation_can_name_is_a_parameter() {
 }
 
 #[test]
-fn the_alarm_warns_once_with_the_time() {
+fn the_alarm_is_reported_once_with_the_time() {
     let mut m = ControllerFmu::new();
     m.set_real(vr::ERROR_THRESHOLD, 0.5);
     m.set_real(vr::SUPERVISOR_ERROR_LIMIT, 0.0);
@@ -85,21 +92,36 @@ fn the_alarm_warns_once_with_the_time() {
     m.do_step(0.0, 0.002).unwrap();
     m.set_real(vr::Y2, 2.0);
     m.do_step(0.002, 0.002).unwrap();
-    let w = m.take_warning().expect("a warning");
-    assert!(w.contains("t = 0.002") && w.contains("0.5 rad"), "{w}");
+    let w = reported(&mut m);
+    assert!(
+        w[0].starts_with("tracking error passed error_threshold = 0.5 rad at t = 0.002"),
+        "{w:?}"
+    );
     m.do_step(0.004, 0.001).unwrap();
-    assert!(m.take_warning().is_none());
+    assert!(reported(&mut m).is_empty());
     assert_eq!(m.get_boolean(vr::TRACKING_ALARM), Some(true));
 }
 
 #[test]
-fn a_supervisor_action_is_logged_with_its_time_and_counted() {
+fn a_report_nobody_listens_to_is_forgotten() {
     let mut m = initialized();
     m.do_step(0.0, 0.001).unwrap();
-    m.take_warning();
+    m.controller.state.hodnn.x_hat[0] = 10.0;
+    m.do_step(0.001, 0.001).unwrap();
+    m.report(None);
+    assert!(reported(&mut m).is_empty());
+    // Counted all the same.
+    assert_eq!(m.get_integer(vr::SUPERVISOR_ACTIONS), Some(1));
+}
+
+#[test]
+fn a_supervisor_action_is_reported_with_its_time_and_counted() {
+    let mut m = initialized();
+    m.do_step(0.0, 0.001).unwrap();
+    reported(&mut m);
     m.controller.state.hodnn.x_hat[0] = 10.0; // far from y = 0: the innovation limit
     m.do_step(0.001, 0.001).unwrap();
-    let w = m.take_warning().expect("a warning");
+    let w = reported(&mut m).join("; ");
     assert!(
         w.starts_with("supervisor action 1 at t = 0.001: observer innovation"),
         "{w}"
@@ -111,8 +133,8 @@ fn a_supervisor_action_is_logged_with_its_time_and_counted() {
         m.controller.state.hodnn.x_hat[0] = 10.0;
         let t = k as f64 * 0.001;
         m.do_step(t, 0.001).unwrap();
-        let w = m.take_warning();
-        assert_eq!(w.is_some(), k <= SUPERVISOR_LOG_LIMIT, "{k}: {w:?}");
+        let w = reported(&mut m);
+        assert_eq!(w.len() == 1, k <= SUPERVISOR_LOG_LIMIT, "{k}: {w:?}");
     }
     assert_eq!(
         m.get_integer(vr::SUPERVISOR_ACTIONS),
