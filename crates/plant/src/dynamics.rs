@@ -20,6 +20,9 @@ use crate::State;
 use flexible_joint_common::rk4::rk4_step;
 use nalgebra::{Matrix2, Vector2};
 
+mod hybrid;
+pub use hybrid::{Discrete, Jacobian, EVENT_INDICATORS, OFFSET};
+
 /// A step that produced a non-finite state; the plant keeps the state it had before the step.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StepFailure {

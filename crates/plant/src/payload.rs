@@ -44,6 +44,32 @@ impl PayloadSchedule {
             1.0
         }
     }
+
+    /// The first edge of a window (its start or its end) after `t`, if one is left: where
+    /// [`PayloadSchedule::scale`] may change (with overlapping windows some edges change
+    /// nothing). An edge within the edge tolerance of `t` counts as passed.
+    pub fn next_edge(&self, t: f64) -> Option<f64> {
+        if !self.enabled || self.count <= 0 {
+            return None;
+        }
+        let since = t - self.first_on + Self::EDGE;
+        if since < 0.0 {
+            return Some(self.first_on);
+        }
+        let window = if self.count > 1 && self.period > 0.0 {
+            (since / self.period).floor().min(self.count as f64 - 1.0)
+        } else {
+            0.0
+        };
+        let start = self.first_on + window * self.period;
+        if since - window * self.period < self.duration {
+            Some(start + self.duration)
+        } else if window + 1.0 < self.count as f64 {
+            Some(start + self.period)
+        } else {
+            None
+        }
+    }
 }
 
 #[cfg(test)]
@@ -75,5 +101,37 @@ mod tests {
             1.0
         );
         assert_eq!(PayloadSchedule { count: 1, ..s }.scale(16.0), 1.0);
+    }
+
+    #[test]
+    fn the_next_edge_is_where_the_factor_changes() {
+        let s = crate::PlantParams::paper().payload;
+        let edges: Vec<f64> =
+            std::iter::successors(s.next_edge(0.0), |&t| s.next_edge(t)).collect();
+        assert_eq!(edges, [5.0, 9.0, 15.0, 19.0, 25.0, 29.0, 35.0, 39.0]);
+        // Between two edges the factor is constant; across each it changes.
+        for w in edges.windows(2) {
+            let inside = 0.5 * (w[0] + w[1]);
+            assert_eq!(s.scale(w[0]), s.scale(inside));
+            assert_ne!(s.scale(w[0] - 1e-6), s.scale(w[0]));
+        }
+        // A time computed just below an edge counts as the edge.
+        assert_eq!(s.next_edge(5.0 - 1e-13), Some(9.0));
+        assert_eq!(s.next_edge(39.0), None);
+        assert_eq!(
+            PayloadSchedule {
+                enabled: false,
+                ..s
+            }
+            .next_edge(0.0),
+            None
+        );
+        let one = PayloadSchedule {
+            count: 1,
+            period: 0.0,
+            ..s
+        };
+        assert_eq!(one.next_edge(6.0), Some(9.0));
+        assert_eq!(one.next_edge(9.5), None);
     }
 }
