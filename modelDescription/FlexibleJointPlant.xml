@@ -2,7 +2,9 @@
 <!-- The one declaration of every variable of the FlexibleJointPlant FMU. build.rs writes from
      it the FMI 2.0 modelDescription.xml, the value references, the variable table and the
      get/set binding of fmus/plant; the plant crate's build.rs writes PlantParams::paper() from
-     the start values. Vocabulary and an example: docs/architecture.md. -->
+     the start values. Vocabulary and an example: docs/architecture.md. The eight outputs marked
+     state="true", their derivatives (<Derivatives>) and the event indicators (<EventIndicators>)
+     make the FMUs Model Exchange as well as Co-Simulation. -->
 <Model name="FlexibleJointPlant"
        description="Two-link flexible-joint manipulator of Chatlatanagulchai and Meckl, eq. (1) with the Section IV numbers, actuator deadzone (2), backlash (3), additive disturbances and payload changes"
        stopTime="40" stepSize="0.001">
@@ -20,14 +22,16 @@
   <Outputs dependsOn="">
     <Real name="{label}" size="8" labels="theta1 theta2 dtheta1 dtheta2 theta5 theta6 dtheta5 dtheta6"
           unit="rad rad rad/s rad/s rad rad rad/s rad/s" get="self.plant.state()[{i}]"
+          state="true" set="self.plant.state_mut()[{i}]"
           description="State {label} of eq. (1): x{K} of [theta1, theta2, dtheta1, dtheta2, theta5, theta6, dtheta5, dtheta6] (link angles, link rates, motor angles, motor rates; theta2 relative to link 1)"/>
     <Real name="tau{I}" size="2" unit="N.m" get="self.plant.deadzone_output()[{i}]" dependsOn="u{I}"
           description="Deadzone output tau{I} of eq. (2), from the present input u{I}"/>
-    <Real name="T{I}" size="2" unit="N.m" get="self.plant.backlash_output()[{i}]" dependsOn="u{I}"
+    <Real name="T{I}" size="2" unit="N.m" get="self.torque_output()[{i}]" dependsOn="u{I}"
           description="Backlash output T{I} of eq. (3): the torque that drives motor {I}"/>
-    <Real name="f2{I}" size="2" unit="rad/s2" get="self.plant.f2()[{i}]"
+    <Real name="f2{I}" size="2" unit="rad/s2" get="self.f2_output()[{i}]"
+          dependsOn="theta1 theta2 dtheta1 dtheta2 dtheta5 dtheta6"
           description="True f2{I} of eq. (1), row {I} of -M^-1[V x2 + F1 + B1(x2-x4) + K1 x1] (Fig. 3e, 3f)"/>
-    <Real name="payload_scale" get="self.plant.payload_scale()"
+    <Real name="payload_scale" get="self.payload_output()"
           description="Present factor on M and V: 1, or payload.factor inside a payload window"/>
   </Outputs>
 
@@ -95,4 +99,29 @@
     <Real name="solver.max_substep" field="max_substep" unit="s" start="0.001" min="1e-9"
           description="Longest internal RK4 step; each communication step is cut into equal substeps no longer than this"/>
   </Parameters>
+
+  <!-- Model Exchange: the derivatives of the eight states (eq. (1) with the discrete states of
+       the last event held), each with the states and inputs it depends on. -->
+  <Derivatives>
+    <Real name="der({label})" size="8" labels="theta1 theta2 dtheta1 dtheta2 theta5 theta6 dtheta5 dtheta6"
+          of="{label}" unit="rad/s rad/s rad/s2 rad/s2 rad/s rad/s rad/s2 rad/s2"
+          get="self.derivative_output()[{i}]"
+          dependsOn="theta1 dtheta1; theta1 dtheta2;
+                     theta1 theta2 dtheta1 dtheta2 theta5 theta6 dtheta5 dtheta6;
+                     theta1 theta2 dtheta1 dtheta2 theta5 theta6 dtheta5 dtheta6;
+                     dtheta5; dtheta6; theta1 dtheta1 theta5 dtheta5 u1; theta1 theta2 dtheta2 theta6 dtheta6 u2"
+          description="Time derivative of the state {label} by eq. (1), the payload factor, the noise sample and the backlash memory of the last event held"/>
+  </Derivatives>
+
+  <!-- Model Exchange: the switches of the right-hand side, where a solver must stop. -->
+  <EventIndicators>
+    <Real name="indicator.backlash_push{I}" size="2" unit="1" get="self.indicator_output()[{k}]"
+          description="Backlash (3) of joint {I}: (T_m - m(tau{I} - d+))/(m(d+ - d-)) with T_m the memory; changes sign where tau{I} meets the edge it pushes T along and where it falls back into the gap from it"/>
+    <Real name="indicator.backlash_pull{I}" size="2" unit="1" get="self.indicator_output()[2 + {k}]"
+          description="Backlash (3) of joint {I}: (m(tau{I} - d-) - T_m)/(m(d+ - d-)); changes sign where tau{I} meets the edge it pulls T along and where it rises back into the gap from it"/>
+    <Real name="indicator.deadzone_plus{I}" size="2" unit="1" get="self.indicator_output()[4 + {k}]"
+          description="Deadzone (2) of joint {I}: (u{I} - d+)/(d+ - d-); changes sign where u{I} crosses the corner d+"/>
+    <Real name="indicator.deadzone_minus{I}" size="2" unit="1" get="self.indicator_output()[6 + {k}]"
+          description="Deadzone (2) of joint {I}: (u{I} - d-)/(d+ - d-); changes sign where u{I} crosses the corner d-"/>
+  </EventIndicators>
 </Model>

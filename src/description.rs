@@ -73,6 +73,14 @@ pub struct ModelDescription {
     /// The final FMI 3.0 modelDescription.xml (token filled in).
     pub xml3: &'static str,
     pub variables: &'static [Variable],
+    /// The value references of the continuous-time states (Model Exchange), in their order: the
+    /// order of the state vector of the Model Exchange functions. Empty for a Co-Simulation-only
+    /// model.
+    pub states: &'static [u32],
+    /// The value references of the state derivatives, in the order of the states.
+    pub derivatives: &'static [u32],
+    /// The value references of the event indicators, in their order.
+    pub event_indicators: &'static [u32],
     pub log_categories: &'static [&'static str],
     /// The Rust field path of every parameter below the model's parameter struct, with the
     /// parameter's name (a model's validation names the field it refuses).
@@ -84,6 +92,17 @@ pub struct ModelDescription {
 }
 
 impl ModelDescription {
+    /// Whether the model description declares `<ModelExchange>` (the model has continuous
+    /// states).
+    pub fn model_exchange(&self) -> bool {
+        !self.states.is_empty()
+    }
+
+    /// The position of `vr` in the state vector, if it is a state.
+    pub fn state_index(&self, vr: u32) -> Option<usize> {
+        self.states.iter().position(|&s| s == vr)
+    }
+
     pub fn variable(&self, vr: u32) -> Option<&'static Variable> {
         self.variables.get((vr as usize).checked_sub(1)?)
     }

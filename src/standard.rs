@@ -5,7 +5,7 @@
 //! [`crate::instance`] and holds for both.
 
 use crate::description::{BaseType, ModelDescription};
-use crate::state::{Call, State};
+use crate::state::{Call, Interface, State};
 use crate::status::Status;
 
 /// One version of the standard.
@@ -28,11 +28,22 @@ pub trait Standard: Send + 'static {
     fn name(f: Call) -> &'static str;
     /// The name of a state-machine state, as the standard writes it.
     fn state_name(s: State) -> &'static str;
-    /// The states (bits of [`State`]) in which `call` is allowed.
-    fn allowed(call: Call) -> u16;
+    /// Whether continuous-time states may be set (fmiSetReal, fmi3SetFloat64) in Event Mode:
+    /// FMI 3.0, 2.3 Event Mode: "continuous-time states with reinit = false"; FMI 2.0 (condition
+    /// 4) allows inputs and tunable parameters only.
+    const STATES_SETTABLE_IN_EVENT_MODE: bool;
+    /// The names of the arguments that give the length of the state vector and of the event
+    /// indicators: `nx`, `ni` (2.0); `nContinuousStates`, `nEventIndicators` (3.0).
+    const STATE_COUNT: &'static str;
+    const INDICATOR_COUNT: &'static str;
+    /// The states (bits of [`State`]) in which `call` is allowed for an instance of `interface`.
+    fn allowed(call: Call, interface: Interface) -> u16;
 
-    fn is_allowed(call: Call, state: State) -> bool {
-        Self::allowed(call) & state as u16 != 0
+    /// Whether `call` is allowed in `state` of an instance of `interface`: never for a function
+    /// of the other interface.
+    fn is_allowed(call: Call, state: State, interface: Interface) -> bool {
+        call.interface().is_none_or(|i| i == interface)
+            && Self::allowed(call, interface) & state as u16 != 0
     }
 
     /// `fmi2OK`, `fmi3Error`, …
@@ -60,6 +71,9 @@ impl Standard for Fmi2 {
     const HANDLE_TAG: u64 = 0x0200;
     const INDEPENDENT_TIME: bool = false;
     const ERROR_TERMINATES: bool = false;
+    const STATES_SETTABLE_IN_EVENT_MODE: bool = false;
+    const STATE_COUNT: &'static str = "nx";
+    const INDICATOR_COUNT: &'static str = "ni";
 
     fn name(f: Call) -> &'static str {
         match f {
@@ -91,6 +105,19 @@ impl Standard for Fmi2 {
             Call::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
             Call::CancelStep => "fmi2CancelStep",
             Call::GetStatus => "fmi2GetStatus",
+            Call::EnterEventMode => "fmi2EnterEventMode",
+            Call::NewDiscreteStates => "fmi2NewDiscreteStates",
+            Call::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
+            Call::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+            Call::SetTime => "fmi2SetTime",
+            Call::SetContinuousStates => "fmi2SetContinuousStates",
+            Call::GetDerivatives => "fmi2GetDerivatives",
+            Call::GetEventIndicators => "fmi2GetEventIndicators",
+            Call::GetContinuousStates => "fmi2GetContinuousStates",
+            Call::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
+            Call::GetNumberOfContinuousStates | Call::GetNumberOfEventIndicators => {
+                "a function of FMI 3.0 only"
+            }
             Call::Unsupported => "an FMI 2.0 function this FMU does not implement",
         }
     }
@@ -106,11 +133,13 @@ impl Standard for Fmi2 {
             State::Terminated => "terminated",
             State::Error => "error",
             State::Fatal => "fatal",
+            State::EventMode => "eventMode",
+            State::ContinuousTimeMode => "continuousTimeMode",
         }
     }
 
-    fn allowed(call: Call) -> u16 {
-        crate::state::fmi2_allowed(call)
+    fn allowed(call: Call, interface: Interface) -> u16 {
+        crate::state::fmi2_allowed(call, interface)
     }
 
     /// fmi2Discard: stepFailed (the master may read, terminate or reset); fmi2Error: error.
@@ -147,6 +176,9 @@ impl Standard for Fmi3 {
     const HANDLE_TAG: u64 = 0x0300;
     const INDEPENDENT_TIME: bool = true;
     const ERROR_TERMINATES: bool = true;
+    const STATES_SETTABLE_IN_EVENT_MODE: bool = true;
+    const STATE_COUNT: &'static str = "nContinuousStates";
+    const INDICATOR_COUNT: &'static str = "nEventIndicators";
 
     fn name(f: Call) -> &'static str {
         match f {
@@ -177,6 +209,18 @@ impl Standard for Fmi3 {
             Call::SetRealInputDerivatives | Call::CancelStep | Call::GetStatus => {
                 "a function of FMI 2.0 only"
             }
+            Call::EnterEventMode => "fmi3EnterEventMode",
+            Call::NewDiscreteStates => "fmi3UpdateDiscreteStates",
+            Call::EnterContinuousTimeMode => "fmi3EnterContinuousTimeMode",
+            Call::CompletedIntegratorStep => "fmi3CompletedIntegratorStep",
+            Call::SetTime => "fmi3SetTime",
+            Call::SetContinuousStates => "fmi3SetContinuousStates",
+            Call::GetDerivatives => "fmi3GetContinuousStateDerivatives",
+            Call::GetEventIndicators => "fmi3GetEventIndicators",
+            Call::GetContinuousStates => "fmi3GetContinuousStates",
+            Call::GetNominalsOfContinuousStates => "fmi3GetNominalsOfContinuousStates",
+            Call::GetNumberOfContinuousStates => "fmi3GetNumberOfContinuousStates",
+            Call::GetNumberOfEventIndicators => "fmi3GetNumberOfEventIndicators",
             Call::Unsupported => "an FMI 3.0 function this FMU does not implement",
         }
     }
@@ -188,6 +232,8 @@ impl Standard for Fmi3 {
             State::StepComplete => "Step Mode",
             State::Terminated => "Terminated",
             State::Fatal => "fatal (after fmi3Fatal)",
+            State::EventMode => "Event Mode",
+            State::ContinuousTimeMode => "Continuous-Time Mode",
             // Never entered by an FMI 3.0 instance.
             State::StepInProgress => "(step in progress)",
             State::StepFailed => "(step failed)",
@@ -196,8 +242,8 @@ impl Standard for Fmi3 {
         }
     }
 
-    fn allowed(call: Call) -> u16 {
-        crate::state::fmi3_allowed(call)
+    fn allowed(call: Call, interface: Interface) -> u16 {
+        crate::state::fmi3_allowed(call, interface)
     }
 
     /// fmi3Discard leaves the FMU in Step Mode, its state unchanged (4.2, fmi3DoStep: "the

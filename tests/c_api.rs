@@ -7,7 +7,7 @@ include!("apis/plant.rs");
 use api::md::vr;
 use api::*;
 use flexible_joint_fmu::fmi2::*;
-use flexible_joint_fmu::state::{Call, State};
+use flexible_joint_fmu::state::{Call, Interface, State};
 use flexible_joint_fmu::{Fmi2, Status};
 use std::ffi::{c_char, CStr};
 use std::sync::Mutex;
@@ -93,7 +93,7 @@ unsafe fn invoke(c: Fmi2Component, call: Call, time: f64) -> Fmi2Status {
         Call::DoStep => fmi2DoStep(c, time, 0.001, 1),
         Call::CancelStep => fmi2CancelStep(c),
         Call::GetStatus => fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut real),
-        Call::Instantiate | Call::FreeInstance | Call::Unsupported => unreachable!(),
+        _ => unreachable!(),
     }
 }
 
@@ -131,6 +131,7 @@ fn every_call_in_every_reachable_state_follows_the_standards_table() {
             sequence::judge::<Fmi2>(
                 call,
                 state,
+                Interface::CoSimulation,
                 Status::from_c(status as i32).unwrap(),
                 &messages,
             );

@@ -8,7 +8,7 @@ include!("apis/plant.rs");
 use api3::md::vr;
 use api3::*;
 use flexible_joint_fmu::fmi3::*;
-use flexible_joint_fmu::state::{Call, State};
+use flexible_joint_fmu::state::{Call, Interface, State};
 use flexible_joint_fmu::{Fmi3, Status};
 use std::ffi::{c_void, CStr};
 use std::sync::Mutex;
@@ -99,7 +99,7 @@ fn every_call_in_every_reachable_state_follows_the_fmi3_table() {
             let status = unsafe { invoke(c, call, time) };
             let messages = log.lock().unwrap().clone();
             let status = Status::from_c(status as i32).unwrap();
-            if sequence::judge::<Fmi3>(call, state, status, &messages) {
+            if sequence::judge::<Fmi3>(call, state, Interface::CoSimulation, status, &messages) {
                 // FMI 3.0, 2.3: any fmi3Error moves the instance to Terminated: a DoStep is
                 // now refused for sequence, a Reset is still accepted.
                 log.lock().unwrap().clear();
@@ -191,9 +191,29 @@ fn version_and_instantiation_checks() {
             };
             assert!(c.instantiate().is_null());
         }
-        // Model Exchange and Scheduled Execution: NULL, with the reason.
+        // Model Exchange: an instance; a wrong token is refused as for Co-Simulation.
+        let me = |token: *const std::ffi::c_char| {
+            fmi3InstantiateModelExchange(
+                c"x".as_ptr(),
+                token,
+                std::ptr::null(),
+                false,
+                true,
+                env,
+                Some(common3::log_message),
+            )
+        };
+        let instance = me(token.as_ptr());
+        assert!(!instance.is_null());
+        fmi3FreeInstance(instance);
         log.lock().unwrap().clear();
-        let me = fmi3InstantiateModelExchange(
+        assert!(me(c"{not-the-token}".as_ptr()).is_null());
+        assert!(log.lock().unwrap()[0]
+            .2
+            .contains("fmi3InstantiateModelExchange: wrong instantiationToken"));
+        // Scheduled Execution: NULL, with the reason.
+        log.lock().unwrap().clear();
+        let se = fmi3InstantiateScheduledExecution(
             c"x".as_ptr(),
             token.as_ptr(),
             std::ptr::null(),
@@ -201,9 +221,14 @@ fn version_and_instantiation_checks() {
             true,
             env,
             Some(common3::log_message),
+            None,
+            None,
+            None,
         );
-        assert!(me.is_null());
-        assert!(log.lock().unwrap()[0].2.contains("Co-Simulation only"));
+        assert!(se.is_null());
+        assert!(log.lock().unwrap()[0]
+            .2
+            .contains("Co-Simulation and Model Exchange only"));
         // A NULL logMessage is allowed: an instance that logs nothing.
         let quiet = CoSimulation {
             logging_on: true,
@@ -429,39 +454,45 @@ fn a_state_restores_bit_identically_through_bytes_and_refuses_the_other_version(
 #[test]
 fn the_functions_of_other_interfaces_answer_error_with_the_reason() {
     type Unsupported = fn(Fmi3Instance) -> Fmi3Status;
-    let cases: [(&str, &str, Unsupported); 8] = [
-        ("fmi3EnterEventMode", "no Event Mode", |c| unsafe {
+    // On a Co-Simulation instance: what it does not have (not supported) and what is Model
+    // Exchange's (not available).
+    let cases: [(&str, &str, Unsupported); 9] = [
+        ("fmi3EnterEventMode", "not supported: hasEventMode is false", |c| unsafe {
             fmi3EnterEventMode(c)
         }),
-        ("fmi3EnterStepMode", "hasEventMode is false", |c| unsafe {
+        ("fmi3UpdateDiscreteStates", "no Event Mode", |c| unsafe {
+            let (mut a, mut b, mut c2, mut d, mut e, mut t) = (false, false, false, false, false, 0.0);
+            fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut c2, &mut d, &mut e, &mut t)
+        }),
+        ("fmi3EnterStepMode", "not supported: hasEventMode is false", |c| unsafe {
             fmi3EnterStepMode(c)
         }),
         (
             "fmi3EnterConfigurationMode",
-            "no structural parameters",
+            "not supported: this FMU has no structural parameters",
             |c| unsafe { fmi3EnterConfigurationMode(c) },
         ),
         (
             "fmi3EnterContinuousTimeMode",
-            "Co-Simulation only",
+            "not available: a function of Model Exchange, and this instance was instantiated for Co-Simulation",
             |c| unsafe { fmi3EnterContinuousTimeMode(c) },
         ),
-        ("fmi3SetTime", "Co-Simulation only", |c| unsafe {
+        ("fmi3SetTime", "not available: a function of Model Exchange", |c| unsafe {
             fmi3SetTime(c, 0.0)
         }),
         (
             "fmi3EvaluateDiscreteStates",
-            "providesEvaluateDiscreteStates",
+            "not supported: providesEvaluateDiscreteStates",
             |c| unsafe { fmi3EvaluateDiscreteStates(c) },
         ),
         (
             "fmi3ActivateModelPartition",
-            "no Scheduled Execution",
+            "not supported: this FMU does not implement Scheduled Execution",
             |c| unsafe { fmi3ActivateModelPartition(c, 0, 0.0) },
         ),
         (
             "fmi3GetNumberOfContinuousStates",
-            "Co-Simulation only",
+            "not available: a function of Model Exchange",
             |c| {
                 let mut n = 0;
                 unsafe { fmi3GetNumberOfContinuousStates(c, &mut n) }
@@ -477,7 +508,7 @@ fn the_functions_of_other_interfaces_answer_error_with_the_reason() {
             let messages = log.lock().unwrap().clone();
             let last = &messages.last().unwrap().2;
             assert!(
-                last.starts_with(&format!("{name}: not supported")) && last.contains(reason),
+                last.starts_with(&format!("{name}: ")) && last.contains(reason),
                 "{name}: {last}"
             );
             fmi3FreeInstance(c);

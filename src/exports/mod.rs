@@ -23,7 +23,9 @@ use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 mod fmu_state;
+mod model_exchange;
 pub use fmu_state::*;
+pub use model_exchange::*;
 
 pub(crate) use crate::handles::with_instance;
 

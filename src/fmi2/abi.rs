@@ -1,5 +1,5 @@
-//! The C signature of every function of the FMI 2.0 common and Co-Simulation APIs
-//! (fmi2FunctionTypes.h), as function-pointer types, one per function, named after it; the
+//! The C signature of every function of the FMI 2.0 common, Co-Simulation and Model Exchange
+//! APIs (fmi2FunctionTypes.h), as function-pointer types, one per function, named after it; the
 //! parameters in the standard's order (their names are those of the standard's header).
 //! [`crate::export_fmi2`] checks at compile time that each exported function has exactly its
 //! type here; the C header that fmu-pack writes from this file with cbindgen is compiled
@@ -127,3 +127,26 @@ pub type Fmi2GetBooleanStatusFn =
     unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut Fmi2Boolean) -> Fmi2Status;
 pub type Fmi2GetStringStatusFn =
     unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut Fmi2String) -> Fmi2Status;
+
+// Model Exchange.
+pub type Fmi2EnterEventModeFn = unsafe extern "C" fn(Fmi2Component) -> Fmi2Status;
+pub type Fmi2NewDiscreteStatesFn =
+    unsafe extern "C" fn(Fmi2Component, *mut Fmi2EventInfo) -> Fmi2Status;
+pub type Fmi2EnterContinuousTimeModeFn = unsafe extern "C" fn(Fmi2Component) -> Fmi2Status;
+pub type Fmi2CompletedIntegratorStepFn = unsafe extern "C" fn(
+    Fmi2Component,
+    Fmi2Boolean,
+    *mut Fmi2Boolean,
+    *mut Fmi2Boolean,
+) -> Fmi2Status;
+pub type Fmi2SetTimeFn = unsafe extern "C" fn(Fmi2Component, Fmi2Real) -> Fmi2Status;
+pub type Fmi2SetContinuousStatesFn =
+    unsafe extern "C" fn(Fmi2Component, *const Fmi2Real, size_t) -> Fmi2Status;
+pub type Fmi2GetDerivativesFn =
+    unsafe extern "C" fn(Fmi2Component, *mut Fmi2Real, size_t) -> Fmi2Status;
+pub type Fmi2GetEventIndicatorsFn =
+    unsafe extern "C" fn(Fmi2Component, *mut Fmi2Real, size_t) -> Fmi2Status;
+pub type Fmi2GetContinuousStatesFn =
+    unsafe extern "C" fn(Fmi2Component, *mut Fmi2Real, size_t) -> Fmi2Status;
+pub type Fmi2GetNominalsOfContinuousStatesFn =
+    unsafe extern "C" fn(Fmi2Component, *mut Fmi2Real, size_t) -> Fmi2Status;

@@ -1,12 +1,123 @@
-//! [`crate::export_fmi2`]: the 34 symbols of an FMU's library.
+//! [`crate::export_fmi2`]: the 34 symbols of an FMU's library, or 44 with Model Exchange.
 
 /// Exports the 34 functions of the FMI 2.0 common and Co-Simulation APIs for the model type
 /// `$model` (an [`crate::FmuModel`]) under the standard's names, each a one-line call of its
-/// implementation in [`crate::fmi2::exports`]. Invoke it once, in the crate that builds the
-/// FMU's `cdylib`: `flexible_joint_fmu::export_fmi2!(PlantFmu);`. A compile-time check pins
-/// each function to its C signature in [`crate::fmi2::abi`].
+/// implementation in [`crate::fmi2::exports`]; with `model_exchange`, also the 10 functions of
+/// Model Exchange (for a model whose description declares `<ModelExchange>`). Invoke it once,
+/// in the crate that builds the FMU's `cdylib`: `flexible_joint_fmu::export_fmi2!(PlantFmu,
+/// model_exchange);`. A compile-time check pins each function to its C signature in
+/// [`crate::fmi2::abi`].
 #[macro_export]
 macro_rules! export_fmi2 {
+    ($model:ty, model_exchange) => {
+        $crate::export_fmi2!($model);
+
+        /// The FMI 2.0 Model Exchange functions of this FMU.
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub mod fmi2_model_exchange_api {
+            use super::*;
+            use $crate::fmi2::abi::*;
+            use $crate::fmi2::exports as x;
+            use $crate::fmi2::*;
+            use $crate::libc::size_t;
+
+            type M = $model;
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
+                x::enter_event_mode::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: Fmi2Component,
+                info: *mut Fmi2EventInfo,
+            ) -> Fmi2Status {
+                x::new_discrete_states::<M>(c, info)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2Status {
+                x::enter_continuous_time_mode::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: Fmi2Component,
+                _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+                enter_event_mode: *mut Fmi2Boolean,
+                terminate_simulation: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
+                x::completed_integrator_step::<M>(c, enter_event_mode, terminate_simulation)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, time: Fmi2Real) -> Fmi2Status {
+                x::set_time::<M>(c, time)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: Fmi2Component,
+                x: *const Fmi2Real,
+                nx: size_t,
+            ) -> Fmi2Status {
+                x::set_continuous_states::<M>(c, x, nx)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: Fmi2Component,
+                derivatives: *mut Fmi2Real,
+                nx: size_t,
+            ) -> Fmi2Status {
+                x::get_derivatives::<M>(c, derivatives, nx)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: Fmi2Component,
+                event_indicators: *mut Fmi2Real,
+                ni: size_t,
+            ) -> Fmi2Status {
+                x::get_event_indicators::<M>(c, event_indicators, ni)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: Fmi2Component,
+                x: *mut Fmi2Real,
+                nx: size_t,
+            ) -> Fmi2Status {
+                x::get_continuous_states::<M>(c, x, nx)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: Fmi2Component,
+                x_nominal: *mut Fmi2Real,
+                nx: size_t,
+            ) -> Fmi2Status {
+                x::get_nominals_of_continuous_states::<M>(c, x_nominal, nx)
+            }
+
+            // Each export has exactly the C type of its function (fmi2FunctionTypes.h).
+            const _: (
+                Fmi2EnterEventModeFn,
+                Fmi2NewDiscreteStatesFn,
+                Fmi2EnterContinuousTimeModeFn,
+                Fmi2CompletedIntegratorStepFn,
+                Fmi2SetTimeFn,
+                Fmi2SetContinuousStatesFn,
+                Fmi2GetDerivativesFn,
+                Fmi2GetEventIndicatorsFn,
+                Fmi2GetContinuousStatesFn,
+                Fmi2GetNominalsOfContinuousStatesFn,
+            ) = (
+                fmi2EnterEventMode,
+                fmi2NewDiscreteStates,
+                fmi2EnterContinuousTimeMode,
+                fmi2CompletedIntegratorStep,
+                fmi2SetTime,
+                fmi2SetContinuousStates,
+                fmi2GetDerivatives,
+                fmi2GetEventIndicators,
+                fmi2GetContinuousStates,
+                fmi2GetNominalsOfContinuousStates,
+            );
+        }
+    };
     ($model:ty) => {
         /// The FMI 2.0 API of this FMU (see `flexible_joint_fmu::fmi2::exports`).
         #[allow(non_snake_case, clippy::missing_safety_doc)]
@@ -206,14 +317,16 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: Fmi2Component,
-                _unknown: *const Fmi2ValueReference,
-                _n_unknown: size_t,
-                _known: *const Fmi2ValueReference,
-                _n_known: size_t,
-                _dv_known: *const Fmi2Real,
-                _dv_unknown: *mut Fmi2Real,
+                unknown: *const Fmi2ValueReference,
+                n_unknown: size_t,
+                known: *const Fmi2ValueReference,
+                n_known: size_t,
+                dv_known: *const Fmi2Real,
+                dv_unknown: *mut Fmi2Real,
             ) -> Fmi2Status {
-                x::get_directional_derivative::<M>(c)
+                x::get_directional_derivative::<M>(
+                    c, unknown, n_unknown, known, n_known, dv_known, dv_unknown,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(

@@ -1,5 +1,5 @@
-//! The 34 functions of the FMI 2.0 common and Co-Simulation APIs for any [`FmuModel`], with
-//! the standard's C arguments. An FMU's library exports them under the standard's names with
+//! The 34 functions of the FMI 2.0 common and Co-Simulation APIs, and the 10 of Model Exchange,
+//! for any [`FmuModel`], with the standard's C arguments. An FMU's library exports them under the standard's names with
 //! [`crate::export_fmi2`], which calls these. What FMI 3.0 does alike is written once in
 //! [`crate::exports`]; what is FMI 2.0's own is here.
 //!
@@ -14,7 +14,7 @@ use crate::handles::new_component;
 use crate::instance::FmuModel;
 use crate::logger::{Category, Logger};
 use crate::standard::Fmi2;
-use crate::state::{Call, State};
+use crate::state::{Call, Interface, State};
 use libc::{c_char, size_t};
 use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -56,7 +56,7 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
 }
 
 /// `fmi2Instantiate`: a new instance of `M`, or NULL (after logging why) for a NULL or wrong
-/// GUID, fmi2ModelExchange, a NULL instance name, or missing callbacks.
+/// GUID, fmi2ModelExchange for a model without it, a NULL instance name, or missing callbacks.
 pub unsafe fn instantiate<M: FmuModel>(
     instance_name: Fmi2String,
     fmu_type: Fmi2Type,
@@ -91,11 +91,21 @@ pub unsafe fn instantiate<M: FmuModel>(
             Some("") => return fail("instanceName is empty".into()),
             _ => {}
         }
-        if fmu_type != FMI2_CO_SIMULATION {
-            return fail(format!(
-                "fmuType {fmu_type} requested, but this FMU supports fmi2CoSimulation ({FMI2_CO_SIMULATION}) only"
-            ));
-        }
+        let model_exchange = M::description().model_exchange();
+        let interface = match fmu_type {
+            FMI2_CO_SIMULATION => Interface::CoSimulation,
+            FMI2_MODEL_EXCHANGE if model_exchange => Interface::ModelExchange,
+            _ if model_exchange => {
+                return fail(format!(
+                    "fmuType {fmu_type} requested, but this FMU supports fmi2ModelExchange ({FMI2_MODEL_EXCHANGE}) and fmi2CoSimulation ({FMI2_CO_SIMULATION})"
+                ))
+            }
+            _ => {
+                return fail(format!(
+                    "fmuType {fmu_type} requested, but this FMU supports fmi2CoSimulation ({FMI2_CO_SIMULATION}) only"
+                ))
+            }
+        };
         if fmu_guid.is_null() {
             return fail("fmuGUID is NULL".into());
         }
@@ -107,7 +117,7 @@ pub unsafe fn instantiate<M: FmuModel>(
                 ours.model_identifier, ours.guid
             ));
         }
-        new_component(Instance::<M>::new(logger))
+        new_component(Instance::<M>::new(logger, interface))
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
@@ -348,13 +358,30 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
     shared::deserialize_fmu_state::<M, Fmi2>(c, bytes as *const u8, size, state)
 }
 
-/// `fmi2GetDirectionalDerivative`: not supported.
-pub unsafe fn get_directional_derivative<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
-    shared::unsupported::<M, Fmi2>(
+/// `fmi2GetDirectionalDerivative`: of the outputs and state derivatives with respect to the
+/// states and inputs (Model Exchange); not supported in Co-Simulation.
+pub unsafe fn get_directional_derivative<M: FmuModel>(
+    c: Fmi2Component,
+    unknowns: *const Fmi2ValueReference,
+    n_unknowns: size_t,
+    knowns: *const Fmi2ValueReference,
+    n_knowns: size_t,
+    dv_known: *const Fmi2Real,
+    dv_unknown: *mut Fmi2Real,
+) -> Fmi2Status {
+    shared::directional_derivative::<M, Fmi2>(
         c,
-        "fmi2GetDirectionalDerivative",
-        Call::GetDirectionalDerivative,
-        "providesDirectionalDerivative is false in modelDescription.xml",
+        shared::DirectionalArrays {
+            unknowns,
+            n_unknowns,
+            knowns,
+            n_knowns,
+            seed: dv_known,
+            n_seed: None,
+            sensitivity: dv_unknown,
+            n_sensitivity: None,
+        },
+        "providesDirectionalDerivative is false for <CoSimulation> in modelDescription.xml",
     )
 }
 
@@ -518,4 +545,124 @@ pub unsafe fn get_string_status<M: FmuModel>(
             ),
         }
     })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Model Exchange functions
+// ---------------------------------------------------------------------------------------------
+
+/// `fmi2EnterEventMode`.
+pub unsafe fn enter_event_mode<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
+    shared::enter_event_mode::<M, Fmi2>(c)
+}
+
+/// `fmi2NewDiscreteStates`: one update per event; `nextEventTime` the next time event.
+pub unsafe fn new_discrete_states<M: FmuModel>(
+    c: Fmi2Component,
+    info: *mut Fmi2EventInfo,
+) -> Fmi2Status {
+    let null = info.is_null().then_some("fmi2eventInfo");
+    shared::update_discrete_states::<M, Fmi2>(c, null, |u| {
+        let b = |x: bool| if x { FMI2_TRUE } else { FMI2_FALSE };
+        *info = Fmi2EventInfo {
+            new_discrete_states_needed: b(u.discrete_states_need_update),
+            terminate_simulation: b(u.terminate_simulation),
+            nominals_of_continuous_states_changed: b(u.nominals_changed),
+            values_of_continuous_states_changed: b(u.values_changed),
+            next_event_time_defined: b(u.next_event_time.is_some()),
+            next_event_time: u.next_event_time.unwrap_or(0.0),
+        };
+    })
+}
+
+/// `fmi2EnterContinuousTimeMode`.
+pub unsafe fn enter_continuous_time_mode<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
+    shared::enter_continuous_time_mode::<M, Fmi2>(c)
+}
+
+/// `fmi2CompletedIntegratorStep`.
+pub unsafe fn completed_integrator_step<M: FmuModel>(
+    c: Fmi2Component,
+    enter_event_mode: *mut Fmi2Boolean,
+    terminate_simulation: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    let null = if enter_event_mode.is_null() {
+        Some("enterEventMode")
+    } else if terminate_simulation.is_null() {
+        Some("terminateSimulation")
+    } else {
+        None
+    };
+    shared::completed_integrator_step::<M, Fmi2>(c, null, |event, terminate| {
+        *enter_event_mode = if event { FMI2_TRUE } else { FMI2_FALSE };
+        *terminate_simulation = if terminate { FMI2_TRUE } else { FMI2_FALSE };
+    })
+}
+
+/// `fmi2SetTime`.
+pub unsafe fn set_time<M: FmuModel>(c: Fmi2Component, time: Fmi2Real) -> Fmi2Status {
+    shared::set_time::<M, Fmi2>(c, time)
+}
+
+/// `fmi2SetContinuousStates`.
+pub unsafe fn set_continuous_states<M: FmuModel>(
+    c: Fmi2Component,
+    x: *const Fmi2Real,
+    nx: size_t,
+) -> Fmi2Status {
+    shared::set_continuous_states::<M, Fmi2>(c, x, nx, "x")
+}
+
+/// `fmi2GetDerivatives`.
+pub unsafe fn get_derivatives<M: FmuModel>(
+    c: Fmi2Component,
+    derivatives: *mut Fmi2Real,
+    nx: size_t,
+) -> Fmi2Status {
+    let get = Instance::<M>::get_derivatives;
+    shared::get_vector(c, Call::GetDerivatives, derivatives, nx, "derivatives", get)
+}
+
+/// `fmi2GetEventIndicators`.
+pub unsafe fn get_event_indicators<M: FmuModel>(
+    c: Fmi2Component,
+    indicators: *mut Fmi2Real,
+    ni: size_t,
+) -> Fmi2Status {
+    let get = Instance::<M>::get_event_indicators;
+    shared::get_vector(
+        c,
+        Call::GetEventIndicators,
+        indicators,
+        ni,
+        "eventIndicators",
+        get,
+    )
+}
+
+/// `fmi2GetContinuousStates`.
+pub unsafe fn get_continuous_states<M: FmuModel>(
+    c: Fmi2Component,
+    x: *mut Fmi2Real,
+    nx: size_t,
+) -> Fmi2Status {
+    let get = Instance::<M>::get_continuous_states;
+    shared::get_vector(c, Call::GetContinuousStates, x, nx, "x", get)
+}
+
+/// `fmi2GetNominalsOfContinuousStates`.
+pub unsafe fn get_nominals_of_continuous_states<M: FmuModel>(
+    c: Fmi2Component,
+    x_nominal: *mut Fmi2Real,
+    nx: size_t,
+) -> Fmi2Status {
+    let get = Instance::<M>::get_nominals;
+    shared::get_vector(
+        c,
+        Call::GetNominalsOfContinuousStates,
+        x_nominal,
+        nx,
+        "x_nominal",
+        get,
+    )
 }

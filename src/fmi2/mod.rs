@@ -1,4 +1,5 @@
-//! FMI 2.0 Co-Simulation: the C types of the API (fmi2TypesPlatform.h, fmi2FunctionTypes.h),
+//! FMI 2.0 Co-Simulation and Model Exchange: the C types of the API (fmi2TypesPlatform.h,
+//! fmi2FunctionTypes.h),
 //! the signatures of its functions ([`abi`]), their implementation for any [`crate::FmuModel`]
 //! ([`exports`]) and the macro that exports them from an FMU's library
 //! ([`crate::export_fmi2`]).
@@ -47,6 +48,18 @@ pub type Fmi2CallbackLogger = unsafe extern "C" fn(
 pub type Fmi2CallbackAllocateMemory = unsafe extern "C" fn(size_t, size_t) -> *mut c_void;
 pub type Fmi2CallbackFreeMemory = unsafe extern "C" fn(*mut c_void);
 pub type Fmi2StepFinished = unsafe extern "C" fn(Fmi2ComponentEnvironment, c_int);
+
+/// `fmi2EventInfo`: what fmi2NewDiscreteStates tells the importer.
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct Fmi2EventInfo {
+    pub new_discrete_states_needed: Fmi2Boolean,
+    pub terminate_simulation: Fmi2Boolean,
+    pub nominals_of_continuous_states_changed: Fmi2Boolean,
+    pub values_of_continuous_states_changed: Fmi2Boolean,
+    pub next_event_time_defined: Fmi2Boolean,
+    pub next_event_time: Fmi2Real,
+}
 
 /// `fmi2CallbackFunctions`. Every pointer may be NULL in memory; the FMU checks.
 #[repr(C)]

@@ -50,7 +50,10 @@ fn test_logger() -> Logger {
 
 /// A component of `M`, initialized (in stepComplete at t = 0).
 fn initialized<M: FmuModel>() -> Fmi2Component {
-    let c = new_component(Instance::<M, Fmi2>::new(test_logger()));
+    let c = new_component(Instance::<M, Fmi2>::new(
+        test_logger(),
+        crate::state::Interface::CoSimulation,
+    ));
     unsafe {
         assert_eq!(enter_initialization_mode::<M>(c), Fmi2Status::Ok);
         assert_eq!(exit_initialization_mode::<M>(c), Fmi2Status::Ok);

@@ -110,10 +110,10 @@ macro_rules! fmi3_delegate {
     };
 }
 
-/// `fmi3InstantiateModelExchange` or `fmi3InstantiateScheduledExecution`, given by the types of
-/// its arguments between the instance name and the environment and after the logger: NULL, with
-/// a message through the logger saying that this FMU implements Co-Simulation only
-/// ([`crate::fmi3::exports::instantiate_other`]). For [`crate::export_fmi3`] only.
+/// `fmi3InstantiateScheduledExecution`, given by the types of its arguments between the instance
+/// name and the environment and after the logger: NULL, with a message through the logger
+/// saying which interfaces this FMU implements ([`crate::fmi3::exports::instantiate_other`]).
+/// For [`crate::export_fmi3`] only; `M` is the model type of the invoking module.
 #[doc(hidden)]
 #[macro_export]
 macro_rules! fmi3_other_instantiation {
@@ -126,7 +126,7 @@ macro_rules! fmi3_other_instantiation {
             log_message: Option<$crate::fmi3::Fmi3LogMessageCallback>,
             $(_: $after),*
         ) -> $crate::fmi3::Fmi3Instance {
-            $crate::fmi3::exports::instantiate_other(
+            $crate::fmi3::exports::instantiate_other::<M>(
                 stringify!($name),
                 instance_name,
                 instance_environment,

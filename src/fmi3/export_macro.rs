@@ -21,13 +21,10 @@ macro_rules! export_fmi3 {
             /// The value references and their count that many functions start with.
             type References = *const Fmi3ValueReference;
 
-            const NO_EVENT_MODE: &str = "hasEventMode is false: this FMU has no Event Mode";
             const NO_DEPENDENCIES: &str =
                 "providesPerElementDependencies is false: the dependencies are those of <ModelStructure>";
             const NO_STRUCTURAL_PARAMETERS: &str = "this FMU has no structural parameters";
             const NO_CLOCKS: &str = "this FMU has no clocks";
-            const CO_SIMULATION_ONLY: &str =
-                "this FMU implements Co-Simulation only: no Model Exchange";
 
             #[no_mangle]
             pub extern "C" fn fmi3GetVersion() -> *const c_char {
@@ -42,9 +39,25 @@ macro_rules! export_fmi3 {
                 ) => set_debug_logging,
                 Fmi3SetDebugLoggingFn
             );
-            $crate::fmi3_other_instantiation!(fmi3InstantiateModelExchange(
-                Fmi3String, Fmi3String, Fmi3Boolean, Fmi3Boolean;
-            ), Fmi3InstantiateModelExchangeFn);
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+                instance_name: Fmi3String,
+                instantiation_token: Fmi3String,
+                _resource_path: Fmi3String,
+                _visible: Fmi3Boolean,
+                logging_on: Fmi3Boolean,
+                instance_environment: Fmi3InstanceEnvironment,
+                log_message: Option<Fmi3LogMessageCallback>,
+            ) -> Fmi3Instance {
+                x::instantiate_model_exchange::<M>(x::ModelExchangeRequest {
+                    instance_name,
+                    instantiation_token,
+                    logging_on,
+                    instance_environment,
+                    log_message,
+                })
+            }
+            const _: Fmi3InstantiateModelExchangeFn = fmi3InstantiateModelExchange;
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
                 instance_name: Fmi3String,
@@ -91,7 +104,7 @@ macro_rules! export_fmi3 {
                 fmi3ExitInitializationMode() => exit_initialization_mode,
                 Fmi3ExitInitializationModeFn
             );
-            $crate::fmi3_unsupported!(fmi3EnterEventMode() => NO_EVENT_MODE, Fmi3EnterEventModeFn);
+            $crate::fmi3_delegate!(fmi3EnterEventMode() => enter_event_mode, Fmi3EnterEventModeFn);
             $crate::fmi3_delegate!(fmi3Terminate() => terminate, Fmi3TerminateFn);
             $crate::fmi3_delegate!(fmi3Reset() => reset, Fmi3ResetFn);
             $crate::fmi3_values! {
@@ -160,10 +173,11 @@ macro_rules! export_fmi3 {
                 ) => deserialize_fmu_state,
                 Fmi3DeserializeFmuStateFn
             );
-            $crate::fmi3_unsupported!(fmi3GetDirectionalDerivative(
-                References, size_t, References, size_t,
-                *const Fmi3Float64, size_t, *mut Fmi3Float64, size_t
-            ) => "providesDirectionalDerivatives is false", Fmi3GetDirectionalDerivativeFn);
+            $crate::fmi3_delegate!(fmi3GetDirectionalDerivative(
+                unknowns: References, n_unknowns: size_t, knowns: References, n_knowns: size_t,
+                seed: *const Fmi3Float64, n_seed: size_t, sensitivity: *mut Fmi3Float64,
+                n_sensitivity: size_t
+            ) => get_directional_derivative, Fmi3GetDirectionalDerivativeFn);
             $crate::fmi3_unsupported!(fmi3GetAdjointDerivative(
                 References, size_t, References, size_t,
                 *const Fmi3Float64, size_t, *mut Fmi3Float64, size_t
@@ -196,31 +210,58 @@ macro_rules! export_fmi3 {
             ) => NO_CLOCKS, Fmi3SetShiftFractionFn);
             $crate::fmi3_unsupported!(fmi3EvaluateDiscreteStates()
                 => "providesEvaluateDiscreteStates is false", Fmi3EvaluateDiscreteStatesFn);
-            $crate::fmi3_unsupported!(fmi3UpdateDiscreteStates(
-                *mut Fmi3Boolean, *mut Fmi3Boolean, *mut Fmi3Boolean, *mut Fmi3Boolean,
-                *mut Fmi3Boolean, *mut Fmi3Float64
-            ) => NO_EVENT_MODE, Fmi3UpdateDiscreteStatesFn);
-            $crate::fmi3_unsupported!(fmi3EnterContinuousTimeMode()
-                => CO_SIMULATION_ONLY, Fmi3EnterContinuousTimeModeFn);
-            $crate::fmi3_unsupported!(fmi3CompletedIntegratorStep(
-                Fmi3Boolean, *mut Fmi3Boolean, *mut Fmi3Boolean
-            ) => CO_SIMULATION_ONLY, Fmi3CompletedIntegratorStepFn);
-            $crate::fmi3_unsupported!(fmi3SetTime(Fmi3Float64)
-                => CO_SIMULATION_ONLY, Fmi3SetTimeFn);
-            $crate::fmi3_unsupported!(fmi3SetContinuousStates(*const Fmi3Float64, size_t)
-                => CO_SIMULATION_ONLY, Fmi3SetContinuousStatesFn);
-            $crate::fmi3_unsupported!(fmi3GetContinuousStateDerivatives(*mut Fmi3Float64, size_t)
-                => CO_SIMULATION_ONLY, Fmi3GetContinuousStateDerivativesFn);
-            $crate::fmi3_unsupported!(fmi3GetEventIndicators(*mut Fmi3Float64, size_t)
-                => CO_SIMULATION_ONLY, Fmi3GetEventIndicatorsFn);
-            $crate::fmi3_unsupported!(fmi3GetContinuousStates(*mut Fmi3Float64, size_t)
-                => CO_SIMULATION_ONLY, Fmi3GetContinuousStatesFn);
-            $crate::fmi3_unsupported!(fmi3GetNominalsOfContinuousStates(*mut Fmi3Float64, size_t)
-                => CO_SIMULATION_ONLY, Fmi3GetNominalsOfContinuousStatesFn);
-            $crate::fmi3_unsupported!(fmi3GetNumberOfEventIndicators(*mut size_t)
-                => CO_SIMULATION_ONLY, Fmi3GetNumberOfEventIndicatorsFn);
-            $crate::fmi3_unsupported!(fmi3GetNumberOfContinuousStates(*mut size_t)
-                => CO_SIMULATION_ONLY, Fmi3GetNumberOfContinuousStatesFn);
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+                instance: Fmi3Instance,
+                discrete_states_need_update: *mut Fmi3Boolean,
+                terminate_simulation: *mut Fmi3Boolean,
+                nominals_of_continuous_states_changed: *mut Fmi3Boolean,
+                values_of_continuous_states_changed: *mut Fmi3Boolean,
+                next_event_time_defined: *mut Fmi3Boolean,
+                next_event_time: *mut Fmi3Float64,
+            ) -> Fmi3Status {
+                x::update_discrete_states::<M>(
+                    instance,
+                    x::UpdateOutputs {
+                        discrete_states_need_update,
+                        terminate_simulation,
+                        nominals_changed: nominals_of_continuous_states_changed,
+                        values_changed: values_of_continuous_states_changed,
+                        next_event_time_defined,
+                        next_event_time,
+                    },
+                )
+            }
+            const _: Fmi3UpdateDiscreteStatesFn = fmi3UpdateDiscreteStates;
+            $crate::fmi3_delegate!(fmi3EnterContinuousTimeMode() => enter_continuous_time_mode,
+                Fmi3EnterContinuousTimeModeFn);
+            $crate::fmi3_delegate!(fmi3CompletedIntegratorStep(
+                no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
+                enter_event_mode: *mut Fmi3Boolean,
+                terminate_simulation: *mut Fmi3Boolean
+            ) => completed_integrator_step, Fmi3CompletedIntegratorStepFn);
+            $crate::fmi3_delegate!(fmi3SetTime(time: Fmi3Float64) => set_time, Fmi3SetTimeFn);
+            $crate::fmi3_delegate!(fmi3SetContinuousStates(
+                continuous_states: *const Fmi3Float64, n_continuous_states: size_t
+            ) => set_continuous_states, Fmi3SetContinuousStatesFn);
+            $crate::fmi3_delegate!(fmi3GetContinuousStateDerivatives(
+                derivatives: *mut Fmi3Float64, n_continuous_states: size_t
+            ) => get_continuous_state_derivatives, Fmi3GetContinuousStateDerivativesFn);
+            $crate::fmi3_delegate!(fmi3GetEventIndicators(
+                event_indicators: *mut Fmi3Float64, n_event_indicators: size_t
+            ) => get_event_indicators, Fmi3GetEventIndicatorsFn);
+            $crate::fmi3_delegate!(fmi3GetContinuousStates(
+                continuous_states: *mut Fmi3Float64, n_continuous_states: size_t
+            ) => get_continuous_states, Fmi3GetContinuousStatesFn);
+            $crate::fmi3_delegate!(fmi3GetNominalsOfContinuousStates(
+                nominals: *mut Fmi3Float64, n_continuous_states: size_t
+            ) => get_nominals_of_continuous_states, Fmi3GetNominalsOfContinuousStatesFn);
+            $crate::fmi3_delegate!(fmi3GetNumberOfEventIndicators(
+                n_event_indicators: *mut size_t
+            ) => get_number_of_event_indicators, Fmi3GetNumberOfEventIndicatorsFn);
+            $crate::fmi3_delegate!(fmi3GetNumberOfContinuousStates(
+                n_continuous_states: *mut size_t
+            ) => get_number_of_continuous_states, Fmi3GetNumberOfContinuousStatesFn);
             $crate::fmi3_unsupported!(fmi3EnterStepMode()
                 => "hasEventMode is false: Step Mode is entered by fmi3ExitInitializationMode",
                 Fmi3EnterStepModeFn);
@@ -253,7 +294,7 @@ macro_rules! export_fmi3 {
             const _: Fmi3DoStepFn = fmi3DoStep;
             $crate::fmi3_unsupported!(fmi3ActivateModelPartition(
                 Fmi3ValueReference, Fmi3Float64
-            ) => "this FMU implements Co-Simulation only: no Scheduled Execution",
+            ) => "this FMU does not implement Scheduled Execution",
                 Fmi3ActivateModelPartitionFn);
         }
     };

@@ -2,9 +2,10 @@
 //! An FMU's library exports them under the standard's names with [`crate::export_fmi3`],
 //! which calls these. What FMI 2.0 does alike is written once in [`crate::exports`]; what is
 //! FMI 3.0's own is here: instantiation with its flags, fmi3EnterInitializationMode with the
-//! experiment's times, Get and Set with `nValues` and the one-byte Boolean, fmi3DoStep with its
-//! output arguments, and the functions of the interfaces and capabilities this Co-Simulation
-//! FMU does not have, each answering fmi3Error with a message that says so.
+//! experiment's times, Get and Set with `nValues` and the one-byte Boolean, fmi3DoStep and
+//! the Model Exchange functions with their output arguments, and the functions of the
+//! interfaces and capabilities this FMU does not have, each answering fmi3Error with a message
+//! that says so.
 //!
 //! See [`crate::exports`] for the safety contract.
 #![allow(clippy::missing_safety_doc)]
@@ -15,7 +16,7 @@ use crate::handles::new_component;
 use crate::instance::FmuModel;
 use crate::logger::{Category, Logger};
 use crate::standard::Fmi3;
-use crate::state::Call;
+use crate::state::{Call, Interface};
 use libc::size_t;
 use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -99,14 +100,65 @@ pub unsafe fn instantiate_co_simulation<M: FmuModel>(r: CoSimulationRequest) -> 
                 r.n_required_intermediate_variables
             ));
         }
-        new_component(Instance::<M>::new(logger))
+        new_component(Instance::<M>::new(logger, Interface::CoSimulation))
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
 
-/// `fmi3InstantiateModelExchange`, `fmi3InstantiateScheduledExecution`: NULL, after logging
-/// that this FMU is Co-Simulation only.
-pub unsafe fn instantiate_other(
+/// The arguments of `fmi3InstantiateModelExchange` that this FMU checks.
+pub struct ModelExchangeRequest {
+    pub instance_name: Fmi3String,
+    pub instantiation_token: Fmi3String,
+    pub logging_on: bool,
+    pub instance_environment: Fmi3InstanceEnvironment,
+    pub log_message: Option<Fmi3LogMessageCallback>,
+}
+
+/// `fmi3InstantiateModelExchange`: a new Model Exchange instance of `M`, or NULL (after logging
+/// why) for a NULL or empty instance name, a NULL or wrong instantiation token, or a model
+/// without Model Exchange.
+pub unsafe fn instantiate_model_exchange<M: FmuModel>(r: ModelExchangeRequest) -> Fmi3Instance {
+    const F: &str = "fmi3InstantiateModelExchange";
+    if !M::description().model_exchange() {
+        return instantiate_other::<M>(F, r.instance_name, r.instance_environment, r.log_message);
+    }
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        let name = shared::instance_name(r.instance_name);
+        let logger = Logger::fmi3(
+            r.log_message,
+            r.instance_environment,
+            name.unwrap_or("?"),
+            r.logging_on,
+            M::description().log_categories,
+        );
+        let fail = |msg: String| {
+            logger.log_always(Fmi3Status::Error, Category::Error, &format!("{F}: {msg}"));
+            std::ptr::null_mut()
+        };
+        match name {
+            None => return fail("instanceName is NULL or not UTF-8".into()),
+            Some(n) if n.trim().is_empty() => return fail("instanceName is empty".into()),
+            _ => {}
+        }
+        if r.instantiation_token.is_null() {
+            return fail("instantiationToken is NULL".into());
+        }
+        let token = CStr::from_ptr(r.instantiation_token).to_string_lossy();
+        let ours = M::description();
+        if token != ours.instantiation_token {
+            return fail(format!(
+                "wrong instantiationToken '{token}': this binary is {} {} (the modelDescription.xml and the binary do not belong together)",
+                ours.model_identifier, ours.instantiation_token
+            ));
+        }
+        new_component(Instance::<M>::new(logger, Interface::ModelExchange))
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+/// `fmi3InstantiateModelExchange` (for a model without it), `fmi3InstantiateScheduledExecution`:
+/// NULL, after logging that this FMU does not implement the interface.
+pub unsafe fn instantiate_other<M: FmuModel>(
     function: &str,
     instance_name: Fmi3String,
     instance_environment: Fmi3InstanceEnvironment,
@@ -125,7 +177,12 @@ pub unsafe fn instantiate_other(
             Fmi3Status::Error,
             Category::Error,
             &format!(
-                "{function}: not supported: this FMU implements FMI 3.0 Co-Simulation only (use fmi3InstantiateCoSimulation)"
+                "{function}: not supported: this FMU implements FMI 3.0 {}",
+                if M::description().model_exchange() {
+                    "Co-Simulation and Model Exchange only (use fmi3InstantiateCoSimulation or fmi3InstantiateModelExchange)"
+                } else {
+                    "Co-Simulation only (use fmi3InstantiateCoSimulation)"
+                }
             ),
         );
     }));
@@ -362,4 +419,250 @@ pub unsafe fn do_step<M: FmuModel>(
         *outputs.last_successful_time = s.last_successful_time();
         status
     })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Model Exchange functions
+// ---------------------------------------------------------------------------------------------
+
+/// What a Co-Simulation instance answers to fmi3EnterEventMode and fmi3UpdateDiscreteStates.
+const NO_EVENT_MODE: &str =
+    "hasEventMode is false for <CoSimulation>: a Co-Simulation instance has no Event Mode";
+
+/// Whether `c` is a live Co-Simulation instance (the functions of Event Mode belong to both
+/// interfaces, and Co-Simulation does not have them here).
+unsafe fn co_simulation<M: FmuModel>(c: Fmi3Instance) -> bool {
+    crate::handles::component::<M, Fmi3>(c)
+        .is_some_and(|comp| comp.instance.interface() == Interface::CoSimulation)
+}
+
+/// `fmi3EnterEventMode`: Model Exchange; not supported for a Co-Simulation instance.
+pub unsafe fn enter_event_mode<M: FmuModel>(c: Fmi3Instance) -> Fmi3Status {
+    if co_simulation::<M>(c) {
+        return unsupported::<M>(c, "fmi3EnterEventMode", NO_EVENT_MODE);
+    }
+    shared::enter_event_mode::<M, Fmi3>(c)
+}
+
+/// The output arguments of `fmi3UpdateDiscreteStates`.
+pub struct UpdateOutputs {
+    pub discrete_states_need_update: *mut Fmi3Boolean,
+    pub terminate_simulation: *mut Fmi3Boolean,
+    pub nominals_changed: *mut Fmi3Boolean,
+    pub values_changed: *mut Fmi3Boolean,
+    pub next_event_time_defined: *mut Fmi3Boolean,
+    pub next_event_time: *mut Fmi3Float64,
+}
+
+/// `fmi3UpdateDiscreteStates`: Model Exchange; not supported for a Co-Simulation instance.
+pub unsafe fn update_discrete_states<M: FmuModel>(c: Fmi3Instance, o: UpdateOutputs) -> Fmi3Status {
+    if co_simulation::<M>(c) {
+        return unsupported::<M>(c, "fmi3UpdateDiscreteStates", NO_EVENT_MODE);
+    }
+    let null = [
+        (
+            "discreteStatesNeedUpdate",
+            o.discrete_states_need_update.is_null(),
+        ),
+        ("terminateSimulation", o.terminate_simulation.is_null()),
+        (
+            "nominalsOfContinuousStatesChanged",
+            o.nominals_changed.is_null(),
+        ),
+        (
+            "valuesOfContinuousStatesChanged",
+            o.values_changed.is_null(),
+        ),
+        ("nextEventTimeDefined", o.next_event_time_defined.is_null()),
+        ("nextEventTime", o.next_event_time.is_null()),
+    ]
+    .into_iter()
+    .find_map(|(name, null)| null.then_some(name));
+    shared::update_discrete_states::<M, Fmi3>(c, null, |u| {
+        *o.discrete_states_need_update = u.discrete_states_need_update;
+        *o.terminate_simulation = u.terminate_simulation;
+        *o.nominals_changed = u.nominals_changed;
+        *o.values_changed = u.values_changed;
+        *o.next_event_time_defined = u.next_event_time.is_some();
+        *o.next_event_time = u.next_event_time.unwrap_or(0.0);
+    })
+}
+
+/// `fmi3EnterContinuousTimeMode`.
+pub unsafe fn enter_continuous_time_mode<M: FmuModel>(c: Fmi3Instance) -> Fmi3Status {
+    shared::enter_continuous_time_mode::<M, Fmi3>(c)
+}
+
+/// `fmi3CompletedIntegratorStep`.
+pub unsafe fn completed_integrator_step<M: FmuModel>(
+    c: Fmi3Instance,
+    _no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
+    enter_event_mode: *mut Fmi3Boolean,
+    terminate_simulation: *mut Fmi3Boolean,
+) -> Fmi3Status {
+    let null = if enter_event_mode.is_null() {
+        Some("enterEventMode")
+    } else if terminate_simulation.is_null() {
+        Some("terminateSimulation")
+    } else {
+        None
+    };
+    shared::completed_integrator_step::<M, Fmi3>(c, null, |event, terminate| {
+        *enter_event_mode = event;
+        *terminate_simulation = terminate;
+    })
+}
+
+/// `fmi3SetTime`.
+pub unsafe fn set_time<M: FmuModel>(c: Fmi3Instance, time: Fmi3Float64) -> Fmi3Status {
+    shared::set_time::<M, Fmi3>(c, time)
+}
+
+/// `fmi3SetContinuousStates`.
+pub unsafe fn set_continuous_states<M: FmuModel>(
+    c: Fmi3Instance,
+    continuous_states: *const Fmi3Float64,
+    n_continuous_states: size_t,
+) -> Fmi3Status {
+    shared::set_continuous_states::<M, Fmi3>(
+        c,
+        continuous_states,
+        n_continuous_states,
+        "continuousStates",
+    )
+}
+
+/// `fmi3GetContinuousStateDerivatives`.
+pub unsafe fn get_continuous_state_derivatives<M: FmuModel>(
+    c: Fmi3Instance,
+    derivatives: *mut Fmi3Float64,
+    n_continuous_states: size_t,
+) -> Fmi3Status {
+    let get = Instance::<M>::get_derivatives;
+    shared::get_vector(
+        c,
+        Call::GetDerivatives,
+        derivatives,
+        n_continuous_states,
+        "derivatives",
+        get,
+    )
+}
+
+/// `fmi3GetEventIndicators`.
+pub unsafe fn get_event_indicators<M: FmuModel>(
+    c: Fmi3Instance,
+    event_indicators: *mut Fmi3Float64,
+    n_event_indicators: size_t,
+) -> Fmi3Status {
+    let get = Instance::<M>::get_event_indicators;
+    shared::get_vector(
+        c,
+        Call::GetEventIndicators,
+        event_indicators,
+        n_event_indicators,
+        "eventIndicators",
+        get,
+    )
+}
+
+/// `fmi3GetContinuousStates`.
+pub unsafe fn get_continuous_states<M: FmuModel>(
+    c: Fmi3Instance,
+    continuous_states: *mut Fmi3Float64,
+    n_continuous_states: size_t,
+) -> Fmi3Status {
+    let get = Instance::<M>::get_continuous_states;
+    shared::get_vector(
+        c,
+        Call::GetContinuousStates,
+        continuous_states,
+        n_continuous_states,
+        "continuousStates",
+        get,
+    )
+}
+
+/// `fmi3GetNominalsOfContinuousStates`.
+pub unsafe fn get_nominals_of_continuous_states<M: FmuModel>(
+    c: Fmi3Instance,
+    nominals: *mut Fmi3Float64,
+    n_continuous_states: size_t,
+) -> Fmi3Status {
+    let get = Instance::<M>::get_nominals;
+    shared::get_vector(
+        c,
+        Call::GetNominalsOfContinuousStates,
+        nominals,
+        n_continuous_states,
+        "nominals",
+        get,
+    )
+}
+
+/// `fmi3GetNumberOfContinuousStates`, `fmi3GetNumberOfEventIndicators` (`call` says which).
+unsafe fn number_of<M: FmuModel>(c: Fmi3Instance, call: Call, n: *mut size_t) -> Fmi3Status {
+    let f = <Fmi3 as crate::standard::Standard>::name(call);
+    shared::with_instance::<M, Fmi3>(c, f, |s| {
+        if n.is_null() {
+            let status = s.check_call(call, f);
+            if status != Fmi3Status::Ok {
+                return status;
+            }
+            return s.refuse_call(Fmi3Status::Error, f, "the output argument is NULL");
+        }
+        match s.number_of(call) {
+            Ok(count) => {
+                *n = count;
+                Fmi3Status::Ok
+            }
+            Err(status) => status,
+        }
+    })
+}
+
+/// `fmi3GetNumberOfContinuousStates`.
+pub unsafe fn get_number_of_continuous_states<M: FmuModel>(
+    c: Fmi3Instance,
+    n_continuous_states: *mut size_t,
+) -> Fmi3Status {
+    number_of::<M>(c, Call::GetNumberOfContinuousStates, n_continuous_states)
+}
+
+/// `fmi3GetNumberOfEventIndicators`.
+pub unsafe fn get_number_of_event_indicators<M: FmuModel>(
+    c: Fmi3Instance,
+    n_event_indicators: *mut size_t,
+) -> Fmi3Status {
+    number_of::<M>(c, Call::GetNumberOfEventIndicators, n_event_indicators)
+}
+
+/// `fmi3GetDirectionalDerivative`: of the outputs and state derivatives with respect to the
+/// states and inputs (Model Exchange); not supported in Co-Simulation.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn get_directional_derivative<M: FmuModel>(
+    c: Fmi3Instance,
+    unknowns: *const Fmi3ValueReference,
+    n_unknowns: size_t,
+    knowns: *const Fmi3ValueReference,
+    n_knowns: size_t,
+    seed: *const Fmi3Float64,
+    n_seed: size_t,
+    sensitivity: *mut Fmi3Float64,
+    n_sensitivity: size_t,
+) -> Fmi3Status {
+    shared::directional_derivative::<M, Fmi3>(
+        c,
+        shared::DirectionalArrays {
+            unknowns,
+            n_unknowns,
+            knowns,
+            n_knowns,
+            seed,
+            n_seed: Some(n_seed),
+            sensitivity,
+            n_sensitivity: Some(n_sensitivity),
+        },
+        "providesDirectionalDerivatives is false for <CoSimulation>",
+    )
 }

@@ -33,7 +33,10 @@ fn initialized<M: FmuModel>() -> Fmi3Instance {
         true,
         &crate::logger::GENERIC_CATEGORIES,
     );
-    let c = new_component(Instance::<M, Fmi3>::new(logger));
+    let c = new_component(Instance::<M, Fmi3>::new(
+        logger,
+        crate::state::Interface::CoSimulation,
+    ));
     unsafe {
         assert_eq!(
             enter_initialization_mode::<M>(c, false, 0.0, 0.0, false, 0.0),

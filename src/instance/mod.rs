@@ -1,5 +1,5 @@
-//! The generic Co-Simulation instance, written once for every model and for both FMI 2.0 and
-//! FMI 3.0.
+//! The generic instance, written once for every model, for both FMI 2.0 and FMI 3.0 and for
+//! both interfaces, Co-Simulation and Model Exchange ([`model_exchange`]).
 //!
 //! [`Instance`] owns a model, the state machine, the logger and the experiment's times. It
 //! checks every call against the state machine of its [`Standard`] and every argument against
@@ -11,14 +11,17 @@
 use crate::description::ModelDescription;
 use crate::logger::{Category, Logger};
 use crate::standard::Standard;
-use crate::state::{Call, State};
+use crate::state::{Call, Interface, State};
 use crate::status::Status;
 use flexible_joint_common::codec::Codec;
 use std::cell::Cell;
 use std::marker::PhantomData;
 
+pub mod model_exchange;
 mod snapshot;
 mod values;
+
+pub use model_exchange::DiscreteUpdate;
 
 pub use snapshot::{Snapshot, SERIALIZED_STATE_MAGIC, SERIALIZED_STATE_VERSION};
 
@@ -80,6 +83,52 @@ pub trait FmuModel: Send + Clone + Codec + 'static {
     /// formats it only when asked, so a step nobody listens to formats nothing. Called after
     /// every step that did its work.
     fn report(&mut self, _log: Option<&mut dyn FnMut(&str)>) {}
+
+    // Model Exchange, for a model whose description declares continuous states (the defaults
+    // are never called for one that does not: it cannot be instantiated for Model Exchange).
+    // The vectors are in the order of `description().states`; their lengths are checked.
+
+    /// From now on the model answers as the hybrid system an importer's solver integrates (its
+    /// discrete states held between events). Called after `new` for a Model Exchange instance.
+    fn use_model_exchange(&mut self) {}
+    /// The time an importer set (fmiSetTime, the start, an event's time).
+    fn set_time(&mut self, _t: f64) {}
+    /// The continuous states.
+    fn continuous_states(&self, _x: &mut [f64]) {}
+    /// Sets the continuous states (checked finite).
+    fn set_continuous_states(&mut self, _x: &[f64]) {}
+    /// The state derivatives at the present time, states and inputs.
+    fn state_derivatives(&mut self, _dx: &mut [f64]) {}
+    /// The event indicators at the present time, states and inputs.
+    fn event_indicators(&mut self, _z: &mut [f64]) {}
+    /// The nominal values of the continuous states; 1 where the model knows none.
+    fn nominal_states(&self, nominals: &mut [f64]) {
+        nominals.fill(1.0);
+    }
+    /// An event at the present time: the discrete states taken anew. Returns the time of the
+    /// next time event, if one is known.
+    fn update_discrete_states(&mut self) -> Option<f64> {
+        None
+    }
+    /// Continuous time is entered: what the model compares the inputs and states with (its
+    /// relations) is taken anew.
+    fn enter_continuous_time(&mut self) {}
+    /// An integrator step was accepted at the present time (its buffers are taken); `true` asks
+    /// the importer for an event (a step event).
+    fn completed_integrator_step(&mut self) -> bool {
+        false
+    }
+    /// `out[i]` = Σₖ ∂unknowns[i]/∂knowns[k] · seed[k] at the present point. The value
+    /// references are checked: each unknown an output or a state derivative, each known a state
+    /// or an input.
+    fn directional_derivative(
+        &mut self,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _seed: &[f64],
+        _out: &mut [f64],
+    ) {
+    }
 }
 
 /// The tolerance for `currentCommunicationPoint` against the FMU's own time: a master that adds
@@ -94,24 +143,44 @@ pub struct Instance<M: FmuModel, V: Standard> {
     /// A `Cell`, so that a refusal (which only reads the instance otherwise) can move an FMI 3.0
     /// instance to Terminated.
     state: Cell<State>,
+    interface: Interface,
     start_time: f64,
     stop_time: Option<f64>,
     time: f64,
+    /// Model Exchange: the time of the last event (fmiEnterEventMode, or the start), which
+    /// fmiSetTime may not go back over.
+    event_time: f64,
+    /// Model Exchange: the times of the last and the second last fmiCompletedIntegratorStep
+    /// (or of the last event): fmiSetTime may go back into the last step, not over the one
+    /// before it.
+    accepted: [f64; 2],
     model: M,
     standard: PhantomData<V>,
 }
 
 impl<M: FmuModel, V: Standard> Instance<M, V> {
-    pub fn new(logger: Logger) -> Self {
+    /// A new instance for `interface` (Model Exchange only for a model that declares it).
+    pub fn new(logger: Logger, interface: Interface) -> Self {
+        let mut model = M::new();
+        if interface == Interface::ModelExchange {
+            model.use_model_exchange();
+        }
         Instance {
             logger,
             state: Cell::new(State::Instantiated),
+            interface,
             start_time: 0.0,
             stop_time: None,
             time: 0.0,
-            model: M::new(),
+            event_time: 0.0,
+            accepted: [0.0; 2],
+            model,
             standard: PhantomData,
         }
+    }
+    /// The interface the instance was instantiated for.
+    pub fn interface(&self) -> Interface {
+        self.interface
     }
     /// The name of `f` in this standard.
     pub(crate) fn name(&self, f: Call) -> &'static str {
@@ -146,12 +215,15 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
     /// The state-machine check of every function.
     pub(crate) fn check(&self, call: Call, function: &str) -> Result<(), Status> {
         let state = self.state.get();
-        if V::is_allowed(call, state) {
+        if V::is_allowed(call, state, self.interface) {
             return Ok(());
+        }
+        if let Some(other) = call.interface().filter(|&i| i != self.interface) {
+            return Err(self.wrong_interface(function, other));
         }
         let allowed: Vec<&str> = State::ALL
             .iter()
-            .filter(|s| V::is_allowed(call, **s))
+            .filter(|s| V::is_allowed(call, **s, self.interface))
             .map(|s| V::state_name(*s))
             .collect();
         Err(self.refuse(
@@ -167,6 +239,18 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
                 }
             ),
         ))
+    }
+    /// The refusal of a function of the `other` interface.
+    pub(crate) fn wrong_interface(&self, function: &str, other: Interface) -> Status {
+        self.refuse(
+            Status::Error,
+            function,
+            format_args!(
+                "not available: a function of {}, and this instance was instantiated for {}",
+                other.name(),
+                self.interface.name()
+            ),
+        )
     }
     /// The importer's logger and its switches.
     pub fn logger(&self) -> &Logger {
@@ -254,6 +338,11 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         self.start_time = start;
         self.stop_time = stop;
         self.time = start;
+        self.event_time = start;
+        self.accepted = [start; 2];
+        if self.interface == Interface::ModelExchange {
+            self.model.set_time(start);
+        }
         Ok(())
     }
     /// fmi2SetupExperiment.
@@ -306,7 +395,17 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         match self.model.exit_initialization(self.start_time) {
             Ok(()) => {
                 self.time = self.start_time;
-                self.set_state(State::StepComplete);
+                let next = match self.interface {
+                    Interface::CoSimulation => State::StepComplete,
+                    // The initial event: the importer updates the discrete states next.
+                    Interface::ModelExchange => {
+                        self.event_time = self.start_time;
+                        self.accepted = [self.start_time; 2];
+                        self.model.set_time(self.start_time);
+                        State::EventMode
+                    }
+                };
+                self.set_state(next);
                 if self.logger.is_enabled(Category::Events) {
                     self.logger.log(
                         Status::Ok,
@@ -336,10 +435,15 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
             return s;
         }
         self.model = M::new();
+        if self.interface == Interface::ModelExchange {
+            self.model.use_model_exchange();
+        }
         self.set_state(State::Instantiated);
         self.start_time = 0.0;
         self.stop_time = None;
         self.time = 0.0;
+        self.event_time = 0.0;
+        self.accepted = [0.0; 2];
         Status::Ok
     }
     pub fn do_step(&mut self, current: f64, step: f64) -> Status {

@@ -5,7 +5,7 @@
 
 use super::{FmuModel, Instance};
 use crate::standard::Standard;
-use crate::state::{Call, State};
+use crate::state::{Call, Interface, State};
 use crate::status::Status;
 use flexible_joint_common::codec::{fnv1a64, Codec, DecodeError, Reader};
 
@@ -14,18 +14,24 @@ use flexible_joint_common::codec::{fnv1a64, Codec, DecodeError, Reader};
 #[derive(Clone)]
 pub struct Snapshot<M> {
     state: State,
+    interface: Interface,
     start_time: f64,
     stop_time: Option<f64>,
     time: f64,
+    event_time: f64,
+    accepted: [f64; 2],
     model: M,
 }
 
 impl<M: FmuModel> Codec for Snapshot<M> {
     fn encode(&self, out: &mut Vec<u8>) {
         (self.state as u16 as u32).encode(out);
+        self.interface.code().encode(out);
         self.start_time.encode(out);
         self.stop_time.encode(out);
         self.time.encode(out);
+        self.event_time.encode(out);
+        self.accepted.encode(out);
         self.model.encode(out);
     }
     fn decode(r: &mut Reader) -> Result<Self, DecodeError> {
@@ -34,11 +40,30 @@ impl<M: FmuModel> Codec for Snapshot<M> {
             .into_iter()
             .find(|s| *s as u16 as u32 == bits)
             .ok_or_else(|| DecodeError(format!("bad state-machine state {bits}")))?;
+        let code = u32::decode(r)?;
+        let interface = Interface::from_code(code)
+            .ok_or_else(|| DecodeError(format!("bad interface {code}")))?;
+        let model_exchange_state = matches!(state, State::EventMode | State::ContinuousTimeMode);
+        let co_simulation_state = matches!(
+            state,
+            State::StepComplete | State::StepInProgress | State::StepFailed | State::StepCanceled
+        );
+        if (interface == Interface::CoSimulation && model_exchange_state)
+            || (interface == Interface::ModelExchange && co_simulation_state)
+        {
+            return Err(DecodeError(format!(
+                "state {state:?} is not one of {}",
+                interface.name()
+            )));
+        }
         Ok(Snapshot {
             state,
+            interface,
             start_time: Codec::decode(r)?,
             stop_time: Codec::decode(r)?,
             time: Codec::decode(r)?,
+            event_time: Codec::decode(r)?,
+            accepted: Codec::decode(r)?,
             model: Codec::decode(r)?,
         })
     }
@@ -46,8 +71,9 @@ impl<M: FmuModel> Codec for Snapshot<M> {
 
 /// The first bytes of every serialized FMU state.
 pub const SERIALIZED_STATE_MAGIC: &[u8; 8] = b"FJ-FMUst";
-/// The version of the serialized format; bytes of another version are refused.
-pub const SERIALIZED_STATE_VERSION: u32 = 1;
+/// The version of the serialized format; bytes of another version are refused (2: with the
+/// interface and the times of Model Exchange).
+pub const SERIALIZED_STATE_VERSION: u32 = 2;
 
 impl<M: FmuModel, V: Standard> Instance<M, V> {
     /// GetFMUState: a copy of everything the simulation depends on.
@@ -55,9 +81,12 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         self.check(Call::GetFmuState, self.name(Call::GetFmuState))?;
         Ok(Snapshot {
             state: self.state(),
+            interface: self.interface,
             start_time: self.start_time,
             stop_time: self.stop_time,
             time: self.time,
+            event_time: self.event_time,
+            accepted: self.accepted,
             model: self.model.clone(),
         })
     }
@@ -67,11 +96,24 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         if let Err(s) = self.check(Call::SetFmuState, self.name(Call::SetFmuState)) {
             return s;
         }
+        if state.interface != self.interface {
+            return self.refuse(
+                Status::Error,
+                self.name(Call::SetFmuState),
+                format_args!(
+                    "the FMU state was taken from a {} instance, this instance is {}; the instance was not changed",
+                    state.interface.name(),
+                    self.interface.name()
+                ),
+            );
+        }
         let snapshot = state.clone();
         self.set_state(snapshot.state);
         self.start_time = snapshot.start_time;
         self.stop_time = snapshot.stop_time;
         self.time = snapshot.time;
+        self.event_time = snapshot.event_time;
+        self.accepted = snapshot.accepted;
         self.model = snapshot.model;
         Status::Ok
     }

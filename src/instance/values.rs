@@ -4,7 +4,7 @@
 use super::{FmuModel, Instance};
 use crate::description::{BaseType, Causality, Initial, Variability, Variable};
 use crate::standard::Standard;
-use crate::state::{Call, State};
+use crate::state::{Call, Interface, State};
 use crate::status::Status;
 
 impl<M: FmuModel, V: Standard> Instance<M, V> {
@@ -45,16 +45,23 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
             )),
         }
     }
-    /// Whether `var` may be set in the present state (the standard's conditions 1, 3 and 6).
+    /// Whether `var` may be set in the present state (the standard's conditions 1, 3, 4 and 5
+    /// of FMI 2.0's tables; FMI 3.0, 2.3 and 3.2).
     fn check_settable(&self, function: &str, var: &Variable) -> Result<(), Status> {
         let configurable = var.causality == Causality::Input
             || (var.causality == Causality::Parameter && var.initial == Initial::Exact);
+        let input_or_tunable = var.causality == Causality::Input
+            || (var.causality == Causality::Parameter && var.variability == Variability::Tunable);
+        // A continuous-time state is a variable of its own only to Model Exchange.
+        let state = self.interface() == Interface::ModelExchange
+            && self.description().state_index(var.vr).is_some();
         let ok = match self.state() {
             State::Instantiated | State::InitializationMode => configurable,
-            State::StepComplete => {
-                var.causality == Causality::Input
-                    || (var.causality == Causality::Parameter
-                        && var.variability == Variability::Tunable)
+            State::StepComplete => input_or_tunable,
+            State::EventMode => input_or_tunable || (V::STATES_SETTABLE_IN_EVENT_MODE && state),
+            State::ContinuousTimeMode => {
+                (var.causality == Causality::Input && var.variability == Variability::Continuous)
+                    || state
             }
             _ => false,
         };
@@ -65,6 +72,10 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
             (Causality::Parameter, Variability::Fixed) => format!(
                 "is a fixed parameter: it can only be set before {}",
                 self.name(Call::ExitInitializationMode)
+            ),
+            (Causality::Output, _) if state => format!(
+                "is a continuous state: it is set in {} only",
+                V::state_name(State::ContinuousTimeMode)
             ),
             (Causality::Output, _) => "is an output: it cannot be set".into(),
             _ => "cannot be set in this state".into(),
@@ -134,16 +145,18 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
     /// The common part of the Set functions: everything is checked (state, value reference,
     /// type, settable in this state, `validate`) before anything is written, so that a refused
     /// call sets nothing.
+    #[allow(clippy::too_many_arguments)]
     fn set_values<T: Copy>(
         &mut self,
         function: &'static str,
+        call: Call,
         base: BaseType,
         vrs: &[u32],
         values: &[T],
         write: impl Fn(&mut M, u32, T) -> bool,
         validate: impl Fn(&Self, &Variable, T) -> Result<(), Status>,
     ) -> Status {
-        if let Err(s) = self.check(Call::Set, function) {
+        if let Err(s) = self.check(call, function) {
             return s;
         }
         let time_vr = self.time_value_reference();
@@ -214,7 +227,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
     }
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
         let f = self.name(Call::SetReal);
-        self.set_values(f, BaseType::Real, vrs, values, M::set_real, move |me, var, x| {
+        self.set_values(f, Call::SetReal, BaseType::Real, vrs, values, M::set_real, move |me, var, x| {
             if !x.is_finite() {
                 return Err(me.refuse(
                     Status::Error,
@@ -244,6 +257,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         let f = self.name(Call::SetInteger);
         self.set_values(
             f,
+            Call::SetInteger,
             BaseType::Integer,
             vrs,
             values,
@@ -270,7 +284,15 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
         let f = self.name(Call::SetBoolean);
         // C truth: any non-zero value is true.
         let write = |m: &mut M, vr, x: B| m.set_boolean(vr, x.into() != 0);
-        self.set_values(f, BaseType::Boolean, vrs, values, write, |_, _, _| Ok(()))
+        self.set_values(
+            f,
+            Call::SetBoolean,
+            BaseType::Boolean,
+            vrs,
+            values,
+            write,
+            |_, _, _| Ok(()),
+        )
     }
     /// Get or Set of a type this FMU has no variables of: every value reference is refused
     /// with the type of the variable it is (an empty list is OK).

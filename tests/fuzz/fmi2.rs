@@ -50,7 +50,8 @@ fn instantiate(rng: &mut Rng) -> Option<Fmu> {
     let valid = std::ptr::eq(functions, &cb)
         && guid.as_ref().is_some_and(|g| g.to_str() == Ok(md::GUID))
         && name.as_ref().is_some_and(|n| !n.to_bytes().is_empty())
-        && fmu_type == FMI2_CO_SIMULATION;
+        && (fmu_type == FMI2_CO_SIMULATION
+            || (fmu_type == FMI2_MODEL_EXCHANGE && md::DESCRIPTION.model_exchange()));
     let log = instantiated(
         "fmi2Instantiate",
         c,

@@ -5,8 +5,8 @@ use crate::parse::{Model, Var};
 use crate::units;
 pub use crate::xml::escape;
 use crate::xml::{
-    categories_and_experiment, initial, opening, outputs_and_dependencies, typed_attributes,
-    unit_definitions,
+    categories_and_experiment, dependency_list, initial, opening, outputs_and_dependencies,
+    typed_attributes, unit_definitions,
 };
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
@@ -29,8 +29,12 @@ pub fn number(v: &Var, text: &str) -> Result<f64, String> {
 }
 
 /// Whether `name` follows the structured naming convention (FMI 2.0.4, 2.2.9): dot-separated
-/// identifiers, each optionally with an array subscript of positive integers.
+/// identifiers, each optionally with an array subscript of positive integers, or `der(name)`, a
+/// state derivative.
 pub fn is_structured_name(name: &str) -> bool {
+    if let Some(inner) = name.strip_prefix("der(").and_then(|n| n.strip_suffix(')')) {
+        return is_structured_name(inner);
+    }
     name.split('.').all(|part| {
         let (ident, subscript) = match part.split_once('[') {
             Some((i, rest)) => (i, Some(rest)),
@@ -78,6 +82,7 @@ pub fn check(m: &Model) -> Result<(), String> {
             ("parameter", "fixed" | "tunable") => v.start.is_some(),
             ("input", "continuous" | "discrete") => v.start.is_some(),
             ("output", "continuous" | "discrete") => v.start.is_none(),
+            ("local", "continuous") => v.start.is_none(),
             _ => false,
         };
         if !ok || (v.base != "Real" && v.variability == "continuous") {
@@ -100,43 +105,113 @@ pub fn check(m: &Model) -> Result<(), String> {
                 }
             }
         }
+        if v.state && v.variability != "continuous" {
+            return Err(at(
+                "a continuous-time state has variability continuous".into()
+            ));
+        }
         if let Some(deps) = &v.depends_on {
             for d in deps {
                 let ok = m
                     .variables
                     .iter()
-                    .any(|w| w.name == *d && w.causality == "input");
+                    .any(|w| w.name == *d && (w.causality == "input" || w.state));
                 if !ok {
-                    return Err(at(format!("depends on '{d}', which is not an input")));
+                    return Err(at(format!(
+                        "depends on '{d}', which is neither an input nor a state"
+                    )));
                 }
             }
         }
+        if let Some(of) = &v.derivative_of {
+            if !m.variables.iter().any(|w| w.name == *of && w.state) {
+                return Err(at(format!(
+                    "the derivative of '{of}', which is not a state"
+                )));
+            }
+        }
+    }
+    // Every state has exactly one derivative, in the order of the states.
+    let states: Vec<&str> = m
+        .variables
+        .iter()
+        .filter(|v| v.state)
+        .map(|v| v.name.as_str())
+        .collect();
+    let derivatives: Vec<&str> = m
+        .variables
+        .iter()
+        .filter_map(|v| v.derivative_of.as_deref())
+        .collect();
+    if states != derivatives {
+        return Err(format!(
+            "the state derivatives {derivatives:?} must name the states {states:?} once each, in their order"
+        ));
+    }
+    if states.is_empty() && m.variables.iter().any(|v| v.event_indicator) {
+        return Err("event indicators belong to a model with continuous states".into());
     }
     Ok(())
 }
 
-/// The 1-based index of variable `name`.
-/// The 1-based index of a variable in `<ModelVariables>`: its value reference.
-fn index_of(m: &Model, name: &str) -> usize {
+/// Whether the declaration has continuous-time states: its FMUs are Model Exchange too.
+pub fn has_model_exchange(m: &Model) -> bool {
+    m.variables.iter().any(|v| v.state)
+}
+
+/// The value reference of a variable, by name (checked to exist).
+pub(crate) fn vr_of(m: &Model, name: &str) -> u32 {
     m.variables
         .iter()
         .find(|v| v.name == name)
         .expect("checked")
-        .vr as usize
+        .vr
+}
+
+/// The state derivatives, each with the value reference of its state.
+pub(crate) fn derivatives(m: &Model) -> Vec<(&Var, u32)> {
+    m.variables
+        .iter()
+        .filter_map(|v| v.derivative_of.as_ref().map(|of| (v, vr_of(m, of))))
+        .collect()
+}
+
+/// The initial unknowns: the outputs and the state derivatives (all `initial="calculated"`;
+/// the states are outputs), in the order of their value references.
+pub(crate) fn initial_unknowns(m: &Model) -> Vec<&Var> {
+    m.variables
+        .iter()
+        .filter(|v| v.causality == "output" || v.derivative_of.is_some())
+        .collect()
 }
 
 /// The FMI 2.0 modelDescription.xml, with `guid` and the version number `version`.
 pub fn model_description(m: &Model, guid: &str, version: &str) -> String {
     let mut x = String::new();
     let w = &mut x;
+    let indicators = m.variables.iter().filter(|v| v.event_indicator).count();
     opening(
         w,
         m,
         "2.0",
         &format!(r#"guid="{guid}""#),
         version,
-        "\n  numberOfEventIndicators=\"0\"",
+        &format!("\n  numberOfEventIndicators=\"{indicators}\""),
     );
+    if has_model_exchange(m) {
+        let _ = writeln!(
+            w,
+            r#"  <ModelExchange
+    modelIdentifier="{name}"
+    completedIntegratorStepNotNeeded="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="true"/>"#,
+            name = m.name,
+        );
+    }
     let _ = writeln!(
         w,
         r#"  <CoSimulation
@@ -169,12 +244,16 @@ pub fn model_description(m: &Model, guid: &str, version: &str) -> String {
             v.variability,
             initial(v)
         );
-        let _ = writeln!(w, "      <{}{}/>", v.base, typed_attributes(v));
+        let derivative = match &v.derivative_of {
+            Some(of) => format!(r#" derivative="{}""#, vr_of(m, of)),
+            None => String::new(),
+        };
+        let _ = writeln!(w, "      <{}{}{derivative}/>", v.base, typed_attributes(v));
         let _ = writeln!(w, "    </ScalarVariable>");
     }
     let _ = writeln!(w, "  </ModelVariables>");
     let _ = writeln!(w, "  <ModelStructure>");
-    let outputs = outputs_and_dependencies(m, |d| index_of(m, d));
+    let outputs = outputs_and_dependencies(m, |d| vr_of(m, d) as usize);
     if !outputs.is_empty() {
         let _ = writeln!(w, "    <Outputs>");
         for (v, dependencies) in &outputs {
@@ -185,9 +264,22 @@ pub fn model_description(m: &Model, guid: &str, version: &str) -> String {
             );
         }
         let _ = writeln!(w, "    </Outputs>");
-        // Outputs with initial="calculated" (FMI 2.0.4, 2.2.8): all of them.
+        let derivatives = derivatives(m);
+        if !derivatives.is_empty() {
+            let _ = writeln!(w, "    <Derivatives>");
+            for (v, _) in &derivatives {
+                let _ = writeln!(
+                    w,
+                    r#"      <Unknown index="{}" dependencies="{}"/>"#,
+                    v.vr,
+                    dependency_list(v, |d| vr_of(m, d) as usize)
+                );
+            }
+            let _ = writeln!(w, "    </Derivatives>");
+        }
+        // Outputs with initial="calculated" and the state derivatives (FMI 2.0.4, 2.2.8).
         let _ = writeln!(w, "    <InitialUnknowns>");
-        for (v, _) in &outputs {
+        for v in initial_unknowns(m) {
             let _ = writeln!(w, r#"      <Unknown index="{}"/>"#, v.vr);
         }
         let _ = writeln!(w, "    </InitialUnknowns>");
@@ -211,7 +303,11 @@ mod tests {
         ] {
             assert!(is_structured_name(good), "{good}");
         }
-        for bad in ["c[0]", "c[1", "a..b", "1x", "c[01]", "x y", "a.[1]"] {
+        assert!(is_structured_name("der(theta1)"));
+        assert!(is_structured_name("der(a.b[2])"));
+        for bad in [
+            "c[0]", "c[1", "a..b", "1x", "c[01]", "x y", "a.[1]", "der()", "der(x", "der(1x)",
+        ] {
             assert!(!is_structured_name(bad), "{bad}");
         }
     }

@@ -6,9 +6,10 @@
 //! variable's 1-based position there, as in FMI 2.0, so that an importer that reads 3.0's
 //! `dependencies` (value references) as 2.0's indices names the same variables.
 
+use crate::fmi2::{derivatives, has_model_exchange, initial_unknowns, vr_of};
 use crate::parse::Model;
 use crate::xml::{
-    categories_and_experiment, escape, initial, opening, outputs_and_dependencies,
+    categories_and_experiment, dependency_list, escape, initial, opening, outputs_and_dependencies,
     typed_attributes, unit_definitions,
 };
 use std::collections::BTreeSet;
@@ -42,6 +43,22 @@ pub fn model_description(m: &Model, token: &str, version: &str) -> String {
         version,
         "",
     );
+    if has_model_exchange(m) {
+        let _ = writeln!(
+            w,
+            r#"  <ModelExchange
+    modelIdentifier="{name}"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="true"
+    providesAdjointDerivatives="false"
+    providesPerElementDependencies="false"
+    needsCompletedIntegratorStep="true"
+    providesEvaluateDiscreteStates="false"/>"#,
+            name = m.name,
+        );
+    }
     let _ = writeln!(
         w,
         r#"  <CoSimulation
@@ -71,9 +88,13 @@ pub fn model_description(m: &Model, token: &str, version: &str) -> String {
     categories_and_experiment(w, m);
     let _ = writeln!(w, "  <ModelVariables>");
     for v in &m.variables {
+        let derivative = match &v.derivative_of {
+            Some(of) => format!(r#" derivative="{}""#, vr_of(m, of)),
+            None => String::new(),
+        };
         let _ = writeln!(
             w,
-            r#"    <{} name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{}{}/>"#,
+            r#"    <{} name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{}{}{derivative}/>"#,
             type_name(&v.base),
             escape(&v.name),
             v.vr,
@@ -84,21 +105,20 @@ pub fn model_description(m: &Model, token: &str, version: &str) -> String {
             typed_attributes(v)
         );
     }
+    let time = if has_model_exchange(m) {
+        "Simulation time: the communication point the last fmi3DoStep reached (Co-Simulation), the time of the last fmi3SetTime or event (Model Exchange)"
+    } else {
+        "Simulation time: the communication point the last fmi3DoStep reached"
+    };
     let _ = writeln!(
         w,
-        r#"    <Float64 name="time" valueReference="{}" causality="independent" variability="continuous" unit="s" description="Simulation time: the communication point the last fmi3DoStep reached"/>"#,
+        r#"    <Float64 name="time" valueReference="{}" causality="independent" variability="continuous" unit="s" description="{time}"/>"#,
         time_value_reference(m)
     );
     let _ = writeln!(w, "  </ModelVariables>");
     let _ = writeln!(w, "  <ModelStructure>");
-    let vr_of = |name: &str| {
-        m.variables
-            .iter()
-            .find(|v| v.name == name)
-            .expect("checked")
-            .vr as usize
-    };
-    let outputs = outputs_and_dependencies(m, vr_of);
+    let number = |name: &str| vr_of(m, name) as usize;
+    let outputs = outputs_and_dependencies(m, number);
     for (v, dependencies) in &outputs {
         let _ = writeln!(
             w,
@@ -106,9 +126,20 @@ pub fn model_description(m: &Model, token: &str, version: &str) -> String {
             v.vr
         );
     }
-    // Outputs with initial="calculated" (FMI 3.0.2, 2.4.8): all of them.
-    for (v, _) in &outputs {
+    for (v, _) in derivatives(m) {
+        let _ = writeln!(
+            w,
+            r#"    <ContinuousStateDerivative valueReference="{}" dependencies="{}"/>"#,
+            v.vr,
+            dependency_list(v, number)
+        );
+    }
+    // Outputs with initial="calculated" and the state derivatives (FMI 3.0.2, 2.4.8).
+    for v in initial_unknowns(m) {
         let _ = writeln!(w, r#"    <InitialUnknown valueReference="{}"/>"#, v.vr);
+    }
+    for v in m.variables.iter().filter(|v| v.event_indicator) {
+        let _ = writeln!(w, r#"    <EventIndicator valueReference="{}"/>"#, v.vr);
     }
     let _ = writeln!(w, "  </ModelStructure>");
     let _ = writeln!(w, "</fmiModelDescription>");

@@ -10,12 +10,11 @@ use std::collections::HashMap;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Var {
     pub name: String,
-    /// The value reference: the 0-based position.
     /// The value reference: the variable's 1-based position in `<ModelVariables>`.
     pub vr: u32,
     /// "Real", "Integer" or "Boolean".
     pub base: String,
-    /// "input", "output" or "parameter".
+    /// "input", "output", "parameter" or "local" (the state derivatives and event indicators).
     pub causality: String,
     pub variability: String,
     /// "exact", "calculated" or "" (inputs).
@@ -31,8 +30,14 @@ pub struct Var {
     pub get: String,
     /// The Rust place written by a set (inputs and parameters).
     pub set: Option<String>,
-    /// Outputs: the inputs they depend on, by name.
+    /// Outputs and state derivatives: the inputs and states they depend on, by name.
     pub depends_on: Option<Vec<String>>,
+    /// A continuous-time state of Model Exchange (an output declared with `state="true"`).
+    pub state: bool,
+    /// A state derivative (`<Derivatives>`): the name of its state.
+    pub derivative_of: Option<String>,
+    /// An event indicator (`<EventIndicators>`), in the order of the indicators.
+    pub event_indicator: bool,
     /// The deviation of docs/paper-notes.md this value is part of, if any.
     pub deviation: Option<String>,
     /// How the unit follows from the equation the variable appears in, where that is not
@@ -118,6 +123,22 @@ fn per_element(
     }
 }
 
+/// Element `k` of a per-element list separated by ';' (`dependsOn="a b; c"`), or the whole
+/// text for every element when it has no ';'.
+fn element_list(text: &str, n: usize, k: usize) -> Result<&str, String> {
+    if !text.contains(';') {
+        return Ok(text);
+    }
+    let parts: Vec<&str> = text.split(';').map(str::trim).collect();
+    if parts.len() != n {
+        return Err(format!(
+            "{} ';'-separated lists for {n} elements",
+            parts.len()
+        ));
+    }
+    Ok(parts[k])
+}
+
 /// The dimensions of `size="4"` or `size="4,2"` (none: a scalar).
 fn dims(a: &Attrs) -> Result<Vec<usize>, String> {
     match a.get("size") {
@@ -173,6 +194,7 @@ fn field_of(a: &Attrs) -> String {
 
 /// The context a variable element is read in.
 struct Section<'a> {
+    /// "input", "output", "parameter", or "derivative" and "indicator" (both local).
     causality: &'a str,
     /// Defaults of the enclosing `<Inputs>`/`<Outputs>`/`<Parameters>`.
     defaults: &'a Attrs,
@@ -221,25 +243,43 @@ fn expand(
         .get("description")
         .ok_or_else(|| at("no description".into()))?;
     let default = |key: &str| a.get(key).or(section.defaults.get(key)).cloned();
+    let (derivative, indicator) = (
+        section.causality == "derivative",
+        section.causality == "indicator",
+    );
+    let causality = if derivative || indicator {
+        "local"
+    } else {
+        section.causality
+    };
     let variability = default("variability").unwrap_or_else(|| {
-        match section.causality {
+        match causality {
             "parameter" => "fixed",
             _ if base == "Boolean" || base == "Integer" => "discrete",
             _ => "continuous",
         }
         .to_string()
     });
-    let initial = match section.causality {
+    let initial = match causality {
         "parameter" => "exact",
-        "output" => "calculated",
+        "output" | "local" => "calculated",
         _ => "",
     };
     let depends_on = match section.causality {
-        "output" => Some(
-            default("dependsOn")
-                .ok_or_else(|| at("an output needs dependsOn (\"\" for none)".into()))?,
-        ),
+        "output" | "derivative" => Some(default("dependsOn").ok_or_else(|| {
+            at("an output or a state derivative needs dependsOn (\"\" for none)".into())
+        })?),
         _ => None,
+    };
+    let state = a.get("state").is_some_and(|s| s == "true");
+    if state && causality != "output" {
+        return Err(at("only an output can be a state (state=\"true\")".into()));
+    }
+    let of = match (derivative, a.get("of")) {
+        (true, Some(of)) => Some(of.clone()),
+        (true, None) => return Err(at("a state derivative names its state (of=)".into())),
+        (false, Some(_)) => return Err(at("of= belongs to a state derivative".into())),
+        (false, None) => None,
     };
     let (get_template, set_template) = match section.causality {
         "parameter" => {
@@ -255,9 +295,18 @@ fn expand(
         }
         _ => (
             a.get("get")
-                .ok_or_else(|| at("an output needs get=".into()))?
+                .ok_or_else(|| at("an output or a local variable needs get=".into()))?
                 .clone(),
-            None,
+            // A state is set by the importer's solver (Model Exchange).
+            if state {
+                Some(
+                    a.get("set")
+                        .ok_or_else(|| at("a state needs set= (its solver sets it)".into()))?
+                        .clone(),
+                )
+            } else {
+                None
+            },
         ),
     };
     if dims.len() > 2 {
@@ -301,7 +350,7 @@ fn expand(
             // `dependencies` as 2.0 indices names the same variables.
             vr: vars.len() as u32 + 1,
             base: base.to_string(),
-            causality: section.causality.to_string(),
+            causality: causality.to_string(),
             variability: variability.clone(),
             initial: initial.to_string(),
             unit: units[k]
@@ -318,12 +367,24 @@ fn expand(
             description: text,
             get: fill(&get_template, &idx, k, label, ""),
             set: set_template.as_ref().map(|t| fill(t, &idx, k, label, "")),
-            depends_on: depends_on.as_ref().map(|d| {
-                fill(d, &idx, k, label, "")
+            depends_on: match &depends_on {
+                None => None,
+                Some(d) => Some(
+                    fill(
+                        element_list(d, n.max(1), k).map_err(at)?,
+                        &idx,
+                        k,
+                        label,
+                        "",
+                    )
                     .split_whitespace()
                     .map(String::from)
-                    .collect()
-            }),
+                    .collect(),
+                ),
+            },
+            state,
+            derivative_of: of.as_ref().map(|o| fill(o, &idx, k, label, "")),
+            event_indicator: indicator,
             deviation,
             unit_note: a.get("unitNote").cloned(),
             field_path: set_template
@@ -444,7 +505,7 @@ pub fn parse(xml: &str) -> Result<Model, String> {
             Event::Start(e) | Event::Empty(e) => e.clone(),
             Event::End(e) => {
                 match e.name().as_ref() {
-                    b"Inputs" | b"Outputs" => section = None,
+                    b"Inputs" | b"Outputs" | b"Derivatives" | b"EventIndicators" => section = None,
                     b"Parameters" | b"Struct" => {
                         let frame = structs.pop().ok_or("unbalanced </Struct>")?;
                         let field = frame.field.clone();
@@ -488,8 +549,13 @@ pub fn parse(xml: &str) -> Result<Model, String> {
                 .ok_or("<LogCategory> outside <Model>")?
                 .categories
                 .push((need("name")?, need("description")?)),
-            "Inputs" | "Outputs" => {
-                let causality = if tag == "Inputs" { "input" } else { "output" };
+            "Inputs" | "Outputs" | "Derivatives" | "EventIndicators" => {
+                let causality = match tag.as_str() {
+                    "Inputs" => "input",
+                    "Outputs" => "output",
+                    "Derivatives" => "derivative",
+                    _ => "indicator",
+                };
                 if tag == "Inputs" {
                     input_hook = a.get("changed").cloned();
                 }

@@ -156,6 +156,44 @@ pub fn description_module(m: &Model, ids: &Identities, handle_tag: u64) -> Strin
         }
     }
     let _ = writeln!(w, "    ];");
+    let list = |w: &mut String, name: &str, doc: &str, vrs: Vec<u32>| {
+        let items: Vec<String> = vrs.iter().map(u32::to_string).collect();
+        let _ = writeln!(w, "    /// {doc}");
+        let _ = writeln!(
+            w,
+            "    pub static {name}: &[u32] = &[{}];",
+            items.join(", ")
+        );
+    };
+    list(
+        w,
+        "STATES",
+        "The value references of the continuous-time states, in their order (Model Exchange).",
+        m.variables
+            .iter()
+            .filter(|v| v.state)
+            .map(|v| v.vr)
+            .collect(),
+    );
+    list(
+        w,
+        "DERIVATIVES",
+        "The value references of the state derivatives, in the order of the states.",
+        crate::fmi2::derivatives(m)
+            .iter()
+            .map(|(v, _)| v.vr)
+            .collect(),
+    );
+    list(
+        w,
+        "EVENT_INDICATORS",
+        "The value references of the event indicators, in their order.",
+        m.variables
+            .iter()
+            .filter(|v| v.event_indicator)
+            .map(|v| v.vr)
+            .collect(),
+    );
     let _ = writeln!(w, "    pub static LOG_CATEGORIES: &[&str] = &[");
     for (c, _) in &m.categories {
         let _ = writeln!(w, "        {c:?},");
@@ -163,7 +201,7 @@ pub fn description_module(m: &Model, ids: &Identities, handle_tag: u64) -> Strin
     let _ = writeln!(w, "    ];");
     let _ = writeln!(
         w,
-        "    pub static DESCRIPTION: ModelDescription = ModelDescription {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, xml: MODEL_DESCRIPTION_XML, instantiation_token: INSTANTIATION_TOKEN, xml3: MODEL_DESCRIPTION_XML3, variables: VARIABLES, log_categories: LOG_CATEGORIES, parameter_fields: PARAMETER_FIELDS, default_stop_time: {:?}, handle_tag: {handle_tag:#018x} }};",
+        "    pub static DESCRIPTION: ModelDescription = ModelDescription {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, xml: MODEL_DESCRIPTION_XML, instantiation_token: INSTANTIATION_TOKEN, xml3: MODEL_DESCRIPTION_XML3, variables: VARIABLES, states: STATES, derivatives: DERIVATIVES, event_indicators: EVENT_INDICATORS, log_categories: LOG_CATEGORIES, parameter_fields: PARAMETER_FIELDS, default_stop_time: {:?}, handle_tag: {handle_tag:#018x} }};",
         m.stop_time
     );
     let _ = writeln!(w, "}}");

@@ -103,8 +103,24 @@ pub fn typed_attributes(v: &Var) -> String {
     attributes
 }
 
-/// The outputs, each with the numbers (`number_of`: index or value reference) of the inputs it
-/// depends on, space-separated as `dependencies` wants them.
+/// The numbers (`number_of`: index or value reference) of the inputs and states `v` depends
+/// on, in increasing order and space-separated as `dependencies` wants them.
+pub fn dependency_list(v: &Var, number_of: impl Fn(&str) -> usize) -> String {
+    let mut numbers: Vec<usize> = v
+        .depends_on
+        .as_ref()
+        .expect("outputs and derivatives have dependencies")
+        .iter()
+        .map(|d| number_of(d))
+        .collect();
+    numbers.sort_unstable();
+    numbers.dedup();
+    let text: Vec<String> = numbers.iter().map(usize::to_string).collect();
+    text.join(" ")
+}
+
+/// The outputs, each with the numbers (`number_of`: index or value reference) of the inputs
+/// and states it depends on, space-separated as `dependencies` wants them.
 pub fn outputs_and_dependencies(
     m: &Model,
     number_of: impl Fn(&str) -> usize,
@@ -112,15 +128,6 @@ pub fn outputs_and_dependencies(
     m.variables
         .iter()
         .filter(|v| v.causality == "output")
-        .map(|v| {
-            let dependencies: Vec<String> = v
-                .depends_on
-                .as_ref()
-                .expect("outputs have dependencies")
-                .iter()
-                .map(|d| number_of(d).to_string())
-                .collect();
-            (v, dependencies.join(" "))
-        })
+        .map(|v| (v, dependency_list(v, &number_of)))
         .collect()
 }

@@ -81,6 +81,11 @@ impl Plant {
         self.state = x;
     }
 
+    /// The state vector x̄4, to set entries of.
+    pub fn state_mut(&mut self) -> &mut State {
+        &mut self.state
+    }
+
     /// The discrete states an event at the present time leaves: the payload factor and the
     /// noise sample of the present time, the backlash memory of the last step (or T(0)) taken
     /// through the present input, and the relations.
