@@ -6,6 +6,7 @@
 mod api {
     pub use flexible_joint_fmu::md::flexible_joint_plant as md;
     pub use plant_fmi2::fmi2_api::*;
+    pub use plant_fmi2::fmi2_model_exchange_api::*;
 }
 /// The plant FMU, FMI 3.0.
 #[allow(unused_imports)] // a test uses one version or both

@@ -7,6 +7,7 @@ use flexible_joint_fmu::state::{Call, Interface, State};
 use flexible_joint_fmu::{Standard, Status};
 
 /// The calls both versions have, tested in every reachable state.
+#[allow(dead_code)] // not every test binary of the state tables uses it
 pub const CALLS_OF_BOTH: [Call; 20] = [
     Call::SetDebugLogging,
     Call::EnterInitializationMode,
