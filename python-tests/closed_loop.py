@@ -88,16 +88,23 @@ def schedule(stop, step=0.001, steps=None):
 
 
 def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, command=None,
-             order="gauss-seidel", steps=None, fmus=None, version=2):
+             order="gauss-seidel", steps=None, fmus=None, version=2, plant_interface="cs", **me):
     """Runs the loop; `command(t) -> (r1, r2)` feeds the controller's external command; `fmus`
     = (plant .fmu, controller .fmu) paths instead of dist/; `version` 2 or 3: the FMI 2.0 FMUs
-    of dist/ or the FMI 3.0 FMUs of dist/fmi3/."""
+    of dist/ or the FMI 3.0 FMUs of dist/fmi3/; `plant_interface` "me": the plant as Model
+    Exchange under fmpy's CVode (`me`: the options of model_exchange.Plant), u held over each
+    step and changed at an event."""
     if order not in ("gauss-seidel", "jacobi"):
         raise ValueError(f"order {order!r}: gauss-seidel or jacobi")
     plant_fmu, ctrl_fmu = fmus or (fmu_path("FlexibleJointPlant", version),
                                    fmu_path("FlexibleJointController", version))
     kind = Slave if version == 2 else Slave3
-    plant = kind(plant_fmu, instance_name="plant")
+    if plant_interface == "me":
+        import model_exchange
+
+        plant = model_exchange.Slave(plant_fmu, instance_name="plant", **me)
+    else:
+        plant = kind(plant_fmu, instance_name="plant")
     ctrl = kind(ctrl_fmu, instance_name="controller")
     # The controller's reports (its supervisor's actions, status OK) reach run.messages.
     if any(c.name == "logSupervisor" for c in ctrl.md.logCategories):

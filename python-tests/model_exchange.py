@@ -37,6 +37,18 @@ class _NoInput:
         pass
 
 
+class _ContinuousInput:
+    """A continuous input u(t) = `function(t)` (a pair), set on the FMU (fmiSetReal in
+    Continuous-Time Mode, as the standard allows for continuous inputs) at every time the solver
+    evaluates."""
+
+    def __init__(self, plant, function):
+        self.plant, self.function = plant, function
+
+    def apply(self, t, *args, **kwargs):
+        self.plant._set(dict(zip(("u1", "u2"), self.function(t))))
+
+
 class _Euler:
     """Forward Euler at a fixed step `h` with fmpy's ForwardEuler (one of its steps per `h`)."""
 
@@ -57,12 +69,25 @@ class _Euler:
         self.solver.reset(time)
 
 
+def _with_input(solver_class):
+    """fmpy's CVodeSolver evaluating the derivatives with the input of their time (fmpy's own
+    applies the input in the root function only)."""
+
+    class WithInput(solver_class):
+        def f(self, t, y, ydot, user_data):
+            self.set_time(t)
+            self.input.apply(t)
+            return super().f(t, y, ydot, user_data)
+
+    return WithInput
+
+
 class Plant:
     """One Model Exchange instance of the plant FMU, `version` 2 or 3 (`messages` collects the
     log as (status, category, text))."""
 
     def __init__(self, path, instance_name="plant", logging_on=False, solver="CVode",
-                 relative_tolerance=1e-10, euler_step=1e-4):
+                 relative_tolerance=1e-10, euler_step=1e-4, input_function=None):
         self.path = Path(path)
         self.md = read_model_description(str(self.path))
         self.version = 3 if self.md.fmiVersion.startswith("3") else 2
@@ -70,6 +95,8 @@ class Plant:
         self.unzip_dir = extract(str(self.path))
         self.messages: list[tuple[int, str, str]] = []
         self.solver_name, self.rtol, self.euler_step = solver, relative_tolerance, euler_step
+        # A continuous input u(t), set at every evaluation; None: inputs held, set by the master.
+        self.input_function = input_function
         self.events = {"time": 0, "state": 0, "step": 0, "input": 0}
         identifier = self.md.modelExchange.modelIdentifier
         if self.version == 2:
@@ -154,10 +181,13 @@ class Plant:
         get_dx = self.fmu.getDerivatives if self.version == 2 else self.fmu.getContinuousStateDerivatives
         args = dict(nx=nx, nz=nz, get_x=self.fmu.getContinuousStates, set_x=self.fmu.setContinuousStates,
                     get_dx=get_dx, get_z=self.fmu.getEventIndicators, input=_NoInput())
+        if self.input_function is not None:
+            args["input"] = _ContinuousInput(self, self.input_function)
         if self.solver_name == "CVode":
-            self.solver = CVodeSolver(get_nominals=self.fmu.getNominalsOfContinuousStates, set_time=self.fmu.setTime,
-                                      startTime=self.time, relativeTolerance=self.rtol, maxStep=0.01,
-                                      maxNumSteps=100000, **args)
+            kind = CVodeSolver if self.input_function is None else _with_input(CVodeSolver)
+            self.solver = kind(get_nominals=self.fmu.getNominalsOfContinuousStates, set_time=self.fmu.setTime,
+                               startTime=self.time, relativeTolerance=self.rtol, maxStep=0.01,
+                               maxNumSteps=100000, **args)
         else:
             self.solver = _Euler(ForwardEuler(**args), self.euler_step)
 
@@ -186,6 +216,8 @@ class Plant:
             state_event, _, t = self.solver.step(self.time, t_next)
             self.time = t_next if isclose(t, t_next) else t
             self.fmu.setTime(self.time)
+            if self.input_function is not None:
+                self._set(dict(zip(("u1", "u2"), self.input_function(self.time))))
             step_event, terminate = self.fmu.completedIntegratorStep()
             assert not terminate
             time_event = self.next_event is not None and (isclose(self.time, self.next_event) or self.time > self.next_event)
@@ -201,6 +233,49 @@ class Plant:
         if self.env_id is not None:
             fmusim._MESSAGES.pop(self.env_id, None)
         shutil.rmtree(self.unzip_dir, ignore_errors=True)
+
+
+class Slave:
+    """[`Plant`] with the interface of fmusim.Slave (set, get, initialize, do_step, free), so that
+    closed_loop.simulate runs it in the loop: a set of u is an event at the present time, a
+    step from t to t + h is an integration with u held."""
+
+    def __init__(self, path, instance_name="plant", **kw):
+        self.plant = Plant(path, instance_name=instance_name, **kw)
+        self.md, self.vr, self.messages = self.plant.md, self.plant.vr, self.plant.messages
+        self.version = self.plant.version
+        self.started = False
+        self.pending = {}
+
+    def initialize(self, start_time=0.0, stop_time=None, **parameters):
+        self.parameters = (start_time, stop_time, parameters)
+
+    def _start(self):
+        if not self.started:
+            start_time, stop_time, parameters = self.parameters
+            self.plant.initialize(start_time, stop_time, inputs=self.pending, **parameters)
+            self.pending, self.started = {}, True
+
+    def set(self, **values):
+        if not self.started:
+            self.pending.update(values)
+            return
+        self.plant.set_inputs(**values)
+
+    def get(self, *names):
+        self._start()
+        return self.plant.get(*names)
+
+    def do_step(self, t, h):
+        self._start()
+        assert isclose(self.plant.time, t), (self.plant.time, t)
+        self.plant.advance(t + h)
+
+    def get_integer(self, vrs):
+        return self.plant.fmu.getInteger(vrs) if self.version == 2 else self.plant.fmu.getInt32(vrs)
+
+    def free(self):
+        self.plant.free()
 
 
 def held_input(t):

@@ -118,3 +118,79 @@ def simulate(inputs, h, p=PAPER, deadzone_on=True, backlash_on=True, disturbance
         times.append(t0 + h)
         states.append(x.copy())
     return np.array(times), np.array(states)
+
+
+def simulate_continuous(knots, values, stop, p=PAPER, disturbance=True, payload_on=True,
+                        rtol=1e-11, atol=1e-12):
+    """Integrates eq. (1) under a continuous input: u(t) linear between the `knots` (times) with
+    the `values` (pairs) there, the deadzone and the backlash applied to u(t) at every instant.
+    Between two knots u is monotone, so the backlash output is exactly the play operator of the
+    memory at the interval's start, T(t) = clamp(T_a, m(tau(t) - d+), m(tau(t) - d-)); every
+    point where T or tau has a kink (u crossing a corner of the deadzone, tau meeting an edge of
+    the gap) is found by bisection and the integration is split there, as at every knot, noise
+    sample instant (1 ms) and payload edge. Returns the states at the millisecond points 0,
+    0.001, ... up to `stop`."""
+    d_minus, d_plus, m = p["backlash"]
+    dz = p["deadzone"]
+    knots = np.asarray(knots, float)
+    values = np.asarray(values, float)
+
+    def u_at(t):
+        return [float(np.interp(t, knots, values[:, i])) for i in range(2)]
+
+    def tau_at(t):
+        return [deadzone(ui, *dz) for ui in u_at(t)]
+
+    period = p["noise_period"]
+    grid = [k * period for k in range(int(round(stop / period)) + 1)]
+    edges = sorted(set(grid) | {float(t) for t in knots if 0 < t < stop}
+                   | {e for j in range(p["payload"][4]) for e in (p["payload"][1] + j * p["payload"][3],
+                                                                  p["payload"][1] + j * p["payload"][3] + p["payload"][2])
+                      if 0 < e < stop})
+    x = np.zeros(8)
+    # T(0) = 0 taken through tau(0): the memory the play operator starts from.
+    T = [min(max(0.0, m * (tau - d_plus)), m * (tau - d_minus)) for tau in tau_at(0.0)]
+    out = {0.0: x.copy()}
+    for a, b in zip(edges[:-1], edges[1:]):
+        scale = payload_scale(a, *p["payload"]) if payload_on else 1.0
+        if disturbance and p["noise_std"] > 0:
+            n = noise_sample(p["seed"], int(math.floor(a / period + 1e-6)))
+            d2 = [p["noise_std"] * n[0], p["noise_std"] * n[1]]
+            d3 = [p["noise_std"] * n[2], p["noise_std"] * n[3]]
+        else:
+            d2 = d3 = [0.0, 0.0]
+        memory = list(T)
+
+        def torque(t):
+            tau = tau_at(t)
+            return [min(max(memory[i], m * (tau[i] - d_plus)), m * (tau[i] - d_minus)) for i in range(2)]
+
+        # The kinks inside (a, b): sign changes of u - d+-, and of the clamp's two sides.
+        def switches(t):
+            uu, tau = u_at(t), tau_at(t)
+            return [uu[i] - c for i in range(2) for c in (dz[0], dz[1])] + \
+                   [memory[i] - m * (tau[i] - d_plus) for i in range(2)] + \
+                   [m * (tau[i] - d_minus) - memory[i] for i in range(2)]
+        cuts = [a]
+        sa, sb = switches(a), switches(b)
+        for k in range(len(sa)):
+            if (sa[k] > 0) != (sb[k] > 0):
+                lo, hi = a, b
+                for _ in range(60):
+                    mid = 0.5 * (lo + hi)
+                    if (switches(mid)[k] > 0) == (sa[k] > 0):
+                        lo = mid
+                    else:
+                        hi = mid
+                cuts.append(0.5 * (lo + hi))
+        cuts = sorted(cuts) + [b]
+        for t0, t1 in zip(cuts[:-1], cuts[1:]):
+            if t1 - t0 <= 0:
+                continue
+            sol = solve_ivp(lambda t, y: rhs(y, p, scale, torque(t), d2, d3, disturbance), (t0, t1), x,
+                            method="DOP853", rtol=rtol, atol=atol)
+            x = sol.y[:, -1]
+        T = torque(b)
+        if any(abs(b - g) < 1e-12 for g in grid[-1:] + [round(b / period) * period]):
+            out[round(b / period) * period] = x.copy()
+    return np.array([out[k] for k in sorted(out)])
