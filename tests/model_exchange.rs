@@ -147,7 +147,13 @@ unsafe fn invoke<A: Me>(c: *mut c_void, call: Call) -> Option<Status> {
         Call::GetReal => A::get_real(c, &[vr::THETA1], &mut [0.0]),
         Call::SetReal => A::set_real(c, &[vr::U2], &[0.0]),
         Call::SetInteger => A::set_integer(c, &[vr::NOISE_SEED], &[1]),
-        Call::GetFmuState => A::get_state(c, &mut state),
+        Call::GetFmuState => {
+            let s = A::get_state(c, &mut state);
+            if !state.is_null() {
+                assert_eq!(A::free_state(c, &mut state), Status::Ok);
+            }
+            s
+        }
         Call::SetFmuState => A::set_state(c, state),
         Call::FreeFmuState => A::free_state(c, &mut state),
         Call::DoStep => A::do_step(c, 0.0, 0.001),
@@ -560,7 +566,7 @@ fn a_model_exchange_state_restores_bit_identically_also_through_bytes<A: Me>() {
         assert_eq!(A::set_state(cs, foreign), Status::Error);
         assert!(last(&log)
             .contains("taken from a Model Exchange instance, this instance is Co-Simulation"));
-        for (c, mut s) in [(a, state), (b, restored)] {
+        for (c, mut s) in [(a, state), (b, restored), (cs, foreign)] {
             assert_eq!(A::free_state(c, &mut s), Status::Ok);
         }
         A::free(cs);

@@ -159,18 +159,21 @@ pub unsafe fn directional_derivative<M: FmuModel, V: Standard>(
                 );
             }
         }
-        let Some(unknowns) = array(a.unknowns, a.n_unknowns) else {
+        // The inputs are copied before the output is borrowed: a caller may pass the same
+        // memory for the seed and the sensitivity (what is read is read before anything is
+        // written, and no Rust reference to the one aliases the other).
+        let Some(unknowns) = array(a.unknowns, a.n_unknowns).map(<[u32]>::to_vec) else {
             return null_array(s, f, "unknowns", a.n_unknowns);
         };
-        let Some(knowns) = array(a.knowns, a.n_knowns) else {
+        let Some(knowns) = array(a.knowns, a.n_knowns).map(<[u32]>::to_vec) else {
             return null_array(s, f, "knowns", a.n_knowns);
         };
-        let Some(seed) = array(a.seed, a.n_knowns) else {
+        let Some(seed) = array(a.seed, a.n_knowns).map(<[f64]>::to_vec) else {
             return null_array(s, f, "seed", a.n_knowns);
         };
         let Some(out) = array_mut(a.sensitivity, a.n_unknowns) else {
             return null_array(s, f, "sensitivity", a.n_unknowns);
         };
-        s.directional_derivative(unknowns, knowns, seed, out)
+        s.directional_derivative(&unknowns, &knowns, &seed, out)
     })
 }

@@ -1,8 +1,8 @@
 //! The FMI 2.0 calls of the fuzzer (see [`super`]).
 
 use super::{
-    categories, identity, instance_name, instantiated, other_model, step, text, Draw, Fmu, Rng,
-    Target,
+    categories, finite, identity, instance_name, instantiated, other_model, step, text, time,
+    vector, Draw, Fmu, Rng, Target,
 };
 use crate::api::*;
 use crate::common::{callbacks, Log};
@@ -33,6 +33,7 @@ fn instantiate(rng: &mut Rng) -> Option<Fmu> {
     let fmu_type = rng.pick(&[
         FMI2_CO_SIMULATION,
         FMI2_CO_SIMULATION,
+        FMI2_MODEL_EXCHANGE,
         FMI2_MODEL_EXCHANGE,
         7,
     ]);
@@ -79,7 +80,7 @@ unsafe fn random_call(
     let mut draw = Draw::new(rng, None, false);
     let (n, null_values, vr_ptr) = (draw.n, draw.null_values, draw.vrs());
     let (rp, ip) = (draw.reals(), draw.ints());
-    let op = rng.below(28);
+    let op = rng.below(34);
     match op {
         0 => {
             let (_list, k, p) = categories(rng);
@@ -208,6 +209,7 @@ unsafe fn random_call(
             }
         }
         22..=26 => super::states::random_state_call::<Fmi2Api>(rng, c, states, saved),
+        28..=33 => random_model_exchange_call(rng, fmu),
         _ => match rng.below(3) {
             0 => (
                 "fmi2SetRealInputDerivatives",
@@ -223,4 +225,151 @@ unsafe fn random_call(
             ),
         },
     }
+}
+
+/// One random FMI 2.0 Model Exchange call (of any instance: a Co-Simulation one refuses them).
+unsafe fn random_model_exchange_call(rng: &mut Rng, fmu: &mut Fmu) -> (&'static str, Fmi2Status) {
+    let c = fmu.c;
+    let n = md::DESCRIPTION.states.len().max(1);
+    let (mut values, len, p) = vector(rng, n);
+    let null = rng.chance(5);
+    match rng.below(10) {
+        // The way to Continuous-Time Mode, as far as the instance's state lets it go.
+        0 if rng.chance(60) => {
+            let mut info = std::mem::zeroed::<Fmi2EventInfo>();
+            if fmi2Reset(c) == Fmi2Status::Ok {
+                fmu.time = 0.0;
+            }
+            let _ = fmi2SetupExperiment(c, 0, 0.0, fmu.time, 0, 0.0);
+            let _ = fmi2EnterInitializationMode(c);
+            let _ = fmi2ExitInitializationMode(c);
+            let _ = fmi2EnterEventMode(c);
+            let _ = fmi2NewDiscreteStates(c, &mut info);
+            (
+                "fmi2EnterContinuousTimeMode",
+                fmi2EnterContinuousTimeMode(c),
+            )
+        }
+        // A solver's steps: time, states, derivatives, indicators, the step completed.
+        1 if rng.chance(60) => {
+            let k = 1 + rng.below(3);
+            solver_steps(rng, fmu, k)
+        }
+        0 => ("fmi2EnterEventMode", fmi2EnterEventMode(c)),
+        1 => {
+            let mut info = Fmi2EventInfo {
+                new_discrete_states_needed: 7,
+                terminate_simulation: 7,
+                nominals_of_continuous_states_changed: 7,
+                values_of_continuous_states_changed: 7,
+                next_event_time_defined: 7,
+                next_event_time: f64::NAN,
+            };
+            let s = fmi2NewDiscreteStates(
+                c,
+                if null {
+                    std::ptr::null_mut()
+                } else {
+                    &mut info
+                },
+            );
+            if s == Fmi2Status::Ok {
+                assert_eq!(info.new_discrete_states_needed, FMI2_FALSE);
+                assert!(
+                    info.next_event_time_defined == FMI2_FALSE || info.next_event_time.is_finite()
+                );
+            }
+            ("fmi2NewDiscreteStates", s)
+        }
+        2 => (
+            "fmi2EnterContinuousTimeMode",
+            fmi2EnterContinuousTimeMode(c),
+        ),
+        3 => {
+            let (mut e, mut t) = (7, 7);
+            let s = fmi2CompletedIntegratorStep(
+                c,
+                rng.below(2) as c_int,
+                &mut e,
+                if null { std::ptr::null_mut() } else { &mut t },
+            );
+            ("fmi2CompletedIntegratorStep", s)
+        }
+        4 | 5 => {
+            let t = time(rng, fmu);
+            let s = fmi2SetTime(c, t);
+            if s == Fmi2Status::Ok {
+                fmu.time = t;
+            }
+            ("fmi2SetTime", s)
+        }
+        6 => (
+            "fmi2SetContinuousStates",
+            fmi2SetContinuousStates(c, p, len),
+        ),
+        7 => {
+            let s = fmi2GetDerivatives(c, p, len);
+            assert!(s != Fmi2Status::Ok || finite(&values, len));
+            ("fmi2GetDerivatives", s)
+        }
+        8 => {
+            let s = fmi2GetEventIndicators(c, p, len);
+            assert!(s != Fmi2Status::Ok || finite(&values, len));
+            ("fmi2GetEventIndicators", s)
+        }
+        _ => {
+            let s = if rng.chance(50) {
+                fmi2GetContinuousStates(c, p, len)
+            } else {
+                fmi2GetNominalsOfContinuousStates(c, p, len)
+            };
+            values.truncate(len);
+            assert!(s != Fmi2Status::Ok || finite(&values, len));
+            ("fmi2GetContinuousStates/Nominals", s)
+        }
+    }
+}
+
+/// `k` steps of a solver on `fmu`: the time, the states, the derivatives and the indicators, the
+/// step completed (mostly valid arguments, a bad one now and then); the status of the last call.
+unsafe fn solver_steps(rng: &mut Rng, fmu: &mut Fmu, k: u64) -> (&'static str, Fmi2Status) {
+    let c = fmu.c;
+    let n = md::DESCRIPTION.states.len().max(1);
+    let mut last = ("fmi2CompletedIntegratorStep", Fmi2Status::Error);
+    for _ in 0..k {
+        let (_values, len, p) = vector(rng, n);
+
+        // Mostly valid arguments: the success path, with a bad one now and then.
+        let t = if rng.chance(90) {
+            fmu.time + 1e-4
+        } else {
+            time(rng, fmu)
+        };
+        if fmi2SetTime(c, t) == Fmi2Status::Ok {
+            fmu.time = t;
+        }
+        let x: Vec<f64> = (0..n).map(|i| 0.01 * i as f64).collect();
+        let (p, len) = if rng.chance(90) {
+            (x.as_ptr() as *mut f64, n)
+        } else {
+            (p, len)
+        };
+        let _ = fmi2SetContinuousStates(c, p, len);
+        let mut dx = vec![0.0; n];
+        if fmi2GetDerivatives(c, dx.as_mut_ptr(), n) == Fmi2Status::Ok {
+            assert!(finite(&dx, n));
+        }
+        if fmi2GetEventIndicators(c, dx.as_mut_ptr(), n) == Fmi2Status::Ok {
+            assert!(finite(&dx, n));
+        }
+        let (mut e, mut t) = (7, 7);
+        last = (
+            "fmi2CompletedIntegratorStep",
+            fmi2CompletedIntegratorStep(c, 1, &mut e, &mut t),
+        );
+        if last.1 != Fmi2Status::Ok {
+            break;
+        }
+    }
+    last
 }

@@ -128,6 +128,47 @@ impl Draw {
     }
 }
 
+/// A random vector argument of a Model Exchange function: mostly the right length (`n`), now
+/// and then another or a NULL pointer; the values of [`Rng::real`] (NaN, infinities, huge) or
+/// small states. Returns the values (to keep alive), the length passed and the pointer.
+pub fn vector(rng: &mut Rng, n: usize) -> (Vec<f64>, usize, *mut f64) {
+    let len = if rng.chance(80) {
+        n
+    } else {
+        rng.below(2 * n as u64 + 2) as usize
+    };
+    let mut values: Vec<f64> = (0..len.max(n))
+        .map(|_| {
+            if rng.chance(70) {
+                (rng.next() as f64 / u64::MAX as f64 - 0.5) * 2.0
+            } else {
+                rng.real()
+            }
+        })
+        .collect();
+    let p = if len > 0 && rng.chance(5) {
+        std::ptr::null_mut()
+    } else {
+        values.as_mut_ptr()
+    };
+    (values, len, p)
+}
+
+/// A random time for fmiSetTime: mostly a little after the instance's time (a solver's trial
+/// point), sometimes before it, or anything.
+pub fn time(rng: &mut Rng, fmu: &Fmu) -> f64 {
+    match rng.below(10) {
+        0..=5 => fmu.time + rng.below(1000) as f64 * 1e-6,
+        6 => fmu.time - 1e-3,
+        _ => rng.real(),
+    }
+}
+
+/// Whether every value a Model Exchange getter wrote is finite (the FMU answers OK only then).
+pub fn finite(values: &[f64], n: usize) -> bool {
+    values.iter().take(n).all(|v| v.is_finite())
+}
+
 /// A random list of log categories for SetDebugLogging, known or not: the list (to keep alive)
 /// and its count; the pointer is NULL now and then.
 pub fn categories(rng: &mut Rng) -> (Vec<*const c_char>, usize, *const *const c_char) {
@@ -305,6 +346,9 @@ pub fn run<T: Target>() {
     let mut saved: Vec<Vec<u8>> = Vec::new();
     let mut refused = 0u64;
     let mut accepted = 0u64;
+    // The Model Exchange calls of the solver that did their work (their instance in
+    // Continuous-Time Mode with valid arguments).
+    let mut solver_calls = std::collections::BTreeMap::<&str, u64>::new();
     for call in 0..calls {
         if live.is_empty() || (live.len() < 3 && rng.chance(2)) {
             if let Some(f) = T::instantiate(&mut rng) {
@@ -336,6 +380,13 @@ pub fn run<T: Target>() {
             );
         } else {
             accepted += 1;
+            if name.contains("Derivatives")
+                || name.contains("EventIndicators")
+                || name.contains("SetContinuousStates")
+                || name.contains("CompletedIntegratorStep")
+            {
+                *solver_calls.entry(name).or_default() += 1;
+            }
         }
         drop(log);
         // Every Real the FMU hands out is finite.
@@ -375,6 +426,27 @@ pub fn run<T: Target>() {
         accepted > calls / 10 && refused > calls / 10,
         "the fuzzer explores both outcomes"
     );
+    if md::DESCRIPTION.model_exchange() {
+        println!("  solver calls that did their work: {solver_calls:?}");
+        // A completed integrator step is the end of a solver's step in Continuous-Time Mode
+        // (its time and states set, the derivatives and indicators read).
+        let count = |part: &str| -> u64 {
+            solver_calls
+                .iter()
+                .filter(|(name, _)| name.contains(part))
+                .map(|(_, n)| n)
+                .sum()
+        };
+        let least = (calls / 2000).max(1);
+        assert!(
+            count("CompletedIntegratorStep") >= least
+                && count("Derivatives") >= least
+                && count("EventIndicators") >= least,
+            "the fuzzer reaches Continuous-Time Mode: {solver_calls:?}"
+        );
+    } else {
+        assert!(solver_calls.is_empty(), "{solver_calls:?}");
+    }
 }
 
 /// The two tests of a fuzzer binary (one per version), for the FMU its `api` and `api3` name.
