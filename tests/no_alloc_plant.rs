@@ -1,10 +1,14 @@
 //! The success paths of the plant FMU's fmi2DoStep, fmi2GetReal and fmi2SetReal allocate
 //! nothing: a counting global allocator sees zero allocations over 2000 closed-loop steps
-//! through its exported C API, the controller in plain Rust.
+//! through its exported C API, the controller in plain Rust; nor do the calls of a Model
+//! Exchange solver (SetTime, SetContinuousStates, GetDerivatives, GetEventIndicators,
+//! CompletedIntegratorStep) in either version, over 2000 RK4 steps.
 
 mod alloc_counter;
 include!("apis/plant.rs");
 mod common;
+mod common3;
+mod me;
 
 use alloc_counter::{allocations_of, SERIAL};
 use api::md::vr;
@@ -57,6 +61,40 @@ fn do_step_get_real_and_set_real_do_not_allocate() {
     unsafe { fmi2FreeInstance(p) };
     assert_eq!(steps, 2000);
     assert_eq!(allocations, 0, "allocations on the success path");
+}
+
+/// 2000 steps of 1 ms of the Model Exchange master of tests/me (an event per step, outside the
+/// count), each an RK4 step through fmiGetDerivatives and the event indicators read: the
+/// solver's calls allocate nothing.
+fn the_solver_calls_do_not_allocate<A: me::Me>() {
+    let _serial = SERIAL.lock().unwrap();
+    let log: &'static common::Log = Box::leak(Box::new(std::sync::Mutex::new(Vec::new())));
+    let c = A::instantiate(log);
+    let mut solver_allocations = 0;
+    unsafe {
+        me::start::<A>(c, &[(vr::DISTURBANCE_ATAN_GAIN, 0.01)], None);
+        for k in 0..2000 {
+            let t = k as f64 * 0.001;
+            me::event::<A>(c, me::torque(t));
+            let (status, n) = allocations_of(|| {
+                me::rk4_step::<A>(c, t, 0.001);
+                let mut z = [0.0; me::NZ];
+                A::get_event_indicators(c, z.as_mut_ptr(), me::NZ)
+            });
+            assert_eq!(status, flexible_joint_fmu::Status::Ok);
+            solver_allocations += n;
+        }
+        let x = me::states::<A>(c);
+        assert!(x[0].abs() > 0.01, "the arm moved: {x:?}");
+        A::free(c);
+    }
+    assert_eq!(solver_allocations, 0, "FMI {}.0: allocations in the solver's calls", A::VERSION);
+}
+
+#[test]
+fn the_calls_of_a_model_exchange_solver_do_not_allocate() {
+    the_solver_calls_do_not_allocate::<me::Fmi2Me>();
+    the_solver_calls_do_not_allocate::<me::Fmi3Me>();
 }
 
 #[test]
