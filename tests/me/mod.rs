@@ -18,7 +18,11 @@ pub const NZ: usize = 8;
 pub trait Me {
     const VERSION: u8;
     /// A new Model Exchange instance logging into `log` (logging on).
-    fn instantiate(log: &Log) -> *mut c_void;
+    fn instantiate(log: &Log) -> *mut c_void {
+        Self::instantiate_logging(log, true)
+    }
+    /// A new Model Exchange instance with logging on or off.
+    fn instantiate_logging(log: &Log, logging_on: bool) -> *mut c_void;
     /// A new Co-Simulation instance.
     fn instantiate_cs(log: &Log) -> *mut c_void;
     /// The experiment (start time 0, `stop`) and Initialization Mode.
@@ -68,7 +72,7 @@ fn status(code: i32) -> Status {
 
 impl Me for Fmi2Me {
     const VERSION: u8 = 2;
-    fn instantiate(log: &Log) -> *mut c_void {
+    fn instantiate_logging(log: &Log, logging_on: bool) -> *mut c_void {
         let cb = crate::common::callbacks(log);
         let guid = CString::new(md::GUID).unwrap();
         let c = unsafe {
@@ -79,7 +83,7 @@ impl Me for Fmi2Me {
                 std::ptr::null(),
                 &cb,
                 0,
-                1,
+                logging_on as i32,
             )
         };
         assert!(!c.is_null());
@@ -242,7 +246,7 @@ impl Me for Fmi2Me {
 
 impl Me for Fmi3Me {
     const VERSION: u8 = 3;
-    fn instantiate(log: &Log) -> *mut c_void {
+    fn instantiate_logging(log: &Log, logging_on: bool) -> *mut c_void {
         let token = CString::new(md::INSTANTIATION_TOKEN).unwrap();
         let c = unsafe {
             crate::api3::fmi3InstantiateModelExchange(
@@ -250,7 +254,7 @@ impl Me for Fmi3Me {
                 token.as_ptr(),
                 std::ptr::null(),
                 false,
-                true,
+                logging_on,
                 log as *const Log as *mut c_void,
                 Some(crate::common3::log_message),
             )
