@@ -173,11 +173,17 @@ def test_unsupported_functions_say_so(plant):
         plant.step(0.001)
     else:
         for name in ("fmi3EnterEventMode", "fmi3EnterStepMode", "fmi3EnterConfigurationMode",
-                     "fmi3EnterContinuousTimeMode", "fmi3EvaluateDiscreteStates"):
+                     "fmi3EvaluateDiscreteStates"):
             expect(ERROR, getattr(plant.fmu, name), plant.fmu.component)
             assert name in last_error(plant) and "not supported" in last_error(plant)
             plant.fmu.reset()
             plant.initialize()
+        # A function of Model Exchange, on a Co-Simulation instance.
+        expect(ERROR, plant.fmu.fmi3EnterContinuousTimeMode, plant.fmu.component)
+        assert last_error(plant) == ("fmi3EnterContinuousTimeMode: not available: a function of Model "
+                                     "Exchange, and this instance was instantiated for Co-Simulation")
+        plant.fmu.reset()
+        plant.initialize()
 
 
 def test_null_pointers_are_refused(plant):

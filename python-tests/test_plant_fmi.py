@@ -65,7 +65,8 @@ def test_model_description_is_complete():
         if v.type == "Real":
             assert v.unit, v.name
     deps = {o.variable.name: sorted(d.name for d in o.dependencies) for o in md.outputs}
-    assert deps["theta1"] == [] and deps["f21"] == []
+    # The states are outputs of their own; f2 depends on the states (Model Exchange's knowns).
+    assert deps["theta1"] == [] and deps["f21"] == ["dtheta1", "dtheta2", "dtheta5", "dtheta6", "theta1", "theta2"]
     assert deps["tau1"] == ["u1"] and deps["T2"] == ["u2"]
 
 
@@ -78,9 +79,9 @@ def test_guid_is_the_fingerprint_compiled_into_the_binary(tmp_path):
         comp = inst(b"x", 1, b"{00000000-0000-0000-0000-000000000000}", b"", byref(s.callbacks), 0, 0)
         assert comp is None
         assert "wrong fmuGUID" in s.messages[-1][2] and md.guid in s.messages[-1][2]
-        for fmu_type, guid in [(0, md.guid.encode()), (1, None)]:
+        for fmu_type, guid in [(2, md.guid.encode()), (1, None)]:
             assert inst(b"x", fmu_type, guid, b"", byref(s.callbacks), 0, 0) is None
-        assert "fmi2CoSimulation" in s.messages[-2][2] and "NULL" in s.messages[-1][2]
+        assert "fmi2ModelExchange (0) and fmi2CoSimulation (1)" in s.messages[-2][2] and "NULL" in s.messages[-1][2]
         assert inst(b"x", 1, md.guid.encode(), b"", None, 0, 0) is None
     finally:
         s.free()
