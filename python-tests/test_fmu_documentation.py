@@ -60,7 +60,8 @@ def test_the_fmu_documents_itself(model, version):
     assert parser.images
     md = read_model_description(str(fmu_path(model, version)))
     assert md.guid in html  # the GUID, or the FMI 3.0 instantiation token
-    assert f"FMI {version}.0 Co-Simulation FMU" in html
+    interfaces = "Model Exchange and Co-Simulation" if md.modelExchange else "Co-Simulation"
+    assert f"FMI {version}.0 {interfaces} FMU" in html
     variables = [v for v in md.modelVariables if v.causality != "independent"]
     rows = {r[0]: r for r in parser.rows if r and r[0] in {v.name for v in variables}}
     for v in variables:

@@ -88,7 +88,12 @@ fn the_solver_calls_do_not_allocate<A: me::Me>() {
         assert!(x[0].abs() > 0.01, "the arm moved: {x:?}");
         A::free(c);
     }
-    assert_eq!(solver_allocations, 0, "FMI {}.0: allocations in the solver's calls", A::VERSION);
+    assert_eq!(
+        solver_allocations,
+        0,
+        "FMI {}.0: allocations in the solver's calls",
+        A::VERSION
+    );
 }
 
 #[test]

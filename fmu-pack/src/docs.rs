@@ -61,13 +61,18 @@ fn markdown_table(markdown: &str, heading: &str) -> Option<String> {
 /// `documentation/index.html` of one FMU: its equations, the deviations from the paper, the
 /// variable table with units and start values, the citation, and its Fig. 3 run.
 pub fn documentation(model: &ModelDescription, version: u8) -> Result<String, String> {
+    let interfaces = if model.model_exchange() {
+        "Model Exchange and Co-Simulation"
+    } else {
+        "Co-Simulation"
+    };
     let (standard, identity) = match version {
         3 => (
-            "FMI 3.0 Co-Simulation FMU (x86_64-linux)",
+            format!("FMI 3.0 {interfaces} FMU (x86_64-linux)"),
             format!("Instantiation token {}", model.instantiation_token),
         ),
         _ => (
-            "FMI 2.0 Co-Simulation FMU (linux64)",
+            format!("FMI 2.0 {interfaces} FMU (linux64)"),
             format!("GUID {}", model.guid),
         ),
     };

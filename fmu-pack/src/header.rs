@@ -76,6 +76,7 @@ pub fn write_header(out: &Path, version: u8) -> Result<PathBuf, String> {
         ("Fmi2Type", "fmi2Type"),
         ("Fmi2StatusKind", "fmi2StatusKind"),
         ("Fmi2CallbackFunctions", "fmi2CallbackFunctions"),
+        ("Fmi2EventInfo", "fmi2EventInfo"),
     ];
     let renames: &[(&str, &str)] = if version == 3 {
         &FMI3_RENAMES

@@ -1,4 +1,5 @@
-//! fmu-pack: builds each FMU's cdylib and packs one FMI 2.0 Co-Simulation `.fmu` per model.
+//! fmu-pack: builds each FMU's cdylib and packs one `.fmu` per model and FMI version (the plant
+//! Model Exchange and Co-Simulation, the controller Co-Simulation).
 //!
 //! ```text
 //! cargo run --release -p fmu-pack [-- --out DIR] [--debug] [--skip-build]
@@ -65,7 +66,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 const USAGE: &str = "\
-fmu-pack: build the flexible-joint libraries and pack the FMI 2.0 and FMI 3.0 Co-Simulation FMUs
+fmu-pack: build the flexible-joint libraries and pack their FMI 2.0 and FMI 3.0 FMUs
 
 Usage: cargo run --release -p fmu-pack -- [OPTIONS]
 
