@@ -170,15 +170,47 @@ def read_parameter_set(path):
     component = path.parent.name
     if component not in COMPONENTS:
         raise ValueError(f"{path}: a parameter set lives in parameters/plant/ or parameters/controller/")
-    root = ET.parse(path).getroot()
+    return component, parse_parameter_set(path.read_bytes(), path)
+
+
+def parse_parameter_set(data, where="the parameter set"):
+    """{name: typed value} of the text of an SSP 1.0 ssv:ParameterSet."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.fromstring(data)
     if root.tag != f"{SSV}ParameterSet":
-        raise ValueError(f"{path}: not an SSP 1.0 ssv:ParameterSet")
+        raise ValueError(f"{where}: not an SSP 1.0 ssv:ParameterSet")
     values = {}
     for p in root.iter(f"{SSV}Parameter"):
         (typed,) = list(p)
         kind, text = typed.tag[len(SSV):], typed.get("value")
         values[p.get("name")] = {"Real": float, "Integer": int, "Boolean": lambda t: t == "true"}[kind](text)
-    return component, values
+    return values
+
+
+SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
+
+
+def ssp_variants(ssp):
+    """The variants an SSP archive ships: [(name, .ssd file, plant start values, controller start
+    values)], the default (SystemStructure.ssd) first; each component's values are its parameter
+    bindings applied in order (later sets win)."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    out = []
+    with zipfile.ZipFile(ssp) as z:
+        files = [n for n in z.namelist() if n.endswith(".ssd") and "/" not in n]
+        files.remove("SystemStructure.ssd")
+        for name in ["SystemStructure.ssd"] + files:
+            root = ET.fromstring(z.read(name))
+            values = {c: {} for c in COMPONENTS}
+            for component in root.iter(f"{SSD}Component"):
+                for binding in component.iter(f"{SSD}ParameterBinding"):
+                    source = binding.get("source")
+                    values[component.get("name")].update(parse_parameter_set(z.read(source), source))
+            out.append((root.get("name"), name, values["plant"], values["controller"]))
+    return out
 
 
 def load_parameter_sets(paths):

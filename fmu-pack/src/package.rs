@@ -94,41 +94,95 @@ pub fn pack(out: &Path, libraries: &Path) -> Result<Vec<PathBuf>, String> {
     Ok(written)
 }
 
-/// The variants of the SSP: an SSD file and the parameter sets (`parameters/<component>/`) it
-/// binds to the plant and to the controller. The first is the default.
-const VARIANTS: [(&str, &[&str], &[&str]); 5] = [
-    ("SystemStructure.ssd", &["headline"], &[]),
-    ("printed-disturbance.ssd", &["printed-disturbance"], &[]),
-    ("paper-literal.ssd", &["headline"], &["paper-literal"]),
+/// The variants of the SSP: an SSD file, the variant's name (the `name` of its
+/// `<ssd:SystemStructureDescription>`: each its own, as importers that read every SSD of the
+/// archive as a variant require) and the parameter sets (`parameters/<component>/`) it binds to
+/// the plant and to the controller. The first is the default.
+pub(crate) const VARIANTS: [(&str, &str, &[&str], &[&str]); 5] = [
+    ("SystemStructure.ssd", "headline", &["headline"], &[]),
+    (
+        "printed-disturbance.ssd",
+        "printed-disturbance",
+        &["printed-disturbance"],
+        &[],
+    ),
+    (
+        "paper-literal.ssd",
+        "paper-literal",
+        &["headline"],
+        &["paper-literal"],
+    ),
     (
         "paper-literal-g-identity.ssd",
+        "paper-literal-g-identity",
         &["headline"],
         &["paper-literal", "g-identity"],
     ),
-    ("pd-baseline.ssd", &["headline"], &["pd-baseline"]),
+    (
+        "pd-baseline.ssd",
+        "pd-baseline",
+        &["headline"],
+        &["pd-baseline"],
+    ),
 ];
 
-/// The parameter bindings of a component: one per set, in order (later sets win).
-fn bindings(component: &str, sets: &[&str]) -> String {
-    if sets.is_empty() {
-        return String::new();
+/// The one parameter set a component of a variant binds: the variant's only set, or, where the
+/// variant names several (later ones win), their merge, written into the archive as
+/// `resources/<component>/<variant>.ssv` (importers differ in how they apply several bindings:
+/// libcosim 0.0.6 applies only one).
+fn bound_set(variant: &str, sets: &[&str]) -> Option<String> {
+    match sets {
+        [] => None,
+        [one] => Some(one.to_string()),
+        _ => Some(variant.to_string()),
     }
-    let mut s = String::from("        <ssd:ParameterBindings>\n");
+}
+
+/// The merged parameter sets of a variant that names several for one component: (path in the
+/// archive, bytes).
+fn merged_set(component: &str, variant: &str, sets: &[&str]) -> Result<(String, Vec<u8>), String> {
+    let mut values: Vec<fmu_declaration::ssv::Value> = Vec::new();
     for set in sets {
-        s.push_str(&format!(
-            "          <ssd:ParameterBinding source=\"resources/{component}/{set}.ssv\"/>\n"
-        ));
+        let path = workspace_root()
+            .join("parameters")
+            .join(component)
+            .join(format!("{set}.ssv"));
+        let text =
+            std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        for v in
+            fmu_declaration::ssv::read(&text).map_err(|e| format!("{}: {e}", path.display()))?
+        {
+            values.retain(|w| w.name != v.name);
+            values.push(v);
+        }
     }
-    s.push_str("        </ssd:ParameterBindings>\n");
-    s
+    let description = format!(
+        "The parameter sets {} of parameters/{component}/ merged, later ones winning (written by fmu-pack)",
+        sets.join(", ")
+    );
+    let text = fmu_declaration::ssv::write(variant, &description, &values);
+    Ok((
+        format!("resources/{component}/{variant}.ssv"),
+        text.into_bytes(),
+    ))
+}
+
+/// The parameter binding of a component (none without a set).
+fn bindings(set: Option<String>, component: &str) -> String {
+    match set {
+        None => String::new(),
+        Some(set) => format!(
+            "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding source=\"resources/{component}/{set}.ssv\"/>\n        </ssd:ParameterBindings>\n"
+        ),
+    }
 }
 
 /// The SSP 1.0 system: plant and controller connected (theta -> y, u -> u), the parameter sets
 /// of one variant bound, the default experiment.
-fn system_structure(plant_sets: &[&str], controller_sets: &[&str]) -> String {
+fn system_structure(name: &str, plant_sets: &[&str], controller_sets: &[&str]) -> String {
     format!(
         r#"<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription version="1.0" name="FlexibleJointLoop"
+<ssd:SystemStructureDescription version="1.0" name="{name}"
     xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
     xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon">
   <ssd:System name="FlexibleJointLoop" description="The flexible-joint manipulator of Chatlatanagulchai and Meckl in closed loop with its output-feedback HODNN controller (the Fig. 3 scenario)">
@@ -166,8 +220,8 @@ fn system_structure(plant_sets: &[&str], controller_sets: &[&str]) -> String {
   <ssd:DefaultExperiment startTime="0" stopTime="40"/>
 </ssd:SystemStructureDescription>
 "#,
-        plant = bindings("plant", plant_sets),
-        controller = bindings("controller", controller_sets),
+        plant = bindings(bound_set(name, plant_sets), "plant"),
+        controller = bindings(bound_set(name, controller_sets), "controller"),
     )
 }
 
@@ -177,11 +231,19 @@ pub fn pack_ssp(out: &Path) -> Result<PathBuf, String> {
     let path = out.join("FlexibleJointLoop.ssp");
     let mut entries: Vec<(String, Vec<u8>, u32)> = VARIANTS
         .iter()
-        .map(|(ssd, plant, controller)| {
-            let text = system_structure(plant, controller);
+        .map(|(ssd, name, plant, controller)| {
+            let text = system_structure(name, plant, controller);
             (ssd.to_string(), text.into_bytes(), 0o644)
         })
         .collect();
+    for (_, name, plant, controller) in VARIANTS {
+        for (component, sets) in [("plant", plant), ("controller", controller)] {
+            if sets.len() > 1 {
+                let (path, bytes) = merged_set(component, name, sets)?;
+                entries.push((path, bytes, 0o644));
+            }
+        }
+    }
     for component in ["plant", "controller"] {
         let dir = workspace_root().join("parameters").join(component);
         let mut sets: Vec<PathBuf> = std::fs::read_dir(&dir)
