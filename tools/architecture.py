@@ -22,6 +22,7 @@ ROLE = {
     "flexible-joint-controller": "controller model: eq. (4)-(9)",
     "flexible-joint-fmu": "generic FMI layer + model descriptions",
     "flexible-joint-loop": "closed loop, offline fit",
+    "flexible-joint-yardstick": "user's reference, figures, bars",
     "plant-fmu": "FlexibleJointPlant.so",
     "controller-fmu": "FlexibleJointController.so",
     "pass-through-fmu": "PassThrough.so (bench)",
