@@ -105,7 +105,7 @@ pub fn description_module(m: &Model, ids: &Identities, handle_tag: u64) -> Strin
     );
     let _ = writeln!(
         w,
-        "    /// Value references, one per variable (its 1-based position in <ModelVariables>)."
+        "    /// Value references, one per variable (its 1-based position in `<ModelVariables>`)."
     );
     let _ = writeln!(w, "    pub mod vr {{");
     for v in &m.variables {

@@ -6,7 +6,7 @@
 //! `reference.*` parameters, the measured y(0), the commands the master set), never read from
 //! the controller. This crate depends on neither model: the controller cannot move the ruler.
 //!
-//! - [`reference`]: the user's reference, exact for the commands a master holds over its steps.
+//! - [`mod@reference`]: the user's reference, exact for the commands a master holds over its steps.
 //! - [`figures`]: the figures of merit against it, how far the controller's own θd strayed from
 //!   it, and the bars.
 
