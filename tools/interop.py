@@ -289,24 +289,30 @@ def container(engine, variant, stop):
             data = np.column_stack([res["time"]] + [res[s] for s in SIGNALS])
             return loop_result(data, controller, stop, "\n".join(messages), "fmpy")
         out = Path(tmp) / "out.csv"
-        if engine == "omsimulator":
-            tool = engines.find("OMSIMULATOR")
-            if tool is None:
-                return cell(math.nan, stop, "absent", cause=engines.missing_line("OMSIMULATOR"))
-            cmd = [str(tool), "--mode=cs", f"--stopTime={stop}", "--stepSize=0.001", f"--resultFile={out}",
-                   str(fmu)]
-        else:
-            tool = engines.find("FMUSIM")
-            if tool is None:
-                return cell(math.nan, stop, "absent", cause=engines.missing_line("FMUSIM"))
-            cmd = [str(tool), "simulate", str(fmu), "--interface-type", "cs", "--stop-time", str(stop),
-                   "--output-interval", "0.001", "--output-file", str(out)]
+        cmd, absent = cli(engine, fmu, stop, 0.001, out)
+        if cmd is None:
+            return cell(math.nan, stop, "absent", cause=absent)
         r = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp, timeout=CELL_TIMEOUT)
         log = r.stdout + r.stderr
         if not out.is_file():
             return cell(math.nan, stop, "crashed" if r.returncode < 0 else "stopped", cause=log[-500:])
         data = read_result(out, SIGNALS)
     return loop_result(data, controller, stop, log, {"omsimulator": "OMSimulator", "fmusim": "fmusim"}[engine])
+
+
+def cli(engine, fmu, stop, step, out):
+    """The command line that runs `fmu` under an engine's CLI (Co-Simulation, communication step
+    `step`, results into `out`, logging on where the CLI has a switch), or (None, why) when the
+    engine is absent."""
+    name = {"omsimulator": "OMSIMULATOR", "fmusim": "FMUSIM"}[engine]
+    tool = engines.find(name)
+    if tool is None:
+        return None, engines.missing_line(name)
+    if engine == "omsimulator":
+        return [str(tool), "--mode=cs", f"--stopTime={stop}", f"--stepSize={step}", f"--resultFile={out}",
+                str(fmu)], ""
+    return [str(tool), "simulate", str(fmu), "--interface-type", "cs", "--stop-time", str(stop),
+            "--output-interval", str(step), "--output-file", str(out), "--logging-on"], ""
 
 
 # ----------------------------------------------------------------------------- each FMU alone
@@ -326,18 +332,9 @@ def alone(engine, version, model, step, stop):
             except Exception as e:
                 return cell(0.0, stop, "refused", cause=refusal("\n".join(messages) + str(e)))
         out = Path(tmp) / "out.csv"
-        if engine == "omsimulator":
-            tool = engines.find("OMSIMULATOR")
-            if tool is None:
-                return cell(math.nan, stop, "absent", cause=engines.missing_line("OMSIMULATOR"))
-            cmd = [str(tool), "--mode=cs", f"--stopTime={stop}", f"--stepSize={step}", f"--resultFile={out}",
-                   str(fmu)]
-        else:
-            tool = engines.find("FMUSIM")
-            if tool is None:
-                return cell(math.nan, stop, "absent", cause=engines.missing_line("FMUSIM"))
-            cmd = [str(tool), "simulate", str(fmu), "--interface-type", "cs", "--stop-time", str(stop),
-                   "--output-interval", str(step), "--output-file", str(out), "--logging-on"]
+        cmd, absent = cli(engine, fmu, stop, step, out)
+        if cmd is None:
+            return cell(math.nan, stop, "absent", cause=absent)
         r = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp, timeout=CELL_TIMEOUT)
         log = r.stdout + r.stderr
         failed = r.returncode != 0 or re.search(r"fmi[23]Error|logStatusError|simulate failed|FMI call failed", log)
