@@ -20,4 +20,5 @@ echo "== pytest python-tests"
 echo "== cost figures (printed for the log, not asserted: docs/performance.md)"
 cargo bench -q --bench step_cost
 cargo bench -q --bench plant_step_cost
+cargo bench -q --bench model_exchange_cost
 target/release/fmu-cosim --repeat 3 --set plant.disturbance.atan_gain=0.01 | tail -1
