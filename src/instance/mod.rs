@@ -118,7 +118,7 @@ pub trait FmuModel: Send + Clone + Codec + 'static {
     fn completed_integrator_step(&mut self) -> bool {
         false
     }
-    /// `out[i]` = Σₖ ∂unknowns[i]/∂knowns[k] · seed[k] at the present point. The value
+    /// `out[i] = Σₖ ∂unknowns[i]/∂knowns[k] · seed[k]` at the present point. The value
     /// references are checked: each unknown an output or a state derivative, each known a state
     /// or an input.
     fn directional_derivative(

@@ -276,7 +276,7 @@ impl<M: FmuModel, V: Standard> Instance<M, V> {
     }
 
     /// fmi2GetDirectionalDerivative, fmi3GetDirectionalDerivative (Model Exchange): `out[i]` =
-    /// Σₖ ∂unknowns[i]/∂knowns[k] · seed[k], the unknowns outputs or state derivatives, the
+    /// `Σₖ ∂unknowns[i]/∂knowns[k] · seed[k]`, the unknowns outputs or state derivatives, the
     /// knowns states or inputs (the knowns of `<ModelStructure>` in Event and Continuous-Time
     /// Mode), computed by the model from its equations.
     pub fn directional_derivative(
