@@ -1,9 +1,11 @@
-"""The interop matrix (tools/interop.py) through the real engines: OMSimulator (its SSP API and its
-CLI), fmusim, fmpy (FMU2Slave, FMU3Slave, simulate_fmu, simulate_ssp), libcosim and the native
-master run every variant of dist/FlexibleJointLoop.ssp and each FMU alone. No cell crashes,
-hangs, or stops on a status the FMU should not have returned; every variant reaches 40 s but the
+"""The interop matrix (tools/interop.py) through the real engines: OMSimulator (its SSP API, an
+SSP of its own API with the plant as Model Exchange, and its CLI), fmusim, fmuCheck, fmpy
+(FMU2Slave, FMU3Slave, its ME driver, simulate_fmu, simulate_ssp), libcosim and the native master
+run every variant of dist/FlexibleJointLoop.ssp and each FMU alone. No cell crashes, hangs, or
+stops on a status the FMU should not have returned; every variant reaches 40 s but the
 paper-literal ones, which stop where the paper as printed fails, with the cause the FMU logged;
-and the README's tables are what the engines did."""
+what an engine cannot run at all is one of its known limits; and the README's tables are what
+the engines did."""
 
 import re
 import sys
@@ -22,7 +24,7 @@ STOP = 40.0
 
 @pytest.fixture(scope="module")
 def cells():
-    for name in ("OMSIMULATOR", "OMSIMULATOR_PYTHON", "FMUSIM"):
+    for name in ("OMSIMULATOR", "OMSIMULATOR_PYTHON", "FMUSIM", "FMUCHECK"):
         engines.require(name)
     return interop.all_cells(STOP, jobs=2)
 
@@ -34,8 +36,12 @@ def loop_cells(cells):
 
 
 def test_no_cell_crashes_hangs_or_misses_its_engine(cells):
-    bad = {k: c for k, c in cells.items() if c["status"] not in ("finished", "stopped", "refused")}
+    bad = {k: c for k, c in cells.items() if c["status"] not in ("finished", "stopped", "refused", "unsupported")}
     assert bad == {}
+    # "unsupported" only where the engine itself cannot (interop.ENGINE_LIMITS)
+    limits = {tuple(k.split("|")[0].split(":")[1:3]) + (k.split(":")[4],) for k, c in cells.items()
+              if c["status"] == "unsupported"}
+    assert limits == set(interop.ENGINE_LIMITS), limits
 
 
 def test_every_variant_reaches_the_stop_time_but_those_the_paper_stops(cells):
@@ -61,14 +67,20 @@ def test_each_fmu_alone_runs_under_every_engine_and_a_step_too_long_is_refused_n
     for engine, _ in interop.ALONE_ENGINES:
         for version in ("2.0", "3.0"):
             for model in ("FlexibleJointPlant", "FlexibleJointController"):
-                ok = cells[f"alone:{engine}:{version}:{model}:0.001|-"]
-                assert ok["status"] == "finished" and ok["reached"] >= STOP - 1e-9, (engine, version, model, ok)
-                long = cells[f"alone:{engine}:{version}:{model}:0.005|-"]
-                if model == "FlexibleJointPlant":
-                    assert long["status"] == "finished", (engine, version, long)
-                else:
-                    assert long["status"] == "refused", (engine, version, long)
-                    assert long["cause"] == "the largest step this controller serves is 0.004 s", long
+                for interface, step in interop.ALONE_RUNS:
+                    key = interop.alone_key(engine, version, model, interface, step) + "|-"
+                    if interface == "me" and model == "FlexibleJointController":
+                        assert key not in cells  # the controller is Co-Simulation only
+                        continue
+                    if (engine, version, interface) in interop.ENGINE_LIMITS:
+                        assert cells[key]["status"] == "unsupported", key
+                        continue
+                    c = cells[key]
+                    if model == "FlexibleJointController" and step > 0.004:
+                        assert c["status"] == "refused", (key, c)
+                        assert c["cause"] == "the largest step this controller serves is 0.004 s", (key, c)
+                    else:
+                        assert c["status"] == "finished" and c["reached"] >= STOP - 1e-9, (key, c)
 
 
 def test_the_readme_tables_are_what_the_engines_did(cells):

@@ -26,6 +26,7 @@ from fmpy import read_model_description, simulate_fmu
 
 import closed_loop
 import engines
+import omsimulator_me
 import model_exchange as me
 import reference_plant as ref
 import yardstick
@@ -292,60 +293,13 @@ def test_omsimulator_of_this_version_has_no_fmi3_model_exchange(tmp_path):
     assert "Unsupported FMI version: 3" in r.stdout + r.stderr, r.stdout + r.stderr
 
 
-SSP_SCRIPT = """
-    import ctypes, json, sys, tempfile
-    from OMSimulator import Capi
-    from OMSimulator.capi import Status
-    import OMSimulator
-    library = ctypes.CDLL(str(__import__("pathlib").Path(OMSimulator.__file__).parent.parent / "libOMSimulator.so"))
-    plant, controller, stop = {plant!r}, {controller!r}, {stop!r}
-    Capi.setCommandLineOption("--suppressPath=true")
-    Capi.setTempDirectory(tempfile.mkdtemp())
-    def ok(status, what):
-        if status not in (Status.ok, 0):
-            sys.exit(f"{{what}} failed: {{status}}")
-    # Built with OMSimulator's own API: a weakly coupled root (the controller, Co-Simulation)
-    # and a strongly coupled system "mechanics" (the plant, Model Exchange, under CVode) with
-    # connectors, then exported to an SSP ...
-    ok(Capi.newModel("loop"), "newModel")
-    ok(Capi.addSystem("loop.root", 1), "root")
-    ok(Capi.addSystem("loop.root.mechanics", 2), "mechanics")
-    ok(Capi.setSolver("loop.root.mechanics", 3), "cvode")
-    ok(Capi.setTolerance("loop.root.mechanics", 1e-8), "tolerance")
-    ok(Capi.addSubModel("loop.root.controller", controller), "controller")
-    ok(Capi.addSubModel("loop.root.mechanics.plant", plant), "plant")
-    for name, causality in (("theta1", 1), ("theta2", 1), ("u1", 0), ("u2", 0)):
-        ok(Capi.addConnector(f"loop.root.mechanics.{{name}}", causality, 0), name)
-    for a, b in (("mechanics.plant.theta1", "mechanics.theta1"), ("mechanics.plant.theta2", "mechanics.theta2"),
-                 ("mechanics.u1", "mechanics.plant.u1"), ("mechanics.u2", "mechanics.plant.u2"),
-                 ("mechanics.theta1", "controller.y1"), ("mechanics.theta2", "controller.y2"),
-                 ("controller.u1", "mechanics.u1"), ("controller.u2", "mechanics.u2")):
-        ok(Capi.addConnection("loop.root." + a, "loop.root." + b), a)
-    ok(Capi.setFixedStepSize("loop.root", 1e-3), "step")
-    ok(Capi.setStopTime("loop", stop), "stop")
-    ok(Capi.setReal("loop.root.mechanics.plant.disturbance.atan_gain", 0.01), "atan_gain")
-    ok(library.oms_export(b"loop", b"loop_me.ssp"), "export")
-    Capi.delete("loop")
-    # ... which OMSimulator imports and simulates.
-    name = ctypes.c_char_p()
-    ok(library.oms_importFile(b"loop_me.ssp", ctypes.byref(name)), "import")
-    model = name.value.decode()
-    ok(Capi.setResultFile(model, "loop_me.csv", 1), "result file")
-    ok(Capi.instantiate(model), "instantiate")
-    ok(Capi.initialize(model), "initialize")
-    ok(Capi.simulate(model), "simulate")
-    ok(Capi.terminate(model), "terminate")
-    Capi.delete(model)
-    print("SSP DONE")
-"""
 
 
 def test_an_ssp_of_the_me_plant_and_the_cs_controller_runs_under_omsimulator_within_the_bars(tmp_path):
     """The loop as an SSP in which the plant is Model Exchange in a strongly coupled system under
     OMSimulator's CVode and the controller Co-Simulation at 1 ms: 40 s, no error, within the bars."""
-    code, out = _omsimulator(SSP_SCRIPT.format(plant=str(fmu_path(PLANT, 2)),
-                                               controller=str(fmu_path("FlexibleJointController", 2)), stop=40.0),
-                             tmp_path)
+    code, out = _omsimulator(omsimulator_me.ssp_script(fmu_path(PLANT, 2), fmu_path("FlexibleJointController", 2),
+                                                       40.0, HEADLINE, {}), tmp_path)
     assert code == 0 and "SSP DONE" in out and "0 errors" in out, out
     with zipfile.ZipFile(tmp_path / "loop_me.ssp") as z:
         ssd = z.read("SystemStructure.ssd").decode()

@@ -60,11 +60,23 @@ LOOP_ROWS = [
     ("container-fmpy", "the container FMU under fmpy `simulate_fmu`", "2.0"),
     ("container-omsimulator", "the container FMU under OMSimulator's CLI", "2.0"),
     ("container-fmusim", "the container FMU under fmusim", "2.0"),
+    ("fmpy-me-2", "fmpy: the plant as Model Exchange under CVode, the controller FMU2Slave", "2.0"),
+    ("fmpy-me-3", "fmpy: the plant as Model Exchange under CVode, the controller FMU3Slave", "3.0"),
+    ("omsimulator-me-ssp", "OMSimulator: an SSP of the plant as Model Exchange (CVode) and the controller", "2.0"),
 ]
 # The rows of each FMU alone: (engine key, what the README calls it), in both versions.
 ALONE_ENGINES = [("fmpy", "fmpy `simulate_fmu`"), ("omsimulator", "OMSimulator's CLI"),
-                 ("fmusim", "fmusim")]
-ALONE_STEPS = [0.001, 0.005]
+                 ("fmusim", "fmusim"), ("fmucheck", "fmuCheck")]
+# The columns of the FMU-alone table: Co-Simulation at a step each FMU serves and at one the
+# controller does not, and Model Exchange (the plant) under the engine's own solver.
+ALONE_RUNS = [("cs", 0.001), ("cs", 0.005), ("me", 0.001)]
+# What these engines cannot run, whatever the FMU (the matrix says so; test_model_exchange.py pins
+# the two Model Exchange ones): fmuCheck reads FMI 1.0 and 2.0 only; fmusim 0.8.0 fails to
+# instantiate any FMI 3.0 Model Exchange FMU; OMSimulator v3.0.0 has no FMI 3.0 Model Exchange.
+ENGINE_LIMITS = {("fmucheck", "3.0", "cs"): "fmuCheck reads FMI 1.0 and 2.0 only",
+                 ("fmucheck", "3.0", "me"): "fmuCheck reads FMI 1.0 and 2.0 only",
+                 ("fmusim", "3.0", "me"): "fmusim 0.8.0 cannot instantiate an FMI 3.0 Model Exchange FMU",
+                 ("omsimulator", "3.0", "me"): "OMSimulator v3.0.0 has no FMI 3.0 Model Exchange"}
 # The variants expected to stop, and the cause the FMU names (docs/paper-notes.md).
 EXPECTED_STOPS = {"paper-literal": "g^1 is singular", "paper-literal-g-identity": "is NaN"}
 
@@ -99,10 +111,31 @@ def stop_cause(text):
 
 
 # ----------------------------------------------------------------------------------- the loops
-def fmpy_loop(version, order, variant, stop):
+def fmpy_loop(version, order, variant, stop, **me):
     plant, controller = variants()[variant]
     return from_run(simulate(stop=stop, plant_params=plant, controller_params=controller, order=order,
-                             version=version), stop)
+                             version=version, **me), stop)
+
+
+def omsimulator_me_ssp(variant, stop):
+    import omsimulator_me
+
+    lib = engines.find("OMSIMULATOR_PYTHON")
+    if lib is None:
+        return cell(math.nan, stop, "absent", cause=engines.missing_line("OMSIMULATOR_PYTHON"))
+    plant, controller = variants()[variant]
+    script = omsimulator_me.ssp_script(DIST / "FlexibleJointPlant.fmu", DIST / "FlexibleJointController.fmu",
+                                       stop, plant, controller)
+    with tempfile.TemporaryDirectory() as tmp:
+        r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=tmp,
+                           env=dict(os.environ, PYTHONPATH=str(lib)), timeout=CELL_TIMEOUT)
+        log = r.stdout + r.stderr
+        result = Path(tmp) / "loop_me.csv"
+        if not result.is_file():
+            return cell(math.nan, stop, "crashed", cause=log[-500:])
+        data = read_result(result, ["plant.theta1", "plant.theta2", "controller.theta_d1", "controller.theta_d2",
+                                    "controller.u1", "controller.u2"])
+    return loop_result(data, controller, stop, log, "OMSimulator")
 
 
 def native(variant, stop):
@@ -300,43 +333,56 @@ def container(engine, variant, stop):
     return loop_result(data, controller, stop, log, {"omsimulator": "OMSimulator", "fmusim": "fmusim"}[engine])
 
 
-def cli(engine, fmu, stop, step, out):
-    """The command line that runs `fmu` under an engine's CLI (Co-Simulation, communication step
-    `step`, results into `out`, logging on where the CLI has a switch), or (None, why) when the
-    engine is absent."""
-    name = {"omsimulator": "OMSIMULATOR", "fmusim": "FMUSIM"}[engine]
+def cli(engine, fmu, stop, step, out, interface="cs"):
+    """The command line that runs `fmu` under an engine's CLI (Co-Simulation at the communication
+    step `step`, or Model Exchange under the engine's own solver with output every `step`, results
+    into `out`, logging on where the CLI has a switch), or (None, why) when the engine is absent."""
+    name = {"omsimulator": "OMSIMULATOR", "fmusim": "FMUSIM", "fmucheck": "FMUCHECK"}[engine]
     tool = engines.find(name)
     if tool is None:
         return None, engines.missing_line(name)
     if engine == "omsimulator":
-        return [str(tool), "--mode=cs", f"--stopTime={stop}", f"--stepSize={step}", f"--resultFile={out}",
-                str(fmu)], ""
-    return [str(tool), "simulate", str(fmu), "--interface-type", "cs", "--stop-time", str(stop),
+        return [str(tool), f"--mode={interface}", f"--stopTime={stop}", f"--stepSize={step}",
+                f"--resultFile={out}", str(fmu)], ""
+    if engine == "fmucheck":
+        return [str(tool), "-k", interface, "-s", str(stop), "-h", str(step), "-o", str(out),
+                "-e", str(Path(out).with_suffix(".log")), str(fmu)], ""
+    return [str(tool), "simulate", str(fmu), "--interface-type", interface, "--stop-time", str(stop),
             "--output-interval", str(step), "--output-file", str(out), "--logging-on"], ""
 
 
 # ----------------------------------------------------------------------------- each FMU alone
-def alone(engine, version, model, step, stop):
-    """The FMU alone under the engine's defaults (inputs at their start values), step `step`."""
+def alone(engine, version, model, interface, step, stop):
+    """The FMU alone under the engine's defaults (inputs at their start values): Co-Simulation at
+    the step `step`, or Model Exchange under the engine's solver."""
+    if (engine, version, interface) in ENGINE_LIMITS:
+        return cell(math.nan, stop, "unsupported", cause=ENGINE_LIMITS[(engine, version, interface)])
     fmu = DIST / ("fmi3" if version == "3.0" else "") / f"{model}.fmu"
     with tempfile.TemporaryDirectory() as tmp:
         if engine == "fmpy":
             from fmpy import simulate_fmu
 
             messages = []
+            kind = {"cs": "CoSimulation", "me": "ModelExchange"}[interface]
             try:
-                res = simulate_fmu(str(fmu), stop_time=stop, step_size=step, output_interval=step,
+                res = simulate_fmu(str(fmu), fmi_type=kind, stop_time=stop, step_size=step, output_interval=step,
                                    debug_logging=True,
                                    logger=lambda *a: messages.append(a[-1].decode(errors="replace")))
                 return cell(float(res["time"][-1]), stop, "finished")
             except Exception as e:
                 return cell(0.0, stop, "refused", cause=refusal("\n".join(messages) + str(e)))
         out = Path(tmp) / "out.csv"
-        cmd, absent = cli(engine, fmu, stop, step, out)
+        cmd, absent = cli(engine, fmu, stop, step, out, interface)
         if cmd is None:
             return cell(math.nan, stop, "absent", cause=absent)
         r = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp, timeout=CELL_TIMEOUT)
         log = r.stdout + r.stderr
+        if engine == "fmucheck":  # its exit status can be 0 with errors: its log counts them
+            log += out.with_suffix(".log").read_text() if out.with_suffix(".log").is_file() else ""
+            errors = re.search(r"(\d+) Error\(s\)", log)
+            if errors and errors.group(1) == "0" and f"finished successfully at time {stop:g}" in log:
+                return cell(stop, stop, "finished")
+            return cell(0.0, stop, "refused", cause=refusal(log))
         failed = r.returncode != 0 or re.search(r"fmi[23]Error|logStatusError|simulate failed|FMI call failed", log)
         if out.is_file() and not failed:
             with open(out) as f:
@@ -358,6 +404,12 @@ def run_cell(key, variant, stop):
     loop = re.fullmatch(r"fmpy-([23])-(gauss-seidel|jacobi)", key)
     if loop:
         return fmpy_loop(int(loop.group(1)), loop.group(2), variant, stop)
+    me = re.fullmatch(r"fmpy-me-([23])", key)
+    if me:
+        return fmpy_loop(int(me.group(1)), "gauss-seidel", variant, stop, plant_interface="me",
+                         relative_tolerance=1e-8)
+    if key == "omsimulator-me-ssp":
+        return omsimulator_me_ssp(variant, stop)
     if key == "fmu-cosim":
         return native(variant, stop)
     if key == "fmpy-ssp":
@@ -369,8 +421,8 @@ def run_cell(key, variant, stop):
     if key.startswith("container-"):
         return container(key.split("-", 1)[1], variant, stop)
     if key.startswith("alone:"):
-        _, engine, version, model, step = key.split(":")
-        return alone(engine, version, model, float(step), stop)
+        _, engine, version, model, interface, step = key.split(":")
+        return alone(engine, version, model, interface, float(step), stop)
     raise SystemExit(f"no cell {key!r}")
 
 
@@ -398,11 +450,16 @@ def all_cells(stop, jobs):
     for engine, _ in ALONE_ENGINES:
         for version in ("2.0", "3.0"):
             for model in ("FlexibleJointPlant", "FlexibleJointController"):
-                for step in ALONE_STEPS:
-                    keys.append((f"alone:{engine}:{version}:{model}:{step}", "-"))
+                for interface, step in ALONE_RUNS:
+                    if interface == "cs" or model == "FlexibleJointPlant":
+                        keys.append((alone_key(engine, version, model, interface, step), "-"))
     with ThreadPoolExecutor(jobs) as pool:
         results = list(pool.map(lambda kv: in_process_of_its_own(kv[0], kv[1], stop), keys))
     return {f"{k}|{v}": r for (k, v), r in zip(keys, results)}
+
+
+def alone_key(engine, version, model, interface, step):
+    return f"alone:{engine}:{version}:{model}:{interface}:{step}"
 
 
 def text_of(c):
@@ -428,15 +485,21 @@ def tables(cells, stop):
     loop = [f"| engine | FMI | {' | '.join(names)} |", "|---|---|" + "---|" * len(names)]
     for key, label, version in LOOP_ROWS:
         loop.append(f"| {label} | {version} | " + " | ".join(text_of(cells[f"{key}|{v}"]) for v in names) + " |")
-    alone_lines = ["| engine | FMI | FMU | defaults, 1 ms steps | 5 ms steps |", "|---|---|---|---|---|"]
+    alone_lines = ["| engine | FMI | FMU | Co-Simulation, 1 ms steps | Co-Simulation, 5 ms steps "
+                   "| Model Exchange, the engine's solver |", "|---|---|---|---|---|---|"]
     for engine, label in ALONE_ENGINES:
         for version in ("2.0", "3.0"):
             for model in ("FlexibleJointPlant", "FlexibleJointController"):
                 parts = []
-                for step in ALONE_STEPS:
-                    c = cells[f"alone:{engine}:{version}:{model}:{step}|-"]
+                for interface, step in ALONE_RUNS:
+                    key = alone_key(engine, version, model, interface, step) + "|-"
+                    if key not in cells:
+                        parts.append("— (Co-Simulation only)")
+                        continue
+                    c = cells[key]
                     parts.append(f"reached {c['reached']:g} s" if c["status"] == "finished"
-                                 else f"refused: {c['cause']}" if c["status"] == "refused" else text_of(c))
+                                 else f"refused: {c['cause']}" if c["status"] == "refused"
+                                 else f"— ({c['cause']})" if c["status"] == "unsupported" else text_of(c))
                 alone_lines.append(f"| {label} | {version} | {model} | {' | '.join(parts)} |")
     return "\n".join(loop), "\n".join(alone_lines)
 
