@@ -2,6 +2,7 @@
 //! parts of the sources (the README's variable tables, docs/units.md, the paper-literal
 //! parameter set), which `--write-sources` rewrites and a test keeps current.
 
+use crate::platforms::Platform;
 use crate::workspace_root;
 use flexible_joint_fmu::description::{BaseType, ModelDescription};
 use std::path::PathBuf;
@@ -60,14 +61,24 @@ fn markdown_table(markdown: &str, heading: &str) -> Option<String> {
 
 /// `documentation/index.html` of one FMU: its equations, the deviations from the paper, the
 /// variable table with units and start values, the citation, and its Fig. 3 run.
-pub fn documentation(model: &ModelDescription, version: u8) -> Result<String, String> {
+/// `platforms`: those whose binaries the FMU carries (the ones its FMI version names are listed).
+pub fn documentation(
+    model: &ModelDescription,
+    version: u8,
+    platforms: &[(&Platform, PathBuf)],
+) -> Result<String, String> {
+    let folders: Vec<&str> = platforms
+        .iter()
+        .filter_map(|(p, _)| p.folder(version))
+        .collect();
+    let folders = folders.join(", ");
     let (standard, identity) = match version {
         3 => (
-            "FMI 3.0 Co-Simulation FMU (x86_64-linux)",
+            format!("FMI 3.0 Co-Simulation FMU ({folders})"),
             format!("Instantiation token {}", model.instantiation_token),
         ),
         _ => (
-            "FMI 2.0 Co-Simulation FMU (linux64)",
+            format!("FMI 2.0 Co-Simulation FMU ({folders})"),
             format!("GUID {}", model.guid),
         ),
     };

@@ -2,6 +2,7 @@
 //! package of the closed loop.
 
 use crate::docs::documentation;
+use crate::platforms::Platform;
 use crate::{workspace_root, FMUS};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -43,47 +44,55 @@ fn write_zip_to(
     Ok(())
 }
 
-pub fn pack(out: &Path, libraries: &Path) -> Result<Vec<PathBuf>, String> {
+/// Packs every FMU of [`FMUS`] with a binary for each of `platforms` (a platform and the
+/// folder of its libraries) that its FMI version names.
+pub fn pack(out: &Path, platforms: &[(&Platform, PathBuf)]) -> Result<Vec<PathBuf>, String> {
     let mut written = Vec::new();
     for fmu in &FMUS {
-        let library = libraries.join(fmu.library);
-        let binary = std::fs::read(&library).map_err(|e| {
-            format!(
-                "cannot read the library {} (build it first: drop --skip-build): {e}",
-                library.display()
-            )
-        })?;
         let model = fmu.description;
         let dir = match (fmu.bench_only, fmu.version) {
             (true, _) => out.join("bench"),
             (false, 3) => out.join("fmi3"),
             (false, _) => out.to_path_buf(),
         };
-        let (xml, platform) = match fmu.version {
-            3 => (model.xml3, "x86_64-linux"),
-            _ => (model.xml, "linux64"),
+        let xml = match fmu.version {
+            3 => model.xml3,
+            _ => model.xml,
         };
         std::fs::create_dir_all(&dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         let path = dir.join(format!("{}.fmu", model.model_identifier));
-        let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
-            (
-                "modelDescription.xml".into(),
-                xml.as_bytes().to_vec(),
-                0o644,
-            ),
-            (
-                format!("binaries/{platform}/{}.so", model.model_identifier),
+        let mut entries: Vec<(String, Vec<u8>, u32)> = vec![(
+            "modelDescription.xml".into(),
+            xml.as_bytes().to_vec(),
+            0o644,
+        )];
+        for (platform, libraries) in platforms {
+            let Some(folder) = platform.folder(fmu.version) else {
+                continue;
+            };
+            let library = libraries.join(platform.cargo_library(fmu.library));
+            let binary = std::fs::read(&library).map_err(|e| {
+                format!(
+                    "cannot read the library {} (build it first: drop --skip-build): {e}",
+                    library.display()
+                )
+            })?;
+            entries.push((
+                format!(
+                    "binaries/{folder}/{}",
+                    platform.fmu_library(model.model_identifier)
+                ),
                 binary,
                 0o755,
-            ),
-        ];
+            ));
+        }
         if !fmu.bench_only {
             let figure = workspace_root().join("docs/figures/fig3_headline.png");
             let png = std::fs::read(&figure).map_err(|e| format!("{}: {e}", figure.display()))?;
             entries.push((
                 "documentation/index.html".into(),
-                documentation(model, fmu.version)?.into_bytes(),
+                documentation(model, fmu.version, platforms)?.into_bytes(),
                 0o644,
             ));
             entries.push(("documentation/fig3_headline.png".into(), png, 0o644));
