@@ -49,9 +49,10 @@ def test_the_governor_stops_the_chatter_of_an_arm_with_a_larger_input_gain(index
     assert max(m["du_per_ms1"], m["du_per_ms2"]) < study.BARS["du_per_ms"], m
 
 
-# Runs in which a re-initialisation with the rates at 0 repeated every sample until the arm was
-# lost.
-@pytest.mark.parametrize("index", [40, 87])
+# The run in which a re-initialisation with the rates at 0 repeats every sample until the arm is
+# lost (runs 40 and 87 did too while the models took sin, exp, ... from the C library: which runs
+# lose the arm so depends on the last bits).
+@pytest.mark.parametrize("index", [494])
 def test_rates_from_y_end_the_reinitialisation_loop(index):
     m = run(index)
     assert within(m), m

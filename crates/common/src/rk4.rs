@@ -33,7 +33,7 @@ mod tests {
         // ẋ = −x: the one-step error is h⁵/120 to leading order.
         for h in [0.1, 0.05] {
             let x = rk4_step(&Vector2::new(1.0, 0.0), h, |x, _| -*x)[0];
-            let err = (x - (-h).exp()).abs();
+            let err = (x - crate::math::exp(-h)).abs();
             assert!(
                 (err / (h.powi(5) / 120.0) - 1.0).abs() < 0.1,
                 "h = {h}: {err:e}"

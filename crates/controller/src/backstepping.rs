@@ -9,6 +9,7 @@ use crate::hodnn::HodnnController;
 use crate::jet::{
     j2_truncate, j2_value, jm_neg_solve, jm_t_vec, jm_truncate, jm_vec, Jet, JetN, J2, JM,
 };
+use flexible_joint_common::math;
 use nalgebra::{Matrix2, Vector2};
 
 flexible_joint_common::int_enum! {
@@ -75,7 +76,7 @@ pub(crate) trait Smooth: Copy + std::ops::Mul<f64, Output = Self> {
 
 impl Smooth for f64 {
     fn atan(self) -> f64 {
-        f64::atan(self)
+        math::atan(self)
     }
 }
 

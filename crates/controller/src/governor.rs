@@ -15,6 +15,8 @@
 //! and returns to 1 faster (`gated_recovery`). With λ = 1 (as on the Fig. 3 run, where q stays
 //! far below the threshold) the law is bit for bit the one without the governor.
 
+use flexible_joint_common::math;
+
 flexible_joint_common::codec_struct! {
     /// The governor's switch and constants.
     #[derive(Clone, Copy, Debug, PartialEq)]
@@ -92,13 +94,13 @@ impl GovernorState {
             } else {
                 p.recovery
             };
-            let mut ln = self.factor[o].ln();
+            let mut ln = math::ln(self.factor[o]);
             if raising {
                 ln += p.rise * dt;
             } else if recovery > 0.0 {
                 ln -= ln * (dt / recovery).min(1.0);
             }
-            self.factor[o] = ln.exp().clamp(1.0, p.max_factor.max(1.0));
+            self.factor[o] = math::exp(ln).clamp(1.0, p.max_factor.max(1.0));
             if raising && !self.raising[o] && episode.is_none() {
                 episode = Some((o, self.level[o]));
             }
@@ -153,7 +155,7 @@ mod tests {
         // The level passes 500 N·m/s within 4 samples; then ln λ rises by 2/s: λ ≈ e^(2·0.296).
         for o in 0..2 {
             assert!(
-                (g.factor[o].ln() - 2.0 * 0.296).abs() < 0.01,
+                (math::ln(g.factor[o]) - 2.0 * 0.296).abs() < 0.01,
                 "{:?}",
                 g.factor
             );
@@ -175,8 +177,8 @@ mod tests {
             assert_eq!(quiet.update(&p, &[1.0, 1.0], &[1.0, 1.0], 1e-3, 0.0), None);
         }
         for o in 0..2 {
-            let expected = before[o].ln() * (1.0 - 1e-3 / p.recovery).powi(3000);
-            assert!((quiet.factor[o].ln() - expected).abs() < 1e-12);
+            let expected = math::ln(before[o]) * (1.0 - 1e-3 / p.recovery).powi(3000);
+            assert!((math::ln(quiet.factor[o]) - expected).abs() < 1e-12);
             assert!(!quiet.raising[o]);
         }
     }
@@ -206,9 +208,9 @@ mod tests {
         for _ in 0..500 {
             g.update(&p, &[15.0, 15.0], &[-15.0, -15.0], 1e-3, 1.0);
         }
-        let expected = before.ln() * (1.0 - 1e-3 / p.gated_recovery).powi(500);
+        let expected = math::ln(before) * (1.0 - 1e-3 / p.gated_recovery).powi(500);
         assert!(
-            (g.factor[0].ln() - expected).abs() < 1e-12,
+            (math::ln(g.factor[0]) - expected).abs() < 1e-12,
             "{:?}",
             g.factor
         );

@@ -363,6 +363,7 @@ impl HodnnController {
 pub(crate) mod test_support {
     //! Fixtures shared by the tests of the parts.
     use super::*;
+    use flexible_joint_common::math;
     use nalgebra::Vector2;
 
     /// Every weight of the identifier non-zero (the paper's a_io and ĝ1 included), so each
@@ -378,10 +379,10 @@ pub(crate) mod test_support {
         id.theta_h3 = [-0.4, 0.6];
         for o in 0..2 {
             for k in 0..9 {
-                id.theta_h2[o][k] = 0.5 * ((3 * k + 7 * o) as f64).sin() + 0.1;
+                id.theta_h2[o][k] = 0.5 * math::sin((3 * k + 7 * o) as f64) + 0.1;
             }
             for k in 0..4 {
-                id.theta_h4[o][k] = 0.7 * ((5 * k + 2 * o) as f64).cos();
+                id.theta_h4[o][k] = 0.7 * math::cos((5 * k + 2 * o) as f64);
             }
         }
         id

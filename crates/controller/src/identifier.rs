@@ -8,6 +8,7 @@
 
 use crate::hodnn::{HodnnController, Vec8};
 use crate::jet::JetN;
+use flexible_joint_common::math;
 use flexible_joint_common::rk4::rk4_step;
 use nalgebra::{Matrix2, Vector2};
 
@@ -52,9 +53,9 @@ pub struct ModelTerms {
 #[inline]
 pub fn logistic(v: f64) -> f64 {
     if v >= 0.0 {
-        1.0 / (1.0 + (-v).exp())
+        1.0 / (1.0 + math::exp(-v))
     } else {
-        let e = v.exp();
+        let e = math::exp(v);
         e / (1.0 + e)
     }
 }
@@ -324,7 +325,7 @@ mod tests {
         // z_j = s(ξ/κ): s(0) = 1/2, s(κ ln 3) = 3/4, symmetric, no overflow far out.
         let id = HodnnParams::recommended().identifier;
         let mut x = Vec8::zeros();
-        x[6] = 4.0 * 3f64.ln();
+        x[6] = 4.0 * math::ln(3.0);
         x[7] = -1e6;
         let zs = id.logistic_inputs(&x);
         assert_eq!(zs[0], 0.5);

@@ -8,6 +8,8 @@
 
 #![allow(clippy::needless_range_loop)] // the loops follow the series' indices k, i, j
 
+use flexible_joint_common::math;
+
 /// Number of Taylor coefficients carried by a [`Jet`].
 pub const JN: usize = 5;
 
@@ -76,7 +78,7 @@ impl<const N: usize> JetN<N> {
     pub fn atan(self) -> Self {
         let w = Self::cst(1.0) / (Self::cst(1.0) + self * self);
         let mut d = [0.0; N];
-        d[0] = self.c[0].atan();
+        d[0] = math::atan(self.c[0]);
         for k in 1..N {
             let mut s = 0.0;
             for j in 1..=k {
@@ -245,7 +247,7 @@ mod tests {
         // v(t) = 0.3 + 1.5 t: s(v) has s' = 1.5 w, s'' = 1.5² w (1 − 2s), w = s(1 − s);
         // atan(v)' = 1.5 / (1 + v²), atan(v)'' = −2 v 1.5² / (1 + v²)².
         let v = JetN::<3> { c: [0.3, 1.5, 0.0] };
-        let s = 1.0 / (1.0 + (-0.3f64).exp());
+        let s = 1.0 / (1.0 + math::exp(-0.3));
         let w = s * (1.0 - s);
         let logistic = v.logistic_from(s);
         assert!(close(
@@ -256,7 +258,7 @@ mod tests {
         assert!(close(
             v.atan(),
             [
-                0.3f64.atan(),
+                math::atan(0.3),
                 1.5 / q,
                 -2.0 * 0.3 * 1.5 * 1.5 / (q * q) / 2.0
             ]

@@ -9,6 +9,7 @@
 
 use crate::hodnn::{HodnnController, Vec8};
 use crate::output_derivatives::solve_output_derivative_system;
+use flexible_joint_common::math;
 use flexible_joint_common::rk4::rk4_step;
 use nalgebra::{Matrix4, Vector2, Vector4};
 
@@ -100,7 +101,7 @@ pub(crate) fn observer_chain_gain(poles: &[f64; 4], dt: f64) -> Vector4<f64> {
     );
     let mut phid = Matrix4::<f64>::identity();
     for p in poles {
-        phid *= phi - Matrix4::identity() * (-p * dt).exp();
+        phid *= phi - Matrix4::identity() * math::exp(-p * dt);
     }
     let c = nalgebra::RowVector4::new(1.0, 0.0, 0.0, 0.0);
     let mut o = Matrix4::zeros();
@@ -211,7 +212,7 @@ mod tests {
         c.x_hat = Vec8::zeros();
         c.started = true;
         for k in 0..400 {
-            let u = Vector2::new(0.05 * (k as f64 * 0.01).sin(), -0.02);
+            let u = Vector2::new(0.05 * math::sin(k as f64 * 0.01), -0.02);
             c.u_applied = u;
             // True system over one sample (RK4), then the observer's predict + correct.
             let f = |x: &Vec8| id.flow(x, &u);

@@ -3,6 +3,7 @@
 //! ±10/p³ = ±1.25 rad. The filter state gives θd and its first three derivatives, which the
 //! backstepping design of eq. (8) needs. The same prefilter can shape an external command.
 
+use flexible_joint_common::math;
 use nalgebra::{Matrix3, Vector3};
 
 flexible_joint_common::int_enum! {
@@ -130,7 +131,7 @@ impl Prefilter {
     /// e^{Ah}, exactly.
     pub fn transition(&self, h: f64) -> Matrix3<f64> {
         let n = self.system_matrix() + Matrix3::identity() * self.pole;
-        (Matrix3::identity() + n * h + n * n * (0.5 * h * h)) * (-self.pole * h).exp()
+        (Matrix3::identity() + n * h + n * n * (0.5 * h * h)) * math::exp(-self.pole * h)
     }
 
     /// θd, the filter's output.
@@ -184,7 +185,7 @@ mod tests {
     /// its derivatives: y = (a/p³)[1 − e^{−pt}(1 + pt + (pt)²/2)], ẏ = a t²e^{−pt}/2,
     /// ÿ = a e^{−pt}(t − pt²/2), y⃛ = a e^{−pt}(1 − 2pt + p²t²/2).
     fn closed_form(a: f64, p: f64, t: f64) -> [f64; 4] {
-        let e = (-p * t).exp();
+        let e = math::exp(-p * t);
         [
             a / p.powi(3) * (1.0 - e * (1.0 + p * t + 0.5 * p * p * t * t)),
             a * t * t * e / 2.0,

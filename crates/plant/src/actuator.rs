@@ -68,6 +68,7 @@ impl Backlash {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use flexible_joint_common::math;
 
     #[test]
     fn deadzone_follows_eq_2() {
@@ -146,7 +147,7 @@ mod tests {
         let mut max_t = f64::MIN;
         let mut at = std::collections::HashMap::new();
         for k in 0..=4 * n {
-            let tau = (k as f64 / n as f64 * std::f64::consts::PI).sin();
+            let tau = math::sin(k as f64 / n as f64 * std::f64::consts::PI);
             t = b.output(t, tau);
             max_t = max_t.max(t);
             at.insert(k, t);

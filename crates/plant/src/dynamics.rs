@@ -17,6 +17,7 @@
 use crate::noise::WhiteNoise;
 use crate::params::PlantParams;
 use crate::State;
+use flexible_joint_common::math;
 use flexible_joint_common::rk4::rk4_step;
 use nalgebra::{Matrix2, Vector2};
 
@@ -130,7 +131,7 @@ impl Plant {
     /// The inertia matrix M(θ2), times the payload factor.
     fn inertia(&self, theta2: f64, scale: f64) -> Matrix2<f64> {
         let p = &self.params;
-        let c = theta2.cos();
+        let c = math::cos(theta2);
         let m11 = p.m11_const + p.m11_cos * c;
         let m12 = p.m12_const + p.m12_cos * c;
         Matrix2::new(m11, m12, m12, p.m22) * scale
@@ -138,7 +139,7 @@ impl Plant {
 
     /// V(x1, x2) x2, the Coriolis and centrifugal torques, times the payload factor.
     fn coriolis(&self, theta2: f64, velocity: &Vector2<f64>, scale: f64) -> Vector2<f64> {
-        let v = self.params.v_coeff * theta2.sin() * scale;
+        let v = self.params.v_coeff * math::sin(theta2) * scale;
         let (w1, w2) = (velocity[0], velocity[1]);
         Vector2::new(-v * (2.0 * w1 + w2) * w2, v * w1 * w1)
     }
@@ -150,8 +151,8 @@ impl Plant {
             return Vector2::zeros();
         }
         Vector2::new(
-            p.disturbance.sin_gain * (x[0] * x[2]).sin(),
-            p.disturbance.atan_gain * (x[0] * x[3]).atan(),
+            p.disturbance.sin_gain * math::sin(x[0] * x[2]),
+            p.disturbance.atan_gain * math::atan(x[0] * x[3]),
         )
     }
 
@@ -487,7 +488,7 @@ mod tests {
         let reference = final_state(0.000_25);
         let e1 = (final_state(0.02) - reference).norm();
         let e2 = (final_state(0.01) - reference).norm();
-        let order = (e1 / e2).log2();
+        let order = math::log2(e1 / e2);
         println!("RK4 observed order {order:.3}");
         assert!(order > 3.7 && order < 4.5, "observed order {order}");
     }

@@ -5,6 +5,7 @@
 //! does not depend on how a master cuts time into communication steps, the same seed always
 //! gives the same sequence, and the generator has no state to save or restore.
 
+use flexible_joint_common::math;
 use flexible_joint_common::rng::{splitmix64, unit_open_closed};
 
 flexible_joint_common::codec_struct! {
@@ -45,10 +46,10 @@ impl WhiteNoise {
             let base = k.wrapping_mul(4).wrapping_add(2 * pair as u64);
             let u1 = unit_open_closed(self.bits(base));
             let u2 = unit_open_closed(self.bits(base + 1));
-            let radius = (-2.0 * u1.ln()).sqrt();
+            let radius = (-2.0 * math::ln(u1)).sqrt();
             let angle = 2.0 * std::f64::consts::PI * u2;
-            out[2 * pair] = radius * angle.cos();
-            out[2 * pair + 1] = radius * angle.sin();
+            out[2 * pair] = radius * math::cos(angle);
+            out[2 * pair + 1] = radius * math::sin(angle);
         }
         out
     }

@@ -1,6 +1,7 @@
 //! The timing of the sampled controller, and each bound its supervisor keeps.
 
 use super::*;
+use flexible_joint_common::math;
 
 fn still(y: [f64; 2]) -> Measurement {
     Measurement {
@@ -214,7 +215,7 @@ fn the_theta_h_weights_stay_within_their_box() {
     c.params.hodnn.adaptation.pause_saturated = false;
     c.initialize(0.0);
     for k in 0..50 {
-        let m = still([0.3 * (k as f64 * 0.1).sin(), -0.2]);
+        let m = still([0.3 * math::sin(k as f64 * 0.1), -0.2]);
         c.advance(k as f64 * 0.001, 0.001, &m).unwrap();
     }
     let id = &c.state.hodnn.identifier;
