@@ -1,5 +1,7 @@
-//! One FMI 2.0 Co-Simulation FMU, unpacked, `dlopen`ed and instantiated, with the few calls the
-//! master makes: set a start value by name, check a status, free it all on drop.
+//! One Co-Simulation FMU, FMI 2.0 or 3.0, unpacked, its binary for this platform loaded
+//! (`libloading`: dlopen on Linux, LoadLibrary on Windows) and instantiated, with the few calls
+//! the master makes: set a start value by name, check a status, free it all on drop. An FMI 3.0
+//! FMU is driven through the same FMI 2.0 function table (src/fmi3.rs).
 
 use flexible_joint_fmu::fmi2::abi::*;
 use flexible_joint_fmu::fmi2::*;
@@ -25,12 +27,12 @@ extern "C" {
 
 /// Matches `struct LoggerEnv` of src/logger.c.
 #[repr(C)]
-struct LoggerEnv {
-    sink: extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char),
-    user: *mut c_void,
+pub struct LoggerEnv {
+    pub sink: extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char),
+    pub user: *mut c_void,
 }
 
-type Messages = RefCell<Vec<(i32, String)>>;
+pub type Messages = RefCell<Vec<(i32, String)>>;
 
 extern "C" fn sink(
     user: *mut c_void,
@@ -49,7 +51,6 @@ extern "C" fn sink(
 
 /// The FMI functions the master calls, with the standard's signatures.
 pub struct Functions {
-    pub instantiate: Fmi2InstantiateFn,
     pub setup_experiment: Fmi2SetupExperimentFn,
     pub enter_initialization_mode: Fmi2EnterInitializationModeFn,
     pub exit_initialization_mode: Fmi2ExitInitializationModeFn,
@@ -64,16 +65,19 @@ pub struct Functions {
     pub do_step: Fmi2DoStepFn,
 }
 
-/// One loaded and instantiated FMU.
+/// One loaded and instantiated FMU. The fields drop in order after [`Drop::drop`] freed the
+/// instance: the FMI 3.0 adapter, the logger's environment, the unpacked files, and the library
+/// last.
 pub struct Fmu {
     pub name: String,
-    library: *mut c_void,
     pub functions: Functions,
     pub component: Fmi2Component,
     variables: Variables,
     pub messages: Box<Messages>,
+    _fmi3: Option<Box<crate::fmi3::Adapter>>,
     _env: Box<LoggerEnv>,
     _dir: TempDir,
+    _library: libloading::Library,
 }
 
 /// A directory removed when dropped.
@@ -104,14 +108,29 @@ fn unpack(fmu: &Path) -> Result<TempDir, String> {
     Ok(TempDir(dir))
 }
 
-/// Variable name → (value reference, type name, start value as written).
+/// Variable name → (value reference, type name, start value as written). The type is FMI 2.0's
+/// name (`Real`, `Integer`, `Boolean`, `String`) in both versions: FMI 3.0's `Float64`, `Int32`
+/// are read as `Real`, `Integer`.
 type Variables = HashMap<String, (u32, String, Option<String>)>;
 
-/// (guid, modelIdentifier, the variables) from modelDescription.xml.
-fn read_description(xml: &str) -> Result<(String, String, Variables), String> {
+/// What the master reads from modelDescription.xml.
+struct Description {
+    /// 2 or 3.
+    version: u8,
+    /// The GUID (2.0) or the instantiation token (3.0).
+    token: String,
+    identifier: String,
+    variables: Variables,
+}
+
+fn read_description(xml: &str) -> Result<Description, String> {
     let mut reader = quick_xml::Reader::from_str(xml);
-    let (mut guid, mut identifier) = (String::new(), String::new());
-    let mut variables = HashMap::new();
+    let mut d = Description {
+        version: 2,
+        token: String::new(),
+        identifier: String::new(),
+        variables: HashMap::new(),
+    };
     let mut current: Option<(String, u32)> = None;
     loop {
         match reader.read_event().map_err(|e| e.to_string())? {
@@ -126,21 +145,42 @@ fn read_description(xml: &str) -> Result<(String, String, Variables), String> {
                                 .unwrap_or_default()
                         })
                 };
-                match e.name().as_ref() {
-                    b"fmiModelDescription" => guid = attr("guid").unwrap_or_default(),
-                    b"CoSimulation" => identifier = attr("modelIdentifier").unwrap_or_default(),
-                    b"ScalarVariable" => {
-                        let name = attr("name").unwrap_or_default();
-                        let vr = attr("valueReference")
-                            .and_then(|v| v.parse().ok())
-                            .ok_or("valueReference")?;
-                        current = Some((name, vr));
+                let vr = || {
+                    attr("valueReference")
+                        .and_then(|v| v.parse::<u32>().ok())
+                        .ok_or("valueReference")
+                };
+                match (d.version, e.name().as_ref()) {
+                    (_, b"fmiModelDescription") => {
+                        let version = attr("fmiVersion").unwrap_or_default();
+                        if version.starts_with("3.") {
+                            d.version = 3;
+                            d.token = attr("instantiationToken").unwrap_or_default();
+                        } else {
+                            d.token = attr("guid").unwrap_or_default();
+                        }
                     }
-                    t @ (b"Real" | b"Integer" | b"Boolean" | b"String") => {
+                    (_, b"CoSimulation") => {
+                        d.identifier = attr("modelIdentifier").unwrap_or_default()
+                    }
+                    (2, b"ScalarVariable") => {
+                        current = Some((attr("name").unwrap_or_default(), vr()?));
+                    }
+                    (2, t @ (b"Real" | b"Integer" | b"Boolean" | b"String")) => {
                         if let Some((name, vr)) = current.take() {
                             let ty = String::from_utf8_lossy(t).into_owned();
-                            variables.insert(name, (vr, ty, attr("start")));
+                            d.variables.insert(name, (vr, ty, attr("start")));
                         }
+                    }
+                    (3, t @ (b"Float64" | b"Int32" | b"Boolean" | b"String")) => {
+                        let ty = match t {
+                            b"Float64" => "Real",
+                            b"Int32" => "Integer",
+                            b"Boolean" => "Boolean",
+                            _ => "String",
+                        };
+                        let name = attr("name").unwrap_or_default();
+                        d.variables.insert(name, (vr()?, ty.into(), attr("start")));
                     }
                     _ => {}
                 }
@@ -149,7 +189,53 @@ fn read_description(xml: &str) -> Result<(String, String, Variables), String> {
             _ => {}
         }
     }
-    Ok((guid, identifier, variables))
+    Ok(d)
+}
+
+/// The folder of this platform's binary under `binaries/` in an FMU of FMI `version`, and the
+/// binary's extension.
+fn platform(version: u8) -> Result<(&'static str, &'static str), String> {
+    let (fmi2, fmi3) = if cfg!(all(target_arch = "x86_64", target_os = "linux")) {
+        (Some("linux64"), "x86_64-linux")
+    } else if cfg!(all(target_arch = "x86_64", target_os = "windows")) {
+        (Some("win64"), "x86_64-windows")
+    } else if cfg!(all(target_arch = "aarch64", target_os = "linux")) {
+        (None, "aarch64-linux")
+    } else {
+        return fail("fmu-cosim: no FMI platform name for this machine".into());
+    };
+    let extension = if cfg!(windows) { "dll" } else { "so" };
+    match version {
+        3 => Ok((fmi3, extension)),
+        _ => fmi2
+            .map(|f| (f, extension))
+            .ok_or_else(|| format!("FMI 2.0 names no platform for {fmi3}: load an FMI 3.0 FMU")),
+    }
+}
+
+/// Loads a library with the symbols resolved at once (RTLD_NOW on Linux, as LoadLibrary does).
+fn open_library(file: &Path) -> Result<libloading::Library, String> {
+    #[cfg(unix)]
+    let library = unsafe {
+        libloading::os::unix::Library::open(
+            Some(file),
+            libloading::os::unix::RTLD_NOW | libloading::os::unix::RTLD_LOCAL,
+        )
+        .map(libloading::Library::from)
+    };
+    #[cfg(not(unix))]
+    let library = unsafe { libloading::Library::new(file) };
+    library.map_err(|e| format!("loading {}: {e}", file.display()))
+}
+
+/// `path` as a `file:` URI (FMI 2.0's fmuResourceLocation): `file:///tmp/x`, `file:///C:/x`.
+fn file_uri(path: &Path) -> String {
+    let text = path.to_string_lossy().replace('\\', "/");
+    if text.starts_with('/') {
+        format!("file://{text}")
+    } else {
+        format!("file:///{text}")
+    }
 }
 
 impl Fmu {
@@ -157,89 +243,60 @@ impl Fmu {
         let dir = unpack(path)?;
         let xml = std::fs::read_to_string(dir.0.join("modelDescription.xml"))
             .map_err(|e| format!("{}: modelDescription.xml: {e}", path.display()))?;
-        let (guid, identifier, variables) = read_description(&xml)?;
-        let so = dir.0.join(format!("binaries/linux64/{identifier}.so"));
-        let so_c = CString::new(so.to_string_lossy().as_bytes()).map_err(|e| e.to_string())?;
-        // SAFETY: dlopen of the FMU's library; symbols are checked before use.
-        let library = unsafe { libc::dlopen(so_c.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-        if library.is_null() {
-            let why = unsafe { CStr::from_ptr(libc::dlerror()) }.to_string_lossy();
-            return fail(format!("dlopen {}: {why}", so.display()));
+        let d = read_description(&xml)?;
+        let (folder, extension) =
+            platform(d.version).map_err(|e| format!("{}: {e}", path.display()))?;
+        let file = dir
+            .0
+            .join("binaries")
+            .join(folder)
+            .join(format!("{}.{extension}", d.identifier));
+        if !file.is_file() {
+            return fail(format!(
+                "{}: no binary for this platform (binaries/{folder}/{}.{extension})",
+                path.display(),
+                d.identifier
+            ));
         }
-        macro_rules! symbol {
-            ($name:literal, $type:ty) => {{
-                let p =
-                    unsafe { libc::dlsym(library, concat!($name, "\0").as_ptr() as *const c_char) };
-                if p.is_null() {
-                    return fail(format!("{}: missing symbol {}", so.display(), $name));
-                }
-                // SAFETY: the FMI 2.0 standard fixes the symbol's C signature.
-                unsafe { std::mem::transmute::<*mut c_void, $type>(p) }
-            }};
-        }
-        let functions = Functions {
-            instantiate: symbol!("fmi2Instantiate", Fmi2InstantiateFn),
-            setup_experiment: symbol!("fmi2SetupExperiment", Fmi2SetupExperimentFn),
-            enter_initialization_mode: symbol!(
-                "fmi2EnterInitializationMode",
-                Fmi2EnterInitializationModeFn
-            ),
-            exit_initialization_mode: symbol!(
-                "fmi2ExitInitializationMode",
-                Fmi2ExitInitializationModeFn
-            ),
-            terminate: symbol!("fmi2Terminate", Fmi2TerminateFn),
-            free_instance: symbol!("fmi2FreeInstance", Fmi2FreeInstanceFn),
-            get_real: symbol!("fmi2GetReal", Fmi2GetRealFn),
-            get_integer: symbol!("fmi2GetInteger", Fmi2GetIntegerFn),
-            reset: symbol!("fmi2Reset", Fmi2ResetFn),
-            set_real: symbol!("fmi2SetReal", Fmi2SetRealFn),
-            set_integer: symbol!("fmi2SetInteger", Fmi2SetIntegerFn),
-            set_boolean: symbol!("fmi2SetBoolean", Fmi2SetBooleanFn),
-            do_step: symbol!("fmi2DoStep", Fmi2DoStepFn),
-        };
+        let library = open_library(&file)?;
         let messages: Box<Messages> = Box::new(RefCell::new(Vec::new()));
-        let env = Box::new(LoggerEnv {
+        let mut env = Box::new(LoggerEnv {
             sink,
             user: &*messages as *const Messages as *mut c_void,
         });
-        let callbacks = Fmi2CallbackFunctions {
-            logger: Some(fmu_cosim_logger),
-            allocate_memory: None,
-            free_memory: None,
-            step_finished: None,
-            component_environment: &*env as *const LoggerEnv as *mut c_void,
+        let name = CString::new(instance_name).map_err(|e| e.to_string())?;
+        let resources = dir.0.join("resources");
+        let (functions, component, fmi3) = if d.version == 3 {
+            // FMI 3.0's resourcePath: the folder as a native path, with its separator.
+            let mut resource_path = resources.to_string_lossy().into_owned();
+            resource_path.push(std::path::MAIN_SEPARATOR);
+            // SAFETY: an FMI 3.0 FMU's binary; `env` lives in the Fmu, after the instance.
+            let (functions, adapter) = unsafe {
+                crate::fmi3::bind(&library, &file, &name, &d.token, &resource_path, &mut *env)?
+            };
+            let component = crate::fmi3::component(&adapter);
+            (functions, component, Some(adapter))
+        } else {
+            let (functions, component) = fmi2_instantiate(
+                &library,
+                &file,
+                &name,
+                &d.token,
+                &file_uri(&resources),
+                &env,
+            )?;
+            (functions, component, None)
         };
-        let name = CString::new(instance_name).unwrap();
-        let guid_c = CString::new(guid).unwrap();
-        let uri = CString::new(format!("file://{}/resources", dir.0.display())).unwrap();
-        let component = unsafe {
-            (functions.instantiate)(
-                name.as_ptr(),
-                FMI2_CO_SIMULATION,
-                guid_c.as_ptr(),
-                uri.as_ptr(),
-                &callbacks,
-                FMI2_FALSE,
-                FMI2_FALSE,
-            )
-        };
-        if component.is_null() {
-            return fail(format!(
-                "{}: fmi2Instantiate failed: {:?}",
-                path.display(),
-                messages.borrow()
-            ));
-        }
         Ok(Fmu {
             name: instance_name.into(),
-            library,
             functions,
             component,
-            variables,
+            variables: d.variables,
             messages,
+            _fmi3: fmi3,
             _env: env,
             _dir: dir,
+            _library: library,
         })
     }
 
@@ -311,11 +368,79 @@ impl Fmu {
 
 impl Drop for Fmu {
     fn drop(&mut self) {
-        unsafe {
-            (self.functions.free_instance)(self.component);
-            libc::dlclose(self.library);
-        }
+        // The library is unloaded after this, when its field drops.
+        unsafe { (self.functions.free_instance)(self.component) };
     }
+}
+
+/// Looks up the FMI 2.0 functions in `library` and instantiates the FMU for co-simulation.
+fn fmi2_instantiate(
+    library: &libloading::Library,
+    file: &Path,
+    name: &CStr,
+    guid: &str,
+    resource_uri: &str,
+    env: &LoggerEnv,
+) -> Result<(Functions, Fmi2Component), String> {
+    macro_rules! symbol {
+        ($name:literal, $type:ty) => {
+            // SAFETY: the FMI 2.0 standard fixes the symbol's C signature.
+            *unsafe { library.get::<$type>(concat!($name, "\0").as_bytes()) }
+                .map_err(|e| format!("{}: missing symbol {}: {e}", file.display(), $name))?
+        };
+    }
+    let instantiate = symbol!("fmi2Instantiate", Fmi2InstantiateFn);
+    let functions = Functions {
+        setup_experiment: symbol!("fmi2SetupExperiment", Fmi2SetupExperimentFn),
+        enter_initialization_mode: symbol!(
+            "fmi2EnterInitializationMode",
+            Fmi2EnterInitializationModeFn
+        ),
+        exit_initialization_mode: symbol!(
+            "fmi2ExitInitializationMode",
+            Fmi2ExitInitializationModeFn
+        ),
+        terminate: symbol!("fmi2Terminate", Fmi2TerminateFn),
+        free_instance: symbol!("fmi2FreeInstance", Fmi2FreeInstanceFn),
+        get_real: symbol!("fmi2GetReal", Fmi2GetRealFn),
+        get_integer: symbol!("fmi2GetInteger", Fmi2GetIntegerFn),
+        reset: symbol!("fmi2Reset", Fmi2ResetFn),
+        set_real: symbol!("fmi2SetReal", Fmi2SetRealFn),
+        set_integer: symbol!("fmi2SetInteger", Fmi2SetIntegerFn),
+        set_boolean: symbol!("fmi2SetBoolean", Fmi2SetBooleanFn),
+        do_step: symbol!("fmi2DoStep", Fmi2DoStepFn),
+    };
+    let callbacks = Fmi2CallbackFunctions {
+        logger: Some(fmu_cosim_logger),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: env as *const LoggerEnv as *mut c_void,
+    };
+    let guid = CString::new(guid).map_err(|e| e.to_string())?;
+    let uri = CString::new(resource_uri).map_err(|e| e.to_string())?;
+    // SAFETY: the callbacks and env outlive the instance (both live in the Fmu).
+    let component = unsafe {
+        instantiate(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            uri.as_ptr(),
+            &callbacks,
+            FMI2_FALSE,
+            FMI2_FALSE,
+        )
+    };
+    if component.is_null() {
+        // SAFETY: `user` is the Messages box of the Fmu being made.
+        let messages = unsafe { &*(env.user as *const Messages) };
+        return fail(format!(
+            "{}: fmi2Instantiate failed: {:?}",
+            file.display(),
+            messages.borrow()
+        ));
+    }
+    Ok((functions, component))
 }
 
 /// The name of an FMI 2.0 status code, as the logger hands it over.

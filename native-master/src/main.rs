@@ -14,6 +14,7 @@
 //! ```
 
 mod cost;
+mod fmi3;
 mod fmu;
 mod metrics;
 mod options;
