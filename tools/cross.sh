@@ -14,7 +14,8 @@
 #                                              prefix in target/wine) or under qemu-user
 #   bash tools/cross.sh test                   the C-ABI tests of both FMI versions
 #                                              (tests/c_api.rs, tests/c_api_fmi3.rs) built for every
-#                                              TARGET and run under wine and qemu
+#                                              TARGET and run under wine and qemu, and fmu-cosim
+#                                              built for every TARGET (for tools/platforms.py)
 #
 # TARGET: x86_64-pc-windows-gnu or aarch64-unknown-linux-gnu. tools/toolchains.sh installs what
 # this needs. Where a toolchain or a runner is missing, `test` says so in one line and goes on,
@@ -182,6 +183,9 @@ test_all() {
         echo "-- the C-ABI tests built for $target, run under $(case $target in *windows*) echo wine ;; *) echo qemu-user ;; esac)"
         (cd "$repo" && nice -n 10 bash tools/cross.sh cargo "$target" test -q --profile fmu \
             --test c_api --test c_api_fmi3) || failed=1
+        # The master for the closed loop from the packed FMUs (python-tests/test_platforms.py).
+        (cd "$repo" && nice -n 10 bash tools/cross.sh cargo "$target" build -q --profile fmu \
+            -p fmu-cosim) || failed=1
     done
     return $failed
 }
