@@ -19,6 +19,7 @@ from pathlib import Path
 
 import pytest
 
+import engines
 from fmusim import DIST, REPO
 
 sys.path.insert(0, str(REPO / "tools"))
@@ -28,7 +29,6 @@ CI = os.environ.get("CI") == "true"
 ARCHIVES = [("FlexibleJointPlant.fmu", 2), ("FlexibleJointController.fmu", 2),
             ("bench/PassThrough.fmu", 2), ("fmi3/FlexibleJointPlant.fmu", 3),
             ("fmi3/FlexibleJointController.fmu", 3)]
-TOOLS = Path(os.environ.get("FMI_TOOLS", REPO.parent / "shared" / "tools"))
 
 
 def require(platform):
@@ -113,19 +113,9 @@ def test_each_binary_imports_system_libraries_only(archive, version):
             assert set(names) <= plat.LINUX_SYSTEM_LIBRARIES, (entry, names)
 
 
-def tool(relative):
-    path = TOOLS / relative
-    if not path.is_file():
-        message = f"{path} is missing (the shared FMI tools; FMI_TOOLS names another folder)"
-        if CI:
-            pytest.fail(message)
-        pytest.skip(message)
-    return path
-
-
 @pytest.mark.parametrize("archive,version", ARCHIVES)
 def test_fmusim_validates_the_multi_platform_archive(archive, version):
-    r = subprocess.run([str(tool("fmusim/fmusim")), "validate", str(DIST / archive)],
+    r = subprocess.run([str(engines.require("FMUSIM")), "validate", str(DIST / archive)],
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "error" not in (r.stdout + r.stderr).lower(), r.stdout + r.stderr
@@ -134,7 +124,7 @@ def test_fmusim_validates_the_multi_platform_archive(archive, version):
 @pytest.mark.parametrize("archive", [a for a, v in ARCHIVES if v == 2])
 def test_fmucheck_finds_no_error_in_the_multi_platform_archive(archive, tmp_path):
     log = tmp_path / "check.log"
-    r = subprocess.run([str(tool("fmucheck/fmuCheck.linux64")), "-k", "cs", "-s", "1", "-h", "0.001",
+    r = subprocess.run([str(engines.require("FMUCHECK")), "-k", "cs", "-s", "1", "-h", "0.001",
                         "-o", str(tmp_path / "out.csv"), "-e", str(log), str(DIST / archive)],
                        capture_output=True, text=True, timeout=300)
     text = log.read_text(errors="replace")
