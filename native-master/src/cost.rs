@@ -1,10 +1,11 @@
-//! `--compare-cost OTHER_DIST`: the controller's step cost of two builds measured in one run on
+//! `--compare-cost OTHER_DIST`: the controller's and the plant's step costs of two builds measured in one run on
 //! one machine. Each build's plant and controller FMUs run their own Fig. 3 closed loop (the
 //! options' start values; Gauss-Seidel order, 1 ms); the loops advance in alternating batches
 //! of steps, so that the host's load falls on both alike, and the controller's part of each step
 //! is timed: setting y, reading u and `fmi2DoStep` (a build with direct feedthrough computes its
-//! sample when u is read, one without it in the step). Prints the median and the interquartile
-//! range of the time per step of each, and the ratio of the medians.
+//! sample when u is read, one without it in the step), and the plant's: setting u and
+//! `fmi2DoStep`. Prints the median and the interquartile range of the time per step of each, and
+//! the ratio of the medians, the controller's first.
 
 use crate::fmu::Fmu;
 use crate::options::Options;
@@ -42,8 +43,8 @@ impl Loop {
         })
     }
 
-    /// One closed-loop step; the time of the controller's calls (s).
-    fn step(&mut self) -> Result<f64, String> {
+    /// One closed-loop step; the time of the controller's calls and of the plant's (s).
+    fn step(&mut self) -> Result<[f64; 2], String> {
         let (p, c) = (&self.plant, &self.ctrl);
         let (mut y, mut u) = ([0.0; 2], [0.0; 2]);
         unsafe {
@@ -61,28 +62,28 @@ impl Loop {
                 (c.functions.get_real)(c.component, self.vrs[2].as_ptr(), 2, u.as_mut_ptr()),
             )?;
             let status = (c.functions.do_step)(c.component, self.t, 0.001, 1);
-            let elapsed = start.elapsed().as_secs_f64();
+            let controller = start.elapsed().as_secs_f64();
             c.check("fmi2DoStep", status)?;
-            p.check(
-                "fmi2SetReal",
-                (p.functions.set_real)(p.component, self.vrs[3].as_ptr(), 2, u.as_ptr()),
-            )?;
-            p.check(
-                "fmi2DoStep",
-                (p.functions.do_step)(p.component, self.t, 0.001, 1),
-            )?;
+            let start = Instant::now();
+            let set = (p.functions.set_real)(p.component, self.vrs[3].as_ptr(), 2, u.as_ptr());
+            let status = (p.functions.do_step)(p.component, self.t, 0.001, 1);
+            let plant = start.elapsed().as_secs_f64();
+            p.check("fmi2SetReal", set)?;
+            p.check("fmi2DoStep", status)?;
             self.t += 0.001;
-            Ok(elapsed)
+            Ok([controller, plant])
         }
     }
 
-    /// The mean time per call (µs) of a batch.
-    fn batch(&mut self) -> Result<f64, String> {
-        let mut total = 0.0;
+    /// The mean time per call (µs) of a batch: the controller's and the plant's.
+    fn batch(&mut self) -> Result<[f64; 2], String> {
+        let mut total = [0.0; 2];
         for _ in 0..PER_BATCH {
-            total += self.step()?;
+            let [c, p] = self.step()?;
+            total[0] += c;
+            total[1] += p;
         }
-        Ok(total / PER_BATCH as f64 * 1e6)
+        Ok(total.map(|t| t / PER_BATCH as f64 * 1e6))
     }
 }
 
@@ -98,31 +99,40 @@ pub fn compare(o: &Options, other: &Path) -> Result<(), String> {
     // Warm-up, then alternating batches; a loop that reaches the stop time starts again.
     this.batch()?;
     that.batch()?;
-    let (mut a, mut b) = (Vec::new(), Vec::new());
+    // [this, that] × [controller, plant]
+    let mut times: [[Vec<f64>; 2]; 2] = Default::default();
     for _ in 0..BATCHES {
         for (l, dist) in [(&mut this, o.dist.as_path()), (&mut that, other)] {
             if l.t + PER_BATCH as f64 * 0.001 > o.stop {
                 *l = Loop::new(dist, o)?;
             }
         }
-        a.push(this.batch()?);
-        b.push(that.batch()?);
+        for (k, l) in [&mut this, &mut that].into_iter().enumerate() {
+            let [c, p] = l.batch()?;
+            times[k][0].push(c);
+            times[k][1].push(p);
+        }
     }
-    let (qa, qb) = (quartiles(a), quartiles(b));
-    println!(
-        "controller per step (set y, get u, fmi2DoStep), {BATCHES} alternating batches of {PER_BATCH} closed-loop steps at 1 ms"
-    );
-    for (name, q) in [(o.dist.display(), qa), (other.display(), qb)] {
+    let [[ca, pa], [cb, pb]] = times;
+    let heads = [
+        "controller per step (set y, get u, fmi2DoStep)",
+        "plant per step (set u, fmi2DoStep)",
+    ];
+    for (head, a, b) in [(heads[0], ca, cb), (heads[1], pa, pb)] {
+        let (qa, qb) = (quartiles(a), quartiles(b));
+        println!("{head}, {BATCHES} alternating batches of {PER_BATCH} closed-loop steps at 1 ms");
+        for (name, q) in [(o.dist.display(), qa), (other.display(), qb)] {
+            println!(
+                "  {name:<40} median {:.3} us   IQR {:.3} .. {:.3}",
+                q[1], q[0], q[2]
+            );
+        }
         println!(
-            "  {name:<40} median {:.3} us   IQR {:.3} .. {:.3}",
-            q[1], q[0], q[2]
+            "  ratio of the medians, {} / {}: {:.3}",
+            o.dist.display(),
+            other.display(),
+            qa[1] / qb[1]
         );
     }
-    println!(
-        "  ratio of the medians, {} / {}: {:.3}",
-        o.dist.display(),
-        other.display(),
-        qa[1] / qb[1]
-    );
     Ok(())
 }

@@ -80,9 +80,9 @@ Usage: fmu-cosim [--dist DIR] [--stop SECONDS] [--step SECONDS | --step LOW:HIGH
                  --order, --step, --step-seed, --set, --parameters); the FMUs are loaded once and
                  reset between runs; each run prints its figures of merit as one JSON line
   --compare-cost OTHER_DIST
-                 the controller's fmi2DoStep of this dist and of OTHER_DIST (another build), each in
-                 its own closed loop, timed in alternating batches in one run; prints both medians
-                 and their ratio
+                 the controller's and the plant's fmi2DoStep of this dist and of OTHER_DIST
+                 (another build), each in its own closed loop, timed in alternating batches in one
+                 run; prints both medians and their ratio, the controller's first
   --repeat N     run N times and report the fastest (for timing)
   --profile      print the cost per step and the resident set size at every tenth of the run";
 
