@@ -106,7 +106,7 @@
       <!-- The identifier (4)-(5): xi'_i = f^_i + g^_i xi_(i+1), f^_io = -a_io xi_io + theta_hio^T z_hio, g^_iop = theta_giop^T z_giop. -->
       <Struct field="identifier" type="Identifier">
         <Real name="identifier.a" size="4,2" unit="1/s"
-              start="0 0 0.1815624918413956 1.479939603384679 0 0 3.452623238694103 4.286702584535317"
+              start="0 0 0.18156249184139553 1.4799396033846794 0 0 3.452623238694103 4.286702584535317"
               paper="15" deviation="D1 D1 D2 D2 D1 D1 D2 D2"
               description="a_{I}{J} of eq. (5)"/>
         <Real name="identifier.kappa" size="4" unit="rad rad/s rad rad/s" start="8 2 4 4" paper="1" deviation="D4" min="1e-9"
@@ -128,7 +128,7 @@
               unitNote="g^1 x2 is dx1: rad/s from rad/s, so g^1 is dimensionless"
               description="Initial weight of g^1{I}{J} = theta * 1"/>
         <Real name="identifier.theta_g2" size="2,2" field="theta_g[1]" unit="1/s2"
-              start="3.3120658356870494 -5.6584973259252545 -5.589933430945459 29.619826472839407"
+              start="3.3120658356870494 -5.6584973259252545 -5.589933430945458 29.6198264728394"
               paper="6 -5 2 20" deviation="D3"
               unitNote="g^2 x3 is dx2: rad/s2 from a motor angle in rad, with g^2 = theta_g2 z2 and z2 dimensionless: 1/s2"
               description="Initial weight of g^2{I}{J} = theta * z2"/>

@@ -48,10 +48,9 @@ def test_the_governor_stops_the_chatter_of_an_arm_with_a_larger_input_gain(index
 
 
 # Runs in which a re-initialisation with the rates at 0 repeats every sample until the arm is
-# lost (--set controller.supervisor.reinit_rates=false on the whole study: these two of the 4
-# that diverge, 82, 189, 275 and 407; which runs lose the arm so depends on the last bits of the
-# models' arithmetic).
-@pytest.mark.parametrize("index", [82, 189])
+# lost (--set controller.supervisor.reinit_rates=false on the whole study: the two that diverge;
+# which runs lose the arm so depends on the last bits of the models' arithmetic).
+@pytest.mark.parametrize("index", [189, 494])
 def test_rates_from_y_end_the_reinitialisation_loop(index):
     m = run(index)
     assert not m["diverged"] and m["supervisor_actions"] < 100, m
