@@ -29,6 +29,7 @@
 use super::{Held, Plant};
 use crate::State;
 use flexible_joint_common::codec_struct;
+use flexible_joint_common::math;
 use nalgebra::{Matrix2, SMatrix, Vector2};
 
 /// The shift of an event indicator into the side its relation was taken on, relative to the
@@ -274,7 +275,7 @@ impl Plant {
         // d_a1 = d_a4 = [sin_gain·sin(θ1θ̇1), atan_gain·arctan(θ1θ̇2)] and its partials.
         let mut dd = [[0.0; 8]; 2];
         if p.disturbance.enabled {
-            let c = p.disturbance.sin_gain * (theta1 * w1).cos();
+            let c = p.disturbance.sin_gain * math::cos(theta1 * w1);
             dd[0][0] = c * w1;
             dd[0][2] = c * theta1;
             let q = p.disturbance.atan_gain / (1.0 + (theta1 * w2) * (theta1 * w2));
@@ -294,7 +295,7 @@ impl Plant {
         let z = Vector2::new(z[2], z[3]);
         let mut dforce = SMatrix::<f64, 2, 8>::zeros();
         let v = p.v_coeff * scale;
-        let (s2, c2) = (theta2.sin(), theta2.cos());
+        let (s2, c2) = (math::sin(theta2), math::cos(theta2));
         // −V(x1, x2)x2 = −v sin θ2 [−(2θ̇1 + θ̇2)θ̇2, θ̇1²].
         dforce[(0, 1)] = v * c2 * (2.0 * w1 + w2) * w2;
         dforce[(1, 1)] = -v * c2 * w1 * w1;
