@@ -7,6 +7,7 @@ paper-literal ones, which stop where the paper as printed fails, with the cause 
 what an engine cannot run at all is one of its known limits; and the README's tables are what
 the engines did."""
 
+import os
 import re
 import sys
 
@@ -32,16 +33,35 @@ def cells():
 def loop_cells(cells):
     for key, label, version in interop.LOOP_ROWS:
         for variant in interop.variants():
-            yield label, variant, cells[f"{key}|{variant}"]
+            c = cells[f"{key}|{variant}"]
+            if c["status"] != "absent":  # said by the test below
+                yield label, variant, c
+
+
+def absent(cells):
+    """The cells whose engine is not here (a platform's runner: wine, qemu-user)."""
+    return sorted({c["cause"] for c in cells.values() if c["status"] == "absent"})
+
+
+def say_what_is_absent(cells):
+    """Fails under CI=true if an engine is absent; elsewhere says so in one line and skips."""
+    missing = absent(cells)
+    if missing:
+        line = "engines absent, their cells not run: " + "; ".join(missing)
+        if os.environ.get("CI") == "true":
+            pytest.fail(line + " (CI has them)")
+        pytest.skip(line)
 
 
 def test_no_cell_crashes_hangs_or_misses_its_engine(cells):
-    bad = {k: c for k, c in cells.items() if c["status"] not in ("finished", "stopped", "refused", "unsupported")}
+    bad = {k: c for k, c in cells.items()
+           if c["status"] not in ("finished", "stopped", "refused", "unsupported", "absent")}
     assert bad == {}
     # "unsupported" only where the engine itself cannot (interop.ENGINE_LIMITS)
     limits = {tuple(k.split("|")[0].split(":")[1:3]) + (k.split(":")[4],) for k, c in cells.items()
               if c["status"] == "unsupported"}
     assert limits == set(interop.ENGINE_LIMITS), limits
+    say_what_is_absent(cells)
 
 
 def test_every_variant_reaches_the_stop_time_but_those_the_paper_stops(cells):
@@ -84,6 +104,7 @@ def test_each_fmu_alone_runs_under_every_engine_and_a_step_too_long_is_refused_n
 
 
 def test_the_readme_tables_are_what_the_engines_did(cells):
+    say_what_is_absent(cells)
     loop, alone = interop.tables(cells, STOP)
     readme = (REPO / "README.md").read_text()
     for name, table in (("interop", loop), ("interop-alone", alone)):

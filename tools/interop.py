@@ -53,7 +53,11 @@ LOOP_ROWS = [
     ("fmpy-2-jacobi", "fmpy FMU2Slave loop, Jacobi", "2.0"),
     ("fmpy-3-gauss-seidel", "fmpy FMU3Slave loop, Gauss-Seidel", "3.0"),
     ("fmpy-3-jacobi", "fmpy FMU3Slave loop, Jacobi", "3.0"),
-    ("fmu-cosim", "fmu-cosim (this project's native master)", "2.0"),
+    ("fmu-cosim:x86_64-unknown-linux-gnu:2", "fmu-cosim (this project's native master), linux64", "2.0"),
+    ("fmu-cosim:x86_64-unknown-linux-gnu:3", "fmu-cosim, x86_64-linux", "3.0"),
+    ("fmu-cosim:x86_64-pc-windows-gnu:2", "fmu-cosim for Windows under wine, win64", "2.0"),
+    ("fmu-cosim:x86_64-pc-windows-gnu:3", "fmu-cosim for Windows under wine, x86_64-windows", "3.0"),
+    ("fmu-cosim:aarch64-unknown-linux-gnu:3", "fmu-cosim for Linux aarch64 under qemu-user, aarch64-linux", "3.0"),
     ("fmpy-ssp", "fmpy's SSP runner (`simulate_ssp`)", "2.0"),
     ("libcosim-ssp", "libcosim's SSP import (libcosimpy)", "2.0"),
     ("omsimulator-ssp", "OMSimulator's SSP API (Python)", "2.0"),
@@ -138,7 +142,17 @@ def omsimulator_me_ssp(variant, stop):
     return loop_result(data, controller, stop, log, "OMSimulator")
 
 
-def native(variant, stop):
+def native(variant, stop, target="x86_64-unknown-linux-gnu", version=2):
+    """fmu-cosim built for `target` (tools/platforms.py: natively, under wine or qemu-user) on the
+    packed FMUs of FMI `version`, with the variant's parameter sets."""
+    import platforms
+
+    platform = next(p for p in platforms.PLATFORMS if p.target == target)
+    why = platforms.unavailable(platform)
+    if why or not platform.cosim().is_file():
+        return cell(math.nan, stop, "absent", cause=why or f"{platform.cosim().name} for {target} is not built "
+                                                          "(bash tools/cross.sh test builds it)")
+    dist = DIST if version == 2 else DIST / "fmi3"
     name = [f for n, f, _, _ in ssp_variants(SSP) if n == variant][0]
     with tempfile.TemporaryDirectory() as tmp:
         words = []
@@ -151,8 +165,8 @@ def native(variant, stop):
                 path.write_bytes(z.read(source))
                 words += ["--parameters", str(path)]
         csv_path = Path(tmp) / "run.csv"
-        r = subprocess.run([str(COSIM), "--dist", str(DIST), "--stop", str(stop), "--metrics", "--csv",
-                            str(csv_path), *words], capture_output=True, text=True)
+        r = subprocess.run(platform.command() + ["--dist", str(dist), "--stop", str(stop), "--metrics", "--csv",
+                                                 str(csv_path), *words], capture_output=True, text=True, cwd=REPO)
         m = json.loads([line for line in r.stdout.splitlines() if line.startswith("{")][-1])
         if m["status"] == "finished":
             return cell(m["end_time"], stop, "finished", figures=m)
@@ -410,8 +424,9 @@ def run_cell(key, variant, stop):
                          relative_tolerance=1e-8)
     if key == "omsimulator-me-ssp":
         return omsimulator_me_ssp(variant, stop)
-    if key == "fmu-cosim":
-        return native(variant, stop)
+    if key.startswith("fmu-cosim:"):
+        _, target, version = key.split(":")
+        return native(variant, stop, target, int(version))
     if key == "fmpy-ssp":
         return fmpy_ssp(variant, stop)
     if key == "libcosim-ssp":

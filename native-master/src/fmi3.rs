@@ -236,12 +236,16 @@ pub unsafe fn bind(
     };
     let token = CString::new(token).map_err(|e| e.to_string())?;
     let resources = CString::new(resource_path).map_err(|e| e.to_string())?;
+    let set_debug_logging = symbol!("fmi3SetDebugLogging", Fmi3SetDebugLoggingFn);
+    // Logging on (FMI 3.0 delivers only what is switched on), then only the categories of a
+    // status other than OK: what an FMI 2.0 FMU always delivers, so that a refused call or a
+    // discarded step says why under either version.
     let instance = instantiate(
         instance_name.as_ptr(),
         token.as_ptr(),
         resources.as_ptr(),
         false,
-        false,
+        true,
         false,
         false,
         std::ptr::null(),
@@ -256,6 +260,22 @@ pub unsafe fn bind(
             file.display(),
             (*(*env).user.cast::<crate::fmu::Messages>()).borrow()
         ));
+    }
+    let statuses = [
+        c"logStatusWarning".as_ptr(),
+        c"logStatusDiscard".as_ptr(),
+        c"logStatusError".as_ptr(),
+        c"logStatusFatal".as_ptr(),
+    ];
+    for (on, categories) in [(false, &statuses[..0]), (true, &statuses[..])] {
+        let status = set_debug_logging(instance, on, categories.len(), categories.as_ptr());
+        if status != Status::Ok {
+            return Err(format!(
+                "{}: fmi3SetDebugLogging failed: {:?}",
+                file.display(),
+                (*(*env).user.cast::<crate::fmu::Messages>()).borrow()
+            ));
+        }
     }
     let adapter = Box::new(Adapter {
         instance,
