@@ -93,7 +93,9 @@ def test_each_binary_is_for_its_platform_and_exports_the_same_functions(archive,
     binaries = members(archive)
     reference = next(b for n, b in binaries.items() if platform_of(n) == plat.NATIVE)
     want = exported(reference, windows=False)
-    assert len(want) == (75 if version == 3 else 34), sorted(want)
+    # FMI 3.0: all 75 functions; FMI 2.0: the 34 common and Co-Simulation ones, and the plant's 10
+    # Model Exchange ones (test_c_abi.py pins each library's set).
+    assert len(want) == (75 if version == 3 else 44 if "Plant" in archive else 34), sorted(want)
     for entry, binary in binaries.items():
         p = platform_of(entry)
         assert machine(binary) == p.target.split("-")[0], entry

@@ -26,7 +26,7 @@ cargo build --release -q -p fmu-cosim
 echo "== the C-ABI tests for Windows (under wine) and Linux aarch64 (under qemu-user); fmu-cosim for both"
 bash tools/cross.sh test
 echo "== pytest python-tests"
-.venv/bin/python -m pytest python-tests -q -rs -p no:cacheprovider
+.venv/bin/python -m pytest python-tests -q -rs -p no:cacheprovider -n 2 --dist loadfile
 echo "== cost figures (printed for the log, not asserted: docs/performance.md)"
 cargo bench -q --bench step_cost
 cargo bench -q --bench plant_step_cost
