@@ -183,7 +183,7 @@ fn main() {
         }),
         (
             "D14",
-            "tracking restart switched on (0.1 rad, the default before issue 19)",
+            "tracking restart switched on (0.1 rad, the default before the design for the whole workspace)",
             "9",
             |p| p.hodnn.supervisor.error_limit = 0.1,
         ),
@@ -195,13 +195,13 @@ fn main() {
         }),
         (
             "D17",
-            "reference limit switched on (2 rad, the default before issue 19)",
+            "reference limit switched on (2 rad, the default before the design for the whole workspace)",
             "IV",
             |p| p.reference.limit = 2.0,
         ),
         (
             "D19",
-            "loop-gain governor switched on (the default before issue 19)",
+            "loop-gain governor switched on (the default before the design for the whole workspace)",
             "5, 8",
             |p| p.hodnn.governor.enabled = true,
         ),

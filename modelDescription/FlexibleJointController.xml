@@ -10,10 +10,11 @@
        description="Output-feedback backstepping HODNN controller of the flexible-joint manipulator from the link angles only (Chatlatanagulchai and Meckl, Section III): identifier (4)-(5), observer (7), backstepping (8), adaptation (9), saturation, the Section IV reference"
        stopTime="40" stepSize="0.001">
   <LogCategory name="logEvents" description="Initialization and other events"/>
-  <LogCategory name="logStatusWarning" description="Warnings: supervisor actions (with the time and the cause), a command beyond reference.limit, the tracking alarm"/>
+  <LogCategory name="logStatusWarning" description="Warnings"/>
   <LogCategory name="logStatusDiscard" description="Steps that could not be completed (Discard; only with supervisor.enabled = false), with the matrix or state that failed and the time"/>
   <LogCategory name="logStatusError" description="Errors: refused calls and bad arguments (always logged)"/>
   <LogCategory name="logStatusFatal" description="Fatal errors (always logged)"/>
+  <LogCategory name="logSupervisor" description="What a step that did its work reports (status OK): supervisor and governor actions with the time and the cause (the first 100; all are counted in supervisor_actions), the reference passing reference.limit, the tracking alarm"/>
 
   <Inputs>
     <Real name="y{I}" size="2" unit="rad" start="0" set="self.measurement.y[{i}]"
@@ -145,9 +146,9 @@
                  description="The spring deflection (D21): g^2 acts on xi3 - xi1 (f^2 gains -g^2 xi1), f^4 gains the motor-side spring k4 (xi1 - xi3), and the logistic inputs of the motor angles become those of the deflections s((xi3 - xi1)/kappa3). Eq. (1) depends on theta1, theta5 only through theta1 - theta5"/>
         <Boolean name="identifier.periodic_regressors" deviation="D22" start="true" paper="false"
                  description="Regressors periodic in theta2 and free of theta1 (D22): z1 = (1 + cos xi12)/2, z2 = (1 + sin xi12)/2, and g^2 = theta_g2 + theta_g2c cos xi12 + theta_g2cc cos^2 xi12 (Section IV: g^2 = theta_g2 z2)"/>
-        <Real name="identifier.theta_g2c" deviation="D22" size="2,2" unit="1/s2" start="0.008080826441760046 -2.029700335770299 -2.064165984384191 4.056329999060673" paper="0"
+        <Real name="identifier.theta_g2c" deviation="D22" size="2,2" unit="1/s2" start="0.008080826441760022 -2.029700335770299 -2.064165984384191 4.056329999060673" paper="0"
               description="Initial weight of cos(theta2) in g^2{I}{J} (identifier.periodic_regressors)"/>
-        <Real name="identifier.theta_g2cc" deviation="D22" size="2,2" unit="1/s2" start="0.3774203939503454 -0.3610294797164633 -0.4063128030196368 2.772238087103777" paper="0"
+        <Real name="identifier.theta_g2cc" deviation="D22" size="2,2" unit="1/s2" start="0.3774203939503454 -0.36102947971646326 -0.406312803019637 2.772238087103776" paper="0"
               description="Initial weight of cos(theta2)^2 in g^2{I}{J} (identifier.periodic_regressors)"/>
         <Real name="identifier.beta2" deviation="D21" size="2" unit="s" start="0.04 0.04" paper="0"
               description="Damping beta{I} of the spring of joint {I} in the row of the link rates: g^2 acts on (xi3 - xi1) + beta (xi4) - gamma (xi2) (identifier.spring_deflection; eq. (1): B1/K1)"/>
@@ -155,7 +156,7 @@
               description="Damping gamma{I} of the link rate of joint {I} in what g^2 acts on (identifier.spring_deflection; eq. (1): (B1 + F1)/K1)"/>
         <Real name="identifier.b4" deviation="D21" size="2" unit="1/s" start="0.18422202714844607 0.2142857141352989" paper="0"
               description="Link-rate term b4{I} xi2{I} of f^4{I} (identifier.spring_deflection; eq. (1): B2/J)"/>
-        <Real name="identifier.theta_v" deviation="D22" size="2,3" unit="1" start="0.18485699816209972 0.3680095446939158 0.17981737272328568 -1.384315185093338 -0.376786874072502 -0.17505355510331208" paper="0"
+        <Real name="identifier.theta_v" deviation="D22" size="2,3" unit="1" start="0.18485699816209972 0.36800954469391567 0.17981737272328568 -1.384315185093338 -0.37678687407250216 -0.17505355510331208" paper="0"
               labels="sin(theta2)*dtheta1^2 sin(theta2)*dtheta1*dtheta2 sin(theta2)*dtheta2^2 sin(theta2)*dtheta1^2 sin(theta2)*dtheta1*dtheta2 sin(theta2)*dtheta2^2"
               unitNote="weights of products of two rates (rad2/s2) in f^2 (rad/s2): 1/rad"
               description="Weight of {label} in f^2{I}: the Coriolis and centrifugal terms of eq. (1) (identifier.periodic_regressors)"/>

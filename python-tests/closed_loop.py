@@ -37,6 +37,7 @@ class Run:
     messages: list = field(default_factory=list)
     status: str = "finished"
     spec: dict | None = None
+    supervisor_actions: int | None = None
 
     def __getitem__(self, name):
         return self.data[:, self.columns.index(name)]
@@ -50,7 +51,7 @@ class Run:
                    else np.zeros((len(self.data), 2)))
         ref = yardstick.user_reference(self["time"], [self["theta1"][0], self["theta2"][0]], spec, command)
         return Run(self.columns + ["theta_ref1", "theta_ref2"], np.column_stack([self.data, ref]),
-                   self.messages, self.status, spec)
+                   self.messages, self.status, spec, self.supervisor_actions)
 
 
 MASK64 = (1 << 64) - 1
@@ -87,21 +88,32 @@ def schedule(stop, step=0.001, steps=None):
 
 
 def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, command=None,
-             order="gauss-seidel", steps=None, fmus=None, version=2):
+             order="gauss-seidel", steps=None, fmus=None, version=2, plant_interface="cs", **me):
     """Runs the loop; `command(t) -> (r1, r2)` feeds the controller's external command; `fmus`
     = (plant .fmu, controller .fmu) paths instead of dist/; `version` 2 or 3: the FMI 2.0 FMUs
-    of dist/ or the FMI 3.0 FMUs of dist/fmi3/."""
+    of dist/ or the FMI 3.0 FMUs of dist/fmi3/; `plant_interface` "me": the plant as Model
+    Exchange under fmpy's CVode (`me`: the options of model_exchange.Plant), u held over each
+    step and changed at an event."""
     if order not in ("gauss-seidel", "jacobi"):
         raise ValueError(f"order {order!r}: gauss-seidel or jacobi")
     plant_fmu, ctrl_fmu = fmus or (fmu_path("FlexibleJointPlant", version),
                                    fmu_path("FlexibleJointController", version))
     kind = Slave if version == 2 else Slave3
-    plant = kind(plant_fmu, instance_name="plant")
+    if plant_interface == "me":
+        import model_exchange
+
+        plant = model_exchange.Slave(plant_fmu, instance_name="plant", **me)
+    else:
+        plant = kind(plant_fmu, instance_name="plant")
     ctrl = kind(ctrl_fmu, instance_name="controller")
+    # The controller's reports (its supervisor's actions, status OK) reach run.messages.
+    if any(c.name == "logSupervisor" for c in ctrl.md.logCategories):
+        ctrl.fmu.setDebugLogging(True, ["logSupervisor"])
     extra = [n for n in OPTIONAL_CTRL_OUT if n in ctrl.vr]
     columns = ["time"] + PLANT_OUT + CTRL_OUT + extra + (["r1", "r2"] if command is not None else [])
     rows = []
     status = "finished"
+    actions = None
     points = schedule(stop, step, steps)
     try:
         plant.initialize(stop_time=stop, **(plant_params or {}))
@@ -129,12 +141,14 @@ def simulate(stop=40.0, step=0.001, plant_params=None, controller_params=None, c
                 why = [m[2] for m in plant.messages + ctrl.messages if m[0] >= 2]
                 status = f"stopped at t = {t:.3f}: {why[-1] if why else e}"
                 break
+        if "supervisor_actions" in ctrl.vr:
+            actions = int(ctrl.get_integer([ctrl.vr["supervisor_actions"]])[0])
     finally:
         messages = plant.messages + ctrl.messages
         plant.free()
         ctrl.free()
     spec = yardstick.reference_spec(ctrl_fmu, controller_params)
-    return Run(columns, np.array(rows), messages, status, spec).with_reference()
+    return Run(columns, np.array(rows), messages, status, spec, actions).with_reference()
 
 
 def metrics(run: Run, since=None):
@@ -163,15 +177,47 @@ def read_parameter_set(path):
     component = path.parent.name
     if component not in COMPONENTS:
         raise ValueError(f"{path}: a parameter set lives in parameters/plant/ or parameters/controller/")
-    root = ET.parse(path).getroot()
+    return component, parse_parameter_set(path.read_bytes(), path)
+
+
+def parse_parameter_set(data, where="the parameter set"):
+    """{name: typed value} of the text of an SSP 1.0 ssv:ParameterSet."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.fromstring(data)
     if root.tag != f"{SSV}ParameterSet":
-        raise ValueError(f"{path}: not an SSP 1.0 ssv:ParameterSet")
+        raise ValueError(f"{where}: not an SSP 1.0 ssv:ParameterSet")
     values = {}
     for p in root.iter(f"{SSV}Parameter"):
         (typed,) = list(p)
         kind, text = typed.tag[len(SSV):], typed.get("value")
         values[p.get("name")] = {"Real": float, "Integer": int, "Boolean": lambda t: t == "true"}[kind](text)
-    return component, values
+    return values
+
+
+SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
+
+
+def ssp_variants(ssp):
+    """The variants an SSP archive ships: [(name, .ssd file, plant start values, controller start
+    values)], the default (SystemStructure.ssd) first; each component's values are its parameter
+    bindings applied in order (later sets win)."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    out = []
+    with zipfile.ZipFile(ssp) as z:
+        files = [n for n in z.namelist() if n.endswith(".ssd") and "/" not in n]
+        files.remove("SystemStructure.ssd")
+        for name in ["SystemStructure.ssd"] + files:
+            root = ET.fromstring(z.read(name))
+            values = {c: {} for c in COMPONENTS}
+            for component in root.iter(f"{SSD}Component"):
+                for binding in component.iter(f"{SSD}ParameterBinding"):
+                    source = binding.get("source")
+                    values[component.get("name")].update(parse_parameter_set(z.read(source), source))
+            out.append((root.get("name"), name, values["plant"], values["controller"]))
+    return out
 
 
 def load_parameter_sets(paths):

@@ -10,12 +10,19 @@
 //! θg2 (ĝ2 = θg2·z2). Row 4: a4o, θh4o (optional), θg4 = J⁻¹ fixed. The states are drawn
 //! uniformly from |θ| ≤ 1.6, |θ̇| ≤ 2.5, |θm − θ| ≤ 4, |θ̇m| ≤ 6.
 //!
-//! With the spring deflection (D21) and the regressors periodic in θ2 (D22), the default
-//! since issue 19: row 2 fits a2o, ĝ2's weights θg2, θg2c, θg2cc on the deflection with the
-//! spring's damping (β = B1/K1, γ = (B1 + F1)/K1 set from eq. (1)) and the Coriolis weights θv;
-//! row 4 fits a4o, k4o, b4o; the states cover a whole turn of θ2 (θ1 does not enter), link rates
-//! ±3 rad/s, deflections ±4 rad, motor rates within ±6 rad/s of the link rates.
+//! With the spring deflection (D21) and the regressors periodic in θ2 (D22), the default:
+//! row 2 fits a2o, ĝ2's weights θg2, θg2c, θg2cc on the deflection with the spring's damping
+//! (β = B1/K1, γ = (B1 + F1)/K1 set from eq. (1)) and the Coriolis weights θv; row 4 fits a4o,
+//! k4o, b4o; the states cover a whole turn of θ2 (θ1 does not enter), link rates ±3 rad/s,
+//! deflections ±4 rad, motor rates within ±6 rad/s of the link rates.
+//!
+//! The default configuration's start values are [`default_fit`] of the default configuration,
+//! bit for bit: `cargo run --release --example fit_weights -- --write` writes them into
+//! modelDescription/FlexibleJointController.xml, and a test checks that they are what it gives.
+//! So the default controller knows the nominal plant at t = 0 (Section IV's constants, payload
+//! ×1.49): θg4 = J⁻¹ exactly, the spring's damping from eq. (1), the rest by least squares.
 
+use flexible_joint_common::math;
 use flexible_joint_common::rng::SplitMix64;
 use flexible_joint_controller::hodnn::{HodnnParams, Vec8};
 use flexible_joint_controller::identifier::Identifier;
@@ -40,14 +47,39 @@ fn solve_ridge(a: &DMatrix<f64>, b: &DVector<f64>, lambda: f64) -> DVector<f64> 
         .unwrap_or_else(|| DVector::zeros(n))
 }
 
+/// The xorshift64* generator the fit draws its sample states with (its own, not the project's
+/// SplitMix64: the committed weights were drawn with it, and it keeps drawing them).
+struct Xorshift(u64);
+
+impl Xorshift {
+    fn new(seed: u64) -> Self {
+        Xorshift(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+    }
+
+    /// Uniform in (0, 1).
+    fn uniform(&mut self) -> f64 {
+        let mut x = self.0;
+        x ^= x >> 12;
+        x ^= x << 25;
+        x ^= x >> 27;
+        self.0 = x;
+        ((x.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+}
+
+/// The fit behind the default configuration: [`fit`] to the plant of Section IV at payload
+/// ×1.49 from 4000 sample states of seed 7, θh2 = θh4 = 0 (docs/paper-notes.md, D2, D3, D21,
+/// D22).
+pub fn default_fit(p: &mut HodnnParams) -> FitReport {
+    fit(p, &PlantParams::paper(), 4000, 7, 1.49, false)
+}
+
 /// Fits `p` to the plant `plant` at payload factor `payload` from `n` sample states drawn with
 /// `seed`; with `fit_h` false, θh2 = θh4 = 0 (the paper's initial values) and only a2o, θg2,
-/// a4o are fitted. With the spring deflection (D21) or the regressors periodic in θ2 (D22) of
-/// `p.identifier` it fits that structure (`fit_structured`): the default configuration's
-/// weights are `fit(&mut default, &PlantParams::paper(), 4000, 7, 1.49, false)`, bit for bit
-/// (test `the_default_weights_are_the_fit_of_the_default_structure_bit_for_bit`). With the
-/// Section IV regressors, the weights before issue 19 came from `fit(.., 4000, 7, 1.3, false)`
-/// with the sample states of the fit's first generator (docs/paper-notes.md, D2).
+/// a4o are fitted (θg4 = J⁻¹). With the spring deflection (D21) or the regressors periodic in
+/// θ2 (D22) of `p.identifier` it fits that structure (`fit_structured`, sample states of the
+/// project's SplitMix64); with the Section IV regressors, from the xorshift64* states of
+/// [`sample_states`].
 pub fn fit(
     p: &mut HodnnParams,
     plant: &PlantParams,
@@ -59,23 +91,42 @@ pub fn fit(
     if p.identifier.spring_deflection || p.identifier.periodic_regressors {
         return fit_structured(p, plant, n, seed, payload, fit_h);
     }
+    let mut rng = Xorshift::new(seed);
+    let xs = sample_states(n, || rng.uniform());
+    fit_to_states(p, plant, &xs, payload, fit_h)
+}
+
+/// `n` sample states drawn with `uniform` (a generator of (0, 1)) from |θ| ≤ 1.6, |θ̇| ≤ 2.5,
+/// |θm − θ| ≤ 4, |θ̇m| ≤ 6.
+pub fn sample_states(n: usize, mut uniform: impl FnMut() -> f64) -> Vec<[f64; 8]> {
+    let mut xs = Vec::with_capacity(n);
+    for _ in 0..n {
+        let mut x = [0.0; 8];
+        for o in 0..2 {
+            x[o] = 3.2 * (uniform() - 0.5);
+            x[2 + o] = 5.0 * (uniform() - 0.5);
+            x[4 + o] = x[o] + 8.0 * (uniform() - 0.5);
+            x[6 + o] = 12.0 * (uniform() - 0.5);
+        }
+        xs.push(x);
+    }
+    xs
+}
+
+/// The fit of [`fit`] on given sample states.
+pub fn fit_to_states(
+    p: &mut HodnnParams,
+    plant: &PlantParams,
+    xs: &[[f64; 8]],
+    payload: f64,
+    fit_h: bool,
+) -> FitReport {
+    let n = xs.len();
     // As in the study that chose these numbers: the deterministic sin term of d_a1, d_a4 is in
     // the fitted plant, the arctan term and the white noise are not.
     let mut nominal = plant.clone();
     nominal.disturbance.atan_gain = 0.0;
     let model = Plant::new(nominal);
-    let mut rng = SplitMix64::new(seed);
-    let mut xs = Vec::with_capacity(n);
-    for _ in 0..n {
-        let mut x = [0.0; 8];
-        for o in 0..2 {
-            x[o] = 3.2 * (rng.uniform() - 0.5);
-            x[2 + o] = 5.0 * (rng.uniform() - 0.5);
-            x[4 + o] = x[o] + 8.0 * (rng.uniform() - 0.5);
-            x[6 + o] = 12.0 * (rng.uniform() - 0.5);
-        }
-        xs.push(x);
-    }
     let id = &mut p.identifier;
     id.a[0] = [0.0; 2];
     id.a[2] = [0.0; 2];
@@ -211,7 +262,7 @@ fn fit_structured(
             let d = model.derivative_at(&State::from_column_slice(x), [0.0, 0.0], payload);
             let z = id.logistic_inputs(&Vec8::from_column_slice(x));
             let zh2 = Identifier::regressor_h2(&z);
-            let c = x[1].cos();
+            let c = math::cos(x[1]);
             let basis = [if periodic { 1.0 } else { z[1] }, c, c * c];
             a2[(r, 0)] = -x[2 + o];
             for q in 0..2 {
@@ -228,7 +279,7 @@ fn fit_structured(
                 a2[(r, 1 + 2 * bases + k)] = if fit_h { zh2[k] } else { 0.0 };
             }
             if periodic {
-                let v = Identifier::coriolis(x[1].sin(), x[2], x[3]);
+                let v = Identifier::coriolis(math::sin(x[1]), x[2], x[3]);
                 for k in 0..3 {
                     a2[(r, 8 + 2 * bases + k)] = v[k];
                 }
@@ -281,36 +332,41 @@ mod tests {
     use flexible_joint_controller::{ControllerParams, SampledController};
 
     #[test]
-    fn the_default_weights_are_the_fit_of_the_default_structure_bit_for_bit() {
+    fn the_default_weights_are_the_fit_bit_for_bit() {
         // The committed start values of the identifier (modelDescription/
         // FlexibleJointController.xml) are what this fit gives for the default's structure (the
         // spring deflection, D21, and the regressors periodic in θ2, D22) with the Section IV
         // plant, 4000 states of seed 7 and M, V ×1.49.
-        let d = ControllerParams::default_configuration();
-        assert!(d.hodnn.identifier.spring_deflection && d.hodnn.identifier.periodic_regressors);
-        let mut p = d.hodnn.clone();
+        let committed = ControllerParams::default_configuration();
+        let d = &committed.hodnn.identifier;
+        assert!(d.spring_deflection && d.periodic_regressors);
+        let mut fitted = committed.clone();
         // Start the fit from other weights: it must write every weight it owns.
-        p.identifier.theta_g[1] = [[1.0; 2]; 2];
-        p.identifier.theta_g2c = [[1.0; 2]; 2];
-        p.identifier.theta_v = [[1.0; 3]; 2];
-        p.identifier.k4 = [1.0; 2];
-        fit(&mut p, &PlantParams::paper(), 4000, 7, 1.49, false);
-        assert_eq!(p.identifier, d.hodnn.identifier);
+        let id = &mut fitted.hodnn.identifier;
+        id.theta_g[1] = [[1.0; 2]; 2];
+        id.theta_g2c = [[1.0; 2]; 2];
+        id.theta_v = [[1.0; 3]; 2];
+        id.k4 = [1.0; 2];
+        let report = default_fit(&mut fitted.hodnn);
+        assert_eq!(
+            fitted.hodnn.identifier, committed.hodnn.identifier,
+            "modelDescription/FlexibleJointController.xml is not the fit: \
+             cargo run --release --example fit_weights -- --write"
+        );
+        assert!(report.relative_residual.iter().all(|r| *r < 1.0));
         // Another payload gives other weights: the comparison can fail.
-        let mut q = d.hodnn.clone();
+        let mut q = committed.hodnn.clone();
         fit(&mut q, &PlantParams::paper(), 4000, 7, 1.3, false);
-        assert_ne!(q.identifier, d.hodnn.identifier);
+        assert_ne!(q.identifier, committed.hodnn.identifier);
     }
 
     #[test]
     fn refits_from_other_sample_sets_control_as_well_as_the_default_weights() {
-        // The default weights came from this fit with the sample states of its first version
-        // (xorshift64*, seed 7); the fit now draws them with the project's generator. The
-        // weights move with the sample set (a21 by up to a third), but every fit is a working
-        // controller: the Fig. 3 headline within the bars of docs/paper-notes.md.
+        // The weights move with the sample set (a21 by up to half), but every fit is a working
+        // controller: the Fig. 3 headline within the bars.
         let mut headline = PlantParams::paper();
         headline.disturbance.atan_gain = 0.01;
-        for seed in [7, 1, 2] {
+        for seed in [1, 2, 3] {
             let mut p = ControllerParams::default_configuration();
             let report = fit(&mut p.hodnn, &PlantParams::paper(), 4000, seed, 1.3, false);
             println!(
@@ -329,7 +385,7 @@ mod tests {
                 &mut Plant::new(headline.clone()),
                 &mut SampledController::new(p),
                 40.0,
-                2.0,
+                0.0,
             );
             assert!(m.within(&BARS, 1.0), "seed {seed}: {m:?}");
         }

@@ -7,6 +7,7 @@
 //! not change the loop; it is read and kept, not used.
 
 use crate::closed_loop::reference_spec;
+use flexible_joint_common::math;
 use flexible_joint_common::rng::SplitMix64;
 use flexible_joint_controller::{ControllerParams, Measurement, SampledController};
 use flexible_joint_plant::{Plant, PlantParams};
@@ -250,7 +251,7 @@ pub fn run_cases(cases: &[Case], params: &ControllerParams, threads: usize) -> V
     out.into_iter().map(|r| r.1).collect()
 }
 
-/// A case of the whole workspace (issue 19, item 1): the headline plant (the arctan term
+/// A case of the whole workspace (README, "The whole workspace"): the headline plant (the arctan term
 /// ×0.01), a command far outside the Section IV envelope, judged over the last 10 s, from 2 s
 /// after the command's last jump.
 #[derive(Debug, Clone, Copy)]
@@ -291,8 +292,8 @@ fn sine_then_zero(t: f64) -> [f64; 2] {
     use std::f64::consts::PI;
     if t < 15.0 {
         [
-            8.0 * (2.0 * PI * t / 12.0).sin(),
-            -6.0 * (2.0 * PI * t / 9.0).sin(),
+            8.0 * math::sin(2.0 * PI * t / 12.0),
+            -6.0 * math::sin(2.0 * PI * t / 9.0),
         ]
     } else {
         [0.0, 0.0]

@@ -8,6 +8,7 @@
 
 use crate::hodnn::{HodnnController, Vec8};
 use crate::jet::JetN;
+use flexible_joint_common::math;
 use flexible_joint_common::rk4::rk4_step;
 use nalgebra::{Matrix2, Vector2};
 
@@ -78,9 +79,9 @@ pub struct ModelTerms {
 #[inline]
 pub fn logistic(v: f64) -> f64 {
     if v >= 0.0 {
-        1.0 / (1.0 + (-v).exp())
+        1.0 / (1.0 + math::exp(-v))
     } else {
-        let e = v.exp();
+        let e = math::exp(v);
         e / (1.0 + e)
     }
 }
@@ -98,7 +99,7 @@ impl Identifier {
     pub fn logistic_inputs(&self, x: &Vec8) -> [f64; 8] {
         let mut z = [0.0; 8];
         let first = if self.periodic_regressors {
-            let (s, c) = x[1].sin_cos();
+            let (s, c) = (math::sin(x[1]), math::cos(x[1]));
             z[0] = 0.5 * (1.0 + c);
             z[1] = 0.5 * (1.0 + s);
             2
@@ -445,7 +446,7 @@ mod tests {
         let mut id = HodnnParams::paper().identifier;
         id.kappa = HodnnParams::recommended().identifier.kappa;
         let mut x = Vec8::zeros();
-        x[6] = 4.0 * 3f64.ln();
+        x[6] = 4.0 * math::ln(3.0);
         x[7] = -1e6;
         let zs = id.logistic_inputs(&x);
         assert_eq!(zs[0], 0.5);
@@ -490,8 +491,8 @@ mod structured_tests {
         let g = id.flow(&turned, &u);
         assert!((f - g).amax() < 1e-9 * f.amax(), "{f} {g}");
         let z = id.logistic_inputs(&x);
-        assert!((z[0] - 0.5 * (1.0 + (-0.8f64).cos())).abs() < 1e-15);
-        assert!((z[1] - 0.5 * (1.0 + (-0.8f64).sin())).abs() < 1e-15);
+        assert!((z[0] - 0.5 * (1.0 + math::cos(-0.8))).abs() < 1e-15);
+        assert!((z[1] - 0.5 * (1.0 + math::sin(-0.8))).abs() < 1e-15);
         assert!((z[4] - logistic((1.0 - 0.3) / id.kappa[2])).abs() < 1e-15);
         // The same model with the Section IV structure is not invariant: the test can fail.
         let mut plain = id.clone();

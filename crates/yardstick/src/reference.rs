@@ -212,7 +212,7 @@ mod tests {
     };
 
     fn step_response(x: f64) -> f64 {
-        1.0 - (-x).exp() * (1.0 + x + 0.5 * x * x)
+        1.0 - libm::exp(-x) * (1.0 + x + 0.5 * x * x)
     }
 
     #[test]
@@ -250,7 +250,7 @@ mod tests {
         assert!((at0[0] - 0.3).abs() < 1e-15 && (at0[1] + 0.2).abs() < 1e-15);
         let t = 3.0;
         let got = r.at(t);
-        let free = (-2.0 * t).exp() * (1.0 + 2.0 * t + 2.0 * t * t);
+        let free = libm::exp(-2.0 * t) * (1.0 + 2.0 * t + 2.0 * t * t);
         let want = 0.3 * free + 1.25 * step_response(2.0 * t);
         assert!((got[0] - want).abs() < 1e-12);
         let mut from_zero = UserReference::new(
