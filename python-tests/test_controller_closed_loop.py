@@ -23,12 +23,19 @@ def test_headline_reading_meets_every_bar():
     assert [msg for msg in run.messages if msg[0] >= 1] == []  # not even a warning
 
 
-def test_disturbance_as_printed_holds_the_arm():
-    run = simulate(stop=40.0, plant_params={"disturbance.atan_gain": 1.0})
+def test_disturbance_as_printed_holds_the_arm_without_restart_or_saturation():
+    # The README's figures for the disturbance as printed (arctan term x1): the best measured,
+    # short of the targets RMS 0.01 / 0.02 rad and max 0.05 / 0.10 rad (README, "What the
+    # controller does"). The controller neither restarts nor clamps its reference and u is at
+    # +-u_max on at most 1 % of the samples.
+    run = simulate(stop=40.0, plant_params={"disturbance.atan_gain": 1.0}, order="jacobi")
     m = metrics(run)
     print(m)
     assert not m["diverged"] and np.all(np.isfinite(run.data))
-    assert m["worst_error"] < 1.0, m
+    assert not m["reference_moved"] and run.supervisor_actions == 0, m
+    assert m["saturated1"] <= 0.01 and m["saturated2"] <= 0.01, m
+    assert m["rms1"] <= 0.016 and m["rms2"] <= 0.052, m
+    assert m["max_after_settle1"] <= 0.11 and m["max_after_settle2"] <= 0.10, m
 
 
 @pytest.mark.parametrize("name,plant,controller", [

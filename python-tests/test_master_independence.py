@@ -34,10 +34,20 @@ def test_both_call_orders_give_the_same_loop_bit_for_bit():
     assert np.array_equal(gs.data, jacobi.data)
 
 
+# The headline under every master and step: RMS at most 0.002 / 0.004 rad (README, "Under any
+# master and any communication step").
+HEADLINE_RMS = (0.002, 0.004)
+
+
+def rms_within(m, bars=HEADLINE_RMS):
+    return m["rms1"] <= bars[0] and m["rms2"] <= bars[1]
+
+
 def test_both_call_orders_meet_the_headline_bars_over_40_s():
     (a, _), (b, _) = native("--order", "gauss-seidel"), native("--order", "jacobi")
     assert a == b
     assert within(a, 1.0), a
+    assert rms_within(a), a
 
 
 @pytest.mark.parametrize("step", ["0.00025", "0.0005", "0.001", "0.002", "0.0005:0.002", "0.004"])
@@ -47,6 +57,14 @@ def test_every_communication_step_up_to_the_longest_stays_within_twice_the_bars(
     assert m["status"] == "finished" and not m["diverged"]
     assert "Discard" not in log
     assert within(m, 2.0), m
+    assert rms_within(m), m
+
+
+def test_the_fmi3_fmus_under_fmpy_meet_the_headline_rms_in_both_orders():
+    for order in ("gauss-seidel", "jacobi"):
+        m = metrics(simulate(stop=40.0, plant_params={"disturbance.atan_gain": 0.01}, order=order,
+                             version=3))
+        assert within(m, 1.0) and rms_within(m), (order, m)
 
 
 def test_a_step_beyond_the_longest_served_is_refused_with_the_limit_named():

@@ -1,24 +1,26 @@
-"""The runs of the robustness study (tools/robustness_study.py, seed 2026, 500 runs: the plant's
-constants +-30 %, Jacobi half the time, random steps) that each of the two mechanisms behind its
-result rescues (docs/paper-notes.md, D19 and D20), run again through the FMUs with the native
-master, with and without the mechanism, so that reverting either is seen. Judged by the
-yardstick (python-tests/yardstick.py); neither run is within twice the bars (samples at +-u_max
-remain): what each mechanism buys is asserted, not a verdict it does not reach."""
+"""The robustness study's judgement on a handful of its runs (tools/robustness_study.py, seed
+2026, 500 runs: the plant's constants ±30 %, Jacobi half the time, random steps), run again
+through the FMUs with the native master and judged here by the yardstick: the figures and the
+verdicts are those the committed CSV (docs/figures/robustness.csv) and so the README say. The
+runs: the first of each communication step kind, and the first three the study puts outside
+twice the bars."""
 
 import json
+import math
 import subprocess
 import sys
 
 import pytest
 
 from fmusim import REPO
-from yardstick import BARS
+from yardstick import within
 
 sys.path.insert(0, str(REPO / "tools"))
 import robustness_study as study  # noqa: E402
 
 DIST = REPO / "dist"
 CASES = study.draw_cases(500, 2026, study.nominal_plant())
+ROWS = study.read_rows(REPO / "docs" / "figures" / "robustness.csv")
 
 
 def run(index, *changes):
@@ -30,29 +32,33 @@ def run(index, *changes):
                        capture_output=True, text=True, timeout=120)
     lines = [line for line in r.stdout.splitlines() if line.startswith("{")]
     assert lines, r.stderr[-2000:]
-    m = json.loads(lines[-1])
-    assert m["status"] == "finished", m["status"]
-    return m
+    return json.loads(lines[-1])
 
 
-# Arms lighter than Section IV's whose u chatters between +-u_max without the governor.
-@pytest.mark.parametrize("index", [346, 305])
-def test_the_governor_stops_the_chatter_of_an_arm_with_a_larger_input_gain(index):
+def chosen():
+    first_of_step = {}
+    for row in ROWS:
+        first_of_step.setdefault(row["step"], int(row["run"]))
+    outside = [int(r["run"]) for r in ROWS if not r["within_2x_bars"]][:3]
+    return sorted(set(first_of_step.values()) | set(outside))
+
+
+def test_the_csv_is_the_study_of_the_draws():
+    assert len(ROWS) == 500
+    for row, case in zip(ROWS, CASES):
+        assert int(row["run"]) == case["run"] and row["order"] == case["order"] and row["step"] == case["step"]
+    # The study judges some runs each way: its verdict is not a constant.
+    verdicts = {r["within_2x_bars"] for r in ROWS}
+    assert verdicts == {True, False}, verdicts
+
+
+@pytest.mark.parametrize("index", chosen())
+def test_a_run_of_the_study_gives_the_figures_and_the_verdict_the_csv_says(index):
+    row = ROWS[index]
     m = run(index)
-    off = run(index, "controller.governor.enabled=false")
-    assert not m["diverged"] and not off["diverged"]
-    chatter = lambda r: max(r["du_per_ms1"], r["du_per_ms2"])  # noqa: E731
-    limit = lambda r: max(r["saturated1"], r["saturated2"])  # noqa: E731
-    assert chatter(off) > 20 * BARS["du_per_ms"] and limit(off) > 0.5, off
-    assert chatter(m) < chatter(off) / 10 and limit(m) < 0.02, m
-
-
-# Runs in which a re-initialisation with the rates at 0 repeats every sample until the arm is
-# lost (--set controller.supervisor.reinit_rates=false on the whole study: the two that diverge;
-# which runs lose the arm so depends on the last bits of the models' arithmetic).
-@pytest.mark.parametrize("index", [189, 494])
-def test_rates_from_y_end_the_reinitialisation_loop(index):
-    m = run(index)
-    assert not m["diverged"] and m["supervisor_actions"] < 100, m
-    off = run(index, "controller.supervisor.reinit_rates=false")
-    assert off["diverged"] and off["supervisor_actions"] > 1000, off
+    assert m["status"] == row["status"] == "finished"
+    for key in ("rms1", "rms2", "max_after_settle1", "max_after_settle2", "saturated1", "saturated2",
+                "du_per_ms1", "du_per_ms2", "reference_stray1", "reference_stray2", "worst_error"):
+        assert math.isclose(m[key], row[key], rel_tol=1e-12, abs_tol=1e-15), (key, m[key], row[key])
+    assert m["supervisor_actions"] == row["supervisor_actions"]
+    assert within(m, 1.0) == row["within_bars"] and within(m, 2.0) == row["within_2x_bars"]

@@ -64,7 +64,8 @@ def test_a_run_with_a_tracking_restart_is_judged_outside():
     # tracking restart (supervisor.error_limit 0.1 rad) moves theta_d to the arm. Over the last
     # 10 s the arm tracks well, by either ruler, yet the run is outside: its reference moved.
     plant = dict(HEADLINE, **{"initial.theta1": 0.3, "initial.theta5": 0.3})
-    run = simulate(stop=20.0, plant_params=plant, controller_params={"reference.init_from_y": False})
+    run = simulate(stop=20.0, plant_params=plant, controller_params={"reference.init_from_y": False,
+                                                                 "supervisor.error_limit": 0.1})
     assert any("supervisor action" in m[2] and "tracking" in m[2] for m in run.messages), run.messages[:3]
     m = metrics(run, since=10.0)
     print(m)

@@ -273,6 +273,26 @@ def activity(rows):
     return text
 
 
+def outside_because(rows):
+    """What put the runs outside twice the bars, in words: how many fail each bar, and their
+    payload factors beside the study's."""
+    failures = [r for r in rows if not r["within_2x_bars"] and not r["diverged"]]
+    if not failures:
+        return ""
+    names = {"rms": "the RMS", "max_after_settle": "the max after 2 s", "saturated": "samples at ±u_max",
+             "du_per_ms": "abs(du) per ms"}
+    counts = []
+    for key, bar in BARS.items():
+        limit = bar if key == "saturated" else 2 * bar
+        n = sum(any(not r[f"{key}{j}"] <= limit for j in (1, 2)) for r in failures)
+        if n:
+            counts.append(f"{n} by {names[key]}")
+    heavy = sum(r["payload.factor"] >= 2.0 for r in failures)
+    share = np.mean([r["payload.factor"] >= 2.0 for r in rows])
+    return (f" Of the {len(failures)} runs outside (a run may miss more than one bar): {', '.join(counts)}; "
+            f"{heavy} of them have a payload factor of 2 or more (the study: {share:.0%} of its runs).")
+
+
 def summary(rows):
     """The lines the study prints: totals, the spread of the RMS, the failures by case."""
     failures = [r for r in rows if not r["within_2x_bars"]]
@@ -421,7 +441,8 @@ def readme_summary(rows, args):
         "controller moved its reference is outside): "
         f"**{sum(r['within_bars'] for r in rows)} runs within the bars, {len(rows) - len(failures)} within twice "
         f"the bars, {len(failures)} outside, {len(diverged)} diverged** (a link more than a turn from the "
-        f"reference); {activity(rows)}. The CSV of every run is `docs/figures/robustness.csv`.\n")
+        f"reference); {activity(rows)}.{outside_because(rows)} The CSV of every run is "
+        "`docs/figures/robustness.csv`.\n")
 
 
 def large_summary(rows, args):
