@@ -7,6 +7,7 @@ use flexible_joint_common::rng::SplitMix64;
 use flexible_joint_controller::reference::ReferenceSource;
 use flexible_joint_controller::{ControllerParams, Measurement, SampledController};
 use flexible_joint_loop::closed_loop::{reference_spec, Judged, BARS};
+use flexible_joint_loop::study;
 use flexible_joint_plant::{Plant, PlantParams};
 use flexible_joint_yardstick::{Figures, UserReference};
 
@@ -208,34 +209,14 @@ fn case_line(line: &str) -> Scenario {
             "--set" => {
                 let (k, v) = w[i + 1].split_once('=').unwrap();
                 let x: f64 = v.parse().unwrap();
-                let p = &mut s.plant;
-                let ix = |k: &str| -> usize {
-                    k[k.len() - 2..k.len() - 1].parse::<usize>().unwrap() - 1
-                };
                 match k {
-                    "plant.payload.factor" => p.payload.factor = x,
-                    "plant.payload.first_on" => p.payload.first_on = x,
-                    "plant.payload.duration" => p.payload.duration = x,
-                    "plant.payload.period" => p.payload.period = x,
-                    "plant.disturbance.sin_gain" => p.disturbance.sin_gain = x,
-                    "plant.disturbance.atan_gain" => p.disturbance.atan_gain = x,
-                    "plant.noise.seed" => p.noise.seed = x as i64,
-                    "plant.M.m11_const" => p.m11_const = x,
-                    "plant.M.m11_cos" => p.m11_cos = x,
-                    "plant.M.m12_cos" => p.m12_cos = x,
-                    "plant.M.m12_const" => p.m12_const = x,
-                    "plant.M.m22" => p.m22 = x,
-                    "plant.V.coefficient" => p.v_coeff = x,
                     "controller.reference.amplitude" => s.controller.reference.amplitude = x,
                     "controller.reference.period" => s.controller.reference.period = x,
-                    k if k.starts_with("plant.K1[") => p.k1[ix(k)] = x,
-                    k if k.starts_with("plant.K2[") => p.k2[ix(k)] = x,
-                    k if k.starts_with("plant.J[") => p.j[ix(k)] = x,
-                    k if k.starts_with("plant.F1[") => p.f1[ix(k)] = x,
-                    k if k.starts_with("plant.F2[") => p.f2[ix(k)] = x,
-                    k if k.starts_with("plant.B1[") => p.b1[ix(k)] = x,
-                    k if k.starts_with("plant.B2[") => p.b2[ix(k)] = x,
-                    _ => panic!("unknown --set {k}"),
+                    k => {
+                        let name = k.strip_prefix("plant.");
+                        let known = name.is_some_and(|n| study::set_plant(&mut s.plant, n, x));
+                        assert!(known, "unknown --set {k}");
+                    }
                 }
             }
             o => panic!("unknown option {o}"),
@@ -461,7 +442,7 @@ fn main() {
     }
     if let Some(idx) = names.first().and_then(|n| n.strip_prefix("csvcase:")) {
         let text = std::fs::read_to_string("docs/figures/robustness.csv").unwrap();
-        let cases = flexible_joint_loop::study::read_csv(&text).unwrap();
+        let cases = study::read_csv(&text).unwrap();
         let case = &cases[idx.parse::<usize>().unwrap()];
         let (_, c) = base(0.01);
         let mut p = c.clone();
@@ -473,10 +454,8 @@ fn main() {
             stop: 40.0,
             since: 0.0,
             steps: match case.steps {
-                flexible_joint_loop::study::Steps::Fixed(h) => Steps::Fixed(h),
-                flexible_joint_loop::study::Steps::Random { low, high, seed } => {
-                    Steps::Random(low, high, seed)
-                }
+                study::Steps::Fixed(h) => Steps::Fixed(h),
+                study::Steps::Random { low, high, seed } => Steps::Random(low, high, seed),
             },
             command: None,
         };
@@ -529,10 +508,10 @@ fn main() {
     }
     if names.first().map(String::as_str) == Some("csvstudy") {
         let text = std::fs::read_to_string(&names[1]).unwrap();
-        let cases = flexible_joint_loop::study::read_csv(&text).unwrap();
+        let cases = study::read_csv(&text).unwrap();
         let n: usize = knob("LIMIT").map_or(cases.len(), |v| v.parse().unwrap());
         let (_, c) = base(0.01);
-        let res = flexible_joint_loop::study::run_cases(&cases[..n], &c, 2);
+        let res = study::run_cases(&cases[..n], &c, 2);
         let w2 = res.iter().filter(|m| m.within(&BARS, 2.0)).count();
         let div = res.iter().filter(|m| m.diverged()).count();
         println!("{n} runs: within 2x {w2}, diverged {div}");

@@ -47,6 +47,23 @@ fn solve_ridge(a: &DMatrix<f64>, b: &DVector<f64>, lambda: f64) -> DVector<f64> 
         .unwrap_or_else(|| DVector::zeros(n))
 }
 
+/// The least-squares weights of rows 2 and 4 of joint `o`, their relative residuals put into
+/// `rel[o]` and `rel[2 + o]`.
+fn solve_rows(
+    a2: &DMatrix<f64>,
+    b2: &DVector<f64>,
+    a4: &DMatrix<f64>,
+    b4: &DVector<f64>,
+    o: usize,
+    rel: &mut [f64; 4],
+) -> (DVector<f64>, DVector<f64>) {
+    let w2 = solve_ridge(a2, b2, 1e-10);
+    let w4 = solve_ridge(a4, b4, 1e-10);
+    rel[o] = (a2 * &w2 - b2).norm() / b2.norm();
+    rel[2 + o] = (a4 * &w4 - b4).norm() / b4.norm();
+    (w2, w4)
+}
+
 /// The xorshift64* generator the fit draws its sample states with (its own, not the project's
 /// SplitMix64: the committed weights were drawn with it, and it keeps drawing them).
 struct Xorshift(u64);
@@ -161,10 +178,7 @@ pub fn fit_to_states(
             }
             b4[r] = d[6 + o];
         }
-        let w2 = solve_ridge(&a2, &b2, 1e-10);
-        let w4 = solve_ridge(&a4, &b4, 1e-10);
-        rel[o] = (&a2 * &w2 - &b2).norm() / b2.norm();
-        rel[2 + o] = (&a4 * &w4 - &b4).norm() / b4.norm();
+        let (w2, w4) = solve_rows(&a2, &b2, &a4, &b4, o, &mut rel);
         let fitted = &mut p.identifier;
         fitted.a[1][o] = w2[0];
         for k in 0..9 {
@@ -294,10 +308,7 @@ fn fit_structured(
             }
             b4[r] = d[6 + o];
         }
-        let w2 = solve_ridge(&a2, &b2, 1e-10);
-        let w4 = solve_ridge(&a4, &b4, 1e-10);
-        rel[o] = (&a2 * &w2 - &b2).norm() / b2.norm();
-        rel[2 + o] = (&a4 * &w4 - &b4).norm() / b4.norm();
+        let (w2, w4) = solve_rows(&a2, &b2, &a4, &b4, o, &mut rel);
         let fitted = &mut p.identifier;
         fitted.a[1][o] = w2[0];
         for q in 0..2 {
