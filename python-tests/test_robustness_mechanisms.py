@@ -3,8 +3,10 @@
 through the FMUs with the native master and judged here by the yardstick: the figures and the
 verdicts are those the committed CSV (docs/figures/robustness.csv) and so the README say. The
 runs: the first of each communication step kind, and the first three the study puts outside
-twice the bars."""
+twice the bars. Then the README's paragraphs against the committed CSVs of the 500-run and the
+10 000-run study, and the two runs of the 10 000 in which the supervisor acted."""
 
+import argparse
 import json
 import math
 import subprocess
@@ -23,9 +25,9 @@ CASES = study.draw_cases(500, 2026, study.nominal_plant())
 ROWS = study.read_rows(REPO / "docs" / "figures" / "robustness.csv")
 
 
-def run(index, *changes):
+def run(index, *changes, cases=CASES):
     assert study.COSIM.is_file(), "built by tools/test.sh (cargo build --release -p fmu-cosim)"
-    words = study.case_options(CASES[index])
+    words = study.case_options(cases[index])
     for change in changes:
         words += ["--set", change]
     r = subprocess.run([str(study.COSIM), "--dist", str(DIST), "--stop", "40", "--metrics", *words],
@@ -62,3 +64,43 @@ def test_a_run_of_the_study_gives_the_figures_and_the_verdict_the_csv_says(index
         assert math.isclose(m[key], row[key], rel_tol=1e-12, abs_tol=1e-15), (key, m[key], row[key])
     assert m["supervisor_actions"] == row["supervisor_actions"]
     assert within(m, 1.0) == row["within_bars"] and within(m, 2.0) == row["within_2x_bars"]
+
+
+def block(name):
+    text = (REPO / "README.md").read_text()
+    return text.split(f"<!-- {name}: begin -->\n", 1)[1].split(f"<!-- {name}: end -->", 1)[0]
+
+
+ARGS = argparse.Namespace(stop=40.0, master="native", set=[])
+
+
+def test_the_readme_says_what_the_committed_500_run_csv_says():
+    assert block("robustness") == study.readme_summary(ROWS, ARGS).rstrip("\n") + "\n"
+
+
+LARGE = study.read_rows(REPO / "docs" / "figures" / "robustness-10000.csv.gz")
+
+
+def test_the_10000_run_csv_is_the_study_of_its_draws_and_the_readme_and_listing_say_what_it_says():
+    cases = study.draw_cases(10000, 2026, study.nominal_plant())
+    assert len(LARGE) == len(cases) == 10000
+    for row, case in zip(LARGE, cases):
+        assert int(row["run"]) == case["run"] and row["order"] == case["order"] and row["step"] == case["step"]
+    # Its first 500 draws are the 500-run study's, and so are their figures.
+    for small, large in zip(ROWS, LARGE):
+        assert small == large, int(small["run"])
+    paragraph, listing = study.large_summary(LARGE, ARGS)
+    assert block("robustness-large") == paragraph.rstrip("\n") + "\n"
+    assert (REPO / "docs" / "robustness-10000.md").read_text() == listing
+    outside = [int(r["run"]) for r in LARGE if not r["within_2x_bars"]]
+    assert outside and all(f"| {k} |" in listing for k in outside)
+
+
+@pytest.mark.parametrize("index", [3240, 8308])
+def test_a_run_of_the_10000_where_the_supervisor_acted_gives_the_figures_the_csv_says(index):
+    row = LARGE[index]
+    m = run(index, cases=study.draw_cases(10000, 2026, study.nominal_plant()))
+    assert m["supervisor_actions"] == row["supervisor_actions"] >= 1
+    for key in ("rms1", "rms2", "max_after_settle1", "max_after_settle2", "worst_error"):
+        assert math.isclose(m[key], row[key], rel_tol=1e-12, abs_tol=1e-15), (key, m[key], row[key])
+    assert within(m, 2.0) == row["within_2x_bars"] is False

@@ -25,8 +25,9 @@ see nothing of this checkout, run the study as well.
 
 --write copies the CSV and the PNG to docs/figures/ and writes the summary into README.md (block
 `robustness`); --write-large (a study of 10 000 runs) keeps its CSV compressed as
-docs/figures/robustness-<runs>.csv.gz and writes its summary and the runs outside the bars into
-README.md (block `robustness-large`). --set changes a start value of every run (for measuring a
+docs/figures/robustness-<runs>.csv.gz, writes its summary into README.md (block
+`robustness-large`) and lists the runs outside twice the bars in docs/robustness-<runs>.md
+(--summarize-large CSV does so from the CSV of an earlier large study). --set changes a start value of every run (for measuring a
 mechanism reverted); --seed draws other cases (for tuning on draws other than those judged).
 """
 
@@ -243,7 +244,9 @@ def plot(rows, path):
 
 
 def read_rows(path):
-    with open(path) as f:
+    import gzip
+
+    with (gzip.open(path, "rt") if str(path).endswith(".gz") else open(path)) as f:
         rows = []
         for r in csv.DictReader(f):
             row = {}
@@ -336,10 +339,17 @@ def main():
     ap.add_argument("--write-large", action="store_true",
                     help="keep the CSV compressed in docs/figures/ and write the summary and the runs outside "
                          "into README.md (block robustness-large)")
+    ap.add_argument("--summarize-large", type=Path, metavar="CSV",
+                    help="only keep the CSV of an earlier large study (out/robustness/robustness.csv, or the kept "
+                         ".csv.gz) and rewrite the block robustness-large and its listing from it (its --master "
+                         "and --set given again)")
     ap.add_argument("--write-timing", action="store_true",
                     help="write the study's wall time and machine into README.md (block robustness-timing)")
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
+    if args.summarize_large:
+        write_large(args.summarize_large, read_rows(args.summarize_large), args)
+        return
     if args.replot:
         rows = read_rows(args.replot)
         plot(rows, args.out / "robustness.png")
@@ -408,13 +418,7 @@ def main():
     if args.write_timing:
         write_block(REPO / "README.md", "robustness-timing", timing)
     if args.write_large:
-        import gzip
-        import shutil
-
-        with open(csv_path, "rb") as f, gzip.open(REPO / "docs" / "figures" / f"robustness-{len(rows)}.csv.gz",
-                                                   "wb", mtime=0) as g:
-            shutil.copyfileobj(f, g)
-        write_block(REPO / "README.md", "robustness-large", large_summary(rows, args))
+        write_large(csv_path, rows, args)
     if args.write:
         import shutil
 
@@ -446,12 +450,20 @@ def readme_summary(rows, args):
 
 
 def large_summary(rows, args):
-    """The README paragraph of a large study, with the runs outside twice the bars."""
+    """The README paragraph of a large study and the document that lists every run outside twice
+    the bars (docs/robustness-<runs>.md): (paragraph, document)."""
     failures = [r for r in rows if not r["within_2x_bars"]]
     changes = f" with {', '.join(args.set)}" if args.set else ""
-    lines = [f"{len(rows)} runs drawn as above (`.venv/bin/python tools/robustness_study.py --master {args.master} "
-             f"--runs {len(rows)} --write-large`{changes}; every run in "
-             f"`docs/figures/robustness-{len(rows)}.csv.gz`): {summary(rows)[0]}.", ""]
+    command = (f"`.venv/bin/python tools/robustness_study.py --master {args.master} --runs {len(rows)} "
+               f"--write-large`{changes}")
+    listing = f"docs/robustness-{len(rows)}.md"
+    paragraph = (f"{len(rows)} runs drawn as above ({command}; every run in "
+                 f"`docs/figures/robustness-{len(rows)}.csv.gz`, every run outside twice the bars in "
+                 f"`{listing}`): {summary(rows)[0]}.{outside_because(rows)}\n")
+    lines = [f"# The {len(rows)}-run robustness study: the runs outside twice the bars", "",
+             f"Written by {command}, with the draws, the bars and the ruler of the README's robustness "
+             f"study; every run is in `docs/figures/robustness-{len(rows)}.csv.gz`. {summary(rows)[0]}.",
+             ""]
     if failures:
         lines += ["| run | outside because | order, step | payload | RMS j1 / j2 (rad) | max after 2 s (rad) "
                   "| at ±u_max | abs(du) per ms (N·m) | θd strayed (rad) |", "|---|---|---|---|---|---|---|---|---|"]
@@ -463,7 +475,26 @@ def large_summary(rows, args):
                          f"{r['rms1']:.4f} / {r['rms2']:.4f} | {r['max_after_settle1']:.3f} / {r['max_after_settle2']:.3f} | "
                          f"{r['saturated1']:.1%} / {r['saturated2']:.1%} | {r['du_per_ms1']:.3f} / {r['du_per_ms2']:.3f} | "
                          f"{r['reference_stray1']:.3g} / {r['reference_stray2']:.3g} |")
-    return "\n".join(lines) + "\n"
+    return paragraph, "\n".join(lines) + "\n"
+
+
+def write_large(csv_path, rows, args):
+    """The CSV kept compressed (docs/figures/robustness-<runs>.csv.gz, the same bytes for the same
+    CSV), the README block robustness-large and the listing of the runs outside."""
+    import gzip
+    import shutil
+
+    kept = REPO / "docs" / "figures" / f"robustness-{len(rows)}.csv.gz"
+    if Path(csv_path).resolve() != kept.resolve():
+        with open(csv_path, "rb") as f, open(kept, "wb") as raw, \
+                gzip.GzipFile(filename="", mode="wb", fileobj=raw, mtime=0) as g:
+            shutil.copyfileobj(f, g)
+        print(f"wrote {kept}")
+    paragraph, listing = large_summary(rows, args)
+    write_block(REPO / "README.md", "robustness-large", paragraph)
+    path = REPO / "docs" / f"robustness-{len(rows)}.md"
+    path.write_text(listing)
+    print(f"wrote {path}")
 
 
 if __name__ == "__main__":
