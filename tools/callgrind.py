@@ -33,9 +33,15 @@ PARTS = [
     ("· · the Jacobian ∂Ĥ/∂x̂, analytic", "output_derivative_jacobian_at"),
     ("· backstepping (8) on Taylor jets and the adaptation (9) (`HodnnController::control`)",
      "flexible_joint_controller::hodnn::HodnnController::control"),
+    ("· · the chain of (8), three times: at the u held and at the two perturbed u of the Newton step "
+     "(`derivative_mode` = 1) (`virtual_controls`)",
+     "flexible_joint_controller::backstepping::<impl flexible_joint_controller::hodnn::HodnnController>"
+     "::virtual_controls"),
+    ("· · · the model trajectory's jets and the terms f̂, ĝ on them (`Identifier::trajectory_and_terms`)",
+     "flexible_joint_controller::identifier::Identifier::trajectory_and_terms"),
     ("· the logistic regressors' inputs, at every RK4 stage (`Identifier::logistic_inputs`)",
      "flexible_joint_controller::identifier::Identifier::logistic_inputs"),
-    ("· `exp` of libm (the logistic regressors)", "./math/./w_exp_template.c:exp@@GLIBC_2.29"),
+    ("· `exp` of the libm crate (the logistic regressors)", "libm::math::exp::exp"),
     ("plant `fmi2DoStep`: RK4, deadzone, backlash, noise (`Plant::step`)",
      "flexible_joint_plant::dynamics::Plant::step"),
 ]
