@@ -115,45 +115,26 @@ unsafe extern "C" fn free_instance(c: Fmi2Component) {
     (a.functions.free_instance)(a.instance)
 }
 
-unsafe extern "C" fn get_real(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    values: *mut Fmi2Real,
-) -> Fmi2Status {
-    let a = adapter(c);
-    (a.functions.get_float64)(a.instance, vr, n, values, n)
+/// An FMI 2.0 get or set of values whose FMI 3.0 counterpart takes the same values: the one
+/// call, with as many values as value references.
+macro_rules! forward_values {
+    ($name:ident, $pointer:ty, $fmi3:ident) => {
+        unsafe extern "C" fn $name(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            n: usize,
+            values: $pointer,
+        ) -> Fmi2Status {
+            let a = adapter(c);
+            (a.functions.$fmi3)(a.instance, vr, n, values, n)
+        }
+    };
 }
 
-unsafe extern "C" fn get_integer(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    values: *mut Fmi2Integer,
-) -> Fmi2Status {
-    let a = adapter(c);
-    (a.functions.get_int32)(a.instance, vr, n, values, n)
-}
-
-unsafe extern "C" fn set_real(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    values: *const Fmi2Real,
-) -> Fmi2Status {
-    let a = adapter(c);
-    (a.functions.set_float64)(a.instance, vr, n, values, n)
-}
-
-unsafe extern "C" fn set_integer(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    values: *const Fmi2Integer,
-) -> Fmi2Status {
-    let a = adapter(c);
-    (a.functions.set_int32)(a.instance, vr, n, values, n)
-}
+forward_values!(get_real, *mut Fmi2Real, get_float64);
+forward_values!(get_integer, *mut Fmi2Integer, get_int32);
+forward_values!(set_real, *const Fmi2Real, set_float64);
+forward_values!(set_integer, *const Fmi2Integer, set_int32);
 
 unsafe extern "C" fn set_boolean(
     c: Fmi2Component,
@@ -209,9 +190,7 @@ pub unsafe fn bind(
     macro_rules! symbol {
         ($name:literal, $type:ty) => {
             // SAFETY: the FMI 3.0 standard fixes the symbol's C signature.
-            *library
-                .get::<$type>(concat!($name, "\0").as_bytes())
-                .map_err(|e| format!("{}: missing symbol {}: {e}", file.display(), $name))?
+            crate::fmu::lookup::<$type>(library, file, $name)?
         };
     }
     let instantiate = symbol!("fmi3InstantiateCoSimulation", Fmi3InstantiateCoSimulationFn);

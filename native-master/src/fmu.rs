@@ -373,6 +373,21 @@ impl Drop for Fmu {
     }
 }
 
+/// The function `name` of `library`, or an error naming the file and the symbol.
+///
+/// # Safety
+/// `T` is the C signature the FMI standard fixes for `name`.
+pub(crate) unsafe fn lookup<T: Copy>(
+    library: &libloading::Library,
+    file: &Path,
+    name: &str,
+) -> Result<T, String> {
+    library
+        .get::<T>(name.as_bytes())
+        .map(|symbol| *symbol)
+        .map_err(|e| format!("{}: missing symbol {name}: {e}", file.display()))
+}
+
 /// Looks up the FMI 2.0 functions in `library` and instantiates the FMU for co-simulation.
 fn fmi2_instantiate(
     library: &libloading::Library,
@@ -385,8 +400,7 @@ fn fmi2_instantiate(
     macro_rules! symbol {
         ($name:literal, $type:ty) => {
             // SAFETY: the FMI 2.0 standard fixes the symbol's C signature.
-            *unsafe { library.get::<$type>(concat!($name, "\0").as_bytes()) }
-                .map_err(|e| format!("{}: missing symbol {}: {e}", file.display(), $name))?
+            unsafe { lookup::<$type>(library, file, $name)? }
         };
     }
     let instantiate = symbol!("fmi2Instantiate", Fmi2InstantiateFn);

@@ -144,43 +144,13 @@ fn scenario(name: &str) -> Scenario {
             s.stop = 42.0;
             s.since = 32.0;
         }
-        "step3" => external(&mut s, 20.0, 10.0, Box::new(|_| [3.0, -3.0])),
+        "step3" => external(&mut s, 20.0, 10.0, Box::new(study::step_3)),
         h if h.starts_with("step") => {
             let a: f64 = h[4..].parse().unwrap();
             external(&mut s, 20.0, 10.0, Box::new(move |_| [a, -a]))
         }
-        "ramp" => external(
-            &mut s,
-            32.0,
-            22.0,
-            Box::new(|t| {
-                let top = 4.0 * std::f64::consts::PI;
-                let r = if t < 10.0 {
-                    top * t / 10.0
-                } else if t < 20.0 {
-                    top * (20.0 - t) / 10.0
-                } else {
-                    0.0
-                };
-                [r, 0.0]
-            }),
-        ),
-        "sine" => external(
-            &mut s,
-            30.0,
-            20.0,
-            Box::new(|t| {
-                use std::f64::consts::PI;
-                if t < 15.0 {
-                    [
-                        8.0 * (2.0 * PI * t / 12.0).sin(),
-                        -6.0 * (2.0 * PI * t / 9.0).sin(),
-                    ]
-                } else {
-                    [0.0, 0.0]
-                }
-            }),
-        ),
+        "ramp" => external(&mut s, 32.0, 22.0, Box::new(study::two_turns)),
+        "sine" => external(&mut s, 30.0, 20.0, Box::new(study::sine_then_zero)),
         _ => panic!("unknown scenario {head}"),
     }
     s

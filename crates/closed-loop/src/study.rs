@@ -265,7 +265,8 @@ pub struct WorkspaceCase {
     pub since: f64,
 }
 
-fn step_3(_: f64) -> [f64; 2] {
+/// The step command (3, −3) rad.
+pub fn step_3(_: f64) -> [f64; 2] {
     [3.0, -3.0]
 }
 
@@ -274,7 +275,7 @@ fn no_command(_: f64) -> [f64; 2] {
 }
 
 /// θ1 up a ramp of two turns in 10 s and back in 10 s, θ2 held at 0.
-fn two_turns(t: f64) -> [f64; 2] {
+pub fn two_turns(t: f64) -> [f64; 2] {
     let top = 4.0 * std::f64::consts::PI;
     let r = if t < 10.0 {
         top * t / 10.0
@@ -288,7 +289,7 @@ fn two_turns(t: f64) -> [f64; 2] {
 
 /// 8 sin(2πt/12), −6 sin(2πt/9) rad for 15 s, then 0 (python-tests/closed_loop.py's
 /// `sine_then_zero`).
-fn sine_then_zero(t: f64) -> [f64; 2] {
+pub fn sine_then_zero(t: f64) -> [f64; 2] {
     use std::f64::consts::PI;
     if t < 15.0 {
         [

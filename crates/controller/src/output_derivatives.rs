@@ -117,6 +117,11 @@ impl Identifier {
             hess[(7, 7)] = w[8] * ddz[7];
             d_f2_dot[p] = hess * flow + a.tr_mul(&a.row(2 + p).transpose());
         }
+        self.jacobian_rows(&a, &d_f2_dot)
+    }
+    /// The rows of ∂Ĥ/∂x̂ for each output o (ζ, F1, −a1 ζ̇ + ĝ1 F2, −a1 ζ̈ + ĝ1 Ḟ2) from
+    /// A = ∂F/∂x and ∂Ḟ2p/∂x, whichever model F is.
+    fn jacobian_rows(&self, a: &Mat8, d_f2_dot: &[Vec8; 2]) -> Mat8 {
         let mut j = Mat8::zeros();
         for o in 0..2 {
             let a1 = self.a[0][o];
@@ -271,19 +276,7 @@ impl Identifier {
         for p in 0..2 {
             d_f2_dot[p] = hess[p] * flow + a.tr_mul(&a.row(2 + p).transpose());
         }
-        let mut j = Mat8::zeros();
-        for o in 0..2 {
-            let a1 = self.a[0][o];
-            let g1 = self.theta_g[0][o];
-            let r1 = a.row(o).transpose();
-            let r2 = r1 * -a1 + a.row(2).transpose() * g1[0] + a.row(3).transpose() * g1[1];
-            let r3 = r2 * -a1 + d_f2_dot[0] * g1[0] + d_f2_dot[1] * g1[1];
-            j[(4 * o, o)] = 1.0;
-            j.set_row(4 * o + 1, &r1.transpose());
-            j.set_row(4 * o + 2, &r2.transpose());
-            j.set_row(4 * o + 3, &r3.transpose());
-        }
-        j
+        self.jacobian_rows(&a, &d_f2_dot)
     }
     /// Jacobian ∂Ĥ/∂x̂ by central differences of the exact map, step hj (the cross-check of
     /// the analytic [`Identifier::output_derivative_jacobian`]).
