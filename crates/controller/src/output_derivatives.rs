@@ -66,14 +66,8 @@ impl Identifier {
         }
         let flow = self.flow_at(x, z, u);
         // A = ∂F/∂x.
-        let mut a = Mat8::zeros();
+        let mut a = self.linear_rows();
         for o in 0..2 {
-            a[(o, o)] = -self.a[0][o];
-            a[(4 + o, 4 + o)] = -self.a[2][o];
-            for p in 0..2 {
-                a[(o, 2 + p)] = self.theta_g[0][o][p];
-                a[(4 + o, 6 + p)] = self.theta_g[2][o][p];
-            }
             // F4o = −a4o x4o + θh4oᵀ [z_o, z_(2+o), z_(4+o), z_(6+o)] + θg4 u
             a[(6 + o, 6 + o)] = -self.a[3][o];
             for k in 0..4 {
@@ -118,6 +112,20 @@ impl Identifier {
             d_f2_dot[p] = hess * flow + a.tr_mul(&a.row(2 + p).transpose());
         }
         self.jacobian_rows(&a, &d_f2_dot)
+    }
+    /// A = ∂F/∂x with the rows of the linear links of the chain filled in (F1o = −a1o x1o +
+    /// θh1o + ĝ1 x2, F3o = −a3o x3o + θh3o + ĝ3 x4), rows 2, 3, 6, 7 zero.
+    fn linear_rows(&self) -> Mat8 {
+        let mut a = Mat8::zeros();
+        for o in 0..2 {
+            a[(o, o)] = -self.a[0][o];
+            a[(4 + o, 4 + o)] = -self.a[2][o];
+            for p in 0..2 {
+                a[(o, 2 + p)] = self.theta_g[0][o][p];
+                a[(4 + o, 6 + p)] = self.theta_g[2][o][p];
+            }
+        }
+        a
     }
     /// The rows of ∂Ĥ/∂x̂ for each output o (ζ, F1, −a1 ζ̇ + ĝ1 F2, −a1 ζ̈ + ĝ1 Ḟ2) from
     /// A = ∂F/∂x and ∂Ḟ2p/∂x, whichever model F is.
@@ -198,15 +206,9 @@ impl Identifier {
         };
         let (w1, w2) = (x[2], x[3]);
         let cor = [w1 * w1, w1 * w2, w2 * w2];
-        let mut a = Mat8::zeros();
+        let mut a = self.linear_rows();
         let mut hess = [Mat8::zeros(), Mat8::zeros()];
         for o in 0..2 {
-            a[(o, o)] = -self.a[0][o];
-            a[(4 + o, 4 + o)] = -self.a[2][o];
-            for p in 0..2 {
-                a[(o, 2 + p)] = self.theta_g[0][o][p];
-                a[(4 + o, 6 + p)] = self.theta_g[2][o][p];
-            }
             // F4o = −a4o x4o + θh4oᵀ [z_o, z_(2+o), z_(4+o), z_(6+o)] + k4o (x1o − x3o)
             //       + b4o x2o + (ĝ4 u)_o
             let w4 = &self.theta_h4[o];
