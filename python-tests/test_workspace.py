@@ -25,13 +25,6 @@ def test_every_case_of_the_workspace_is_within_twice_the_bars_unclamped(case, st
 def test_the_judgement_can_fail_a_case():
     # The same case with the reference limit of the earlier default (2 rad) switched on: the
     # command is clamped, θd leaves the user's reference and the arm stops 1 rad short.
-    import workspace
-
-    params, command, stop, since = CASES["step command (3, −3) rad"]
-    CASES["clamped"] = (dict(params, **{"reference.limit": 2.0}), command, stop, since)
-    try:
-        run, m = run_case("clamped")
-    finally:
-        del workspace.CASES["clamped"]
+    run, m = run_case("step command (3, −3) rad", changes={"reference.limit": 2.0})
     assert m["reference_moved"] and not within(m, 2.0), m
     assert 0.9 < m["rms1"] < 1.1, m

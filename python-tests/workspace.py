@@ -37,9 +37,10 @@ CASES = {
 }
 
 
-def run_case(name, step=0.001, order="jacobi", version=2):
-    """The run and its figures (yardstick.judge from the case's judging time on)."""
+def run_case(name, step=0.001, order="jacobi", version=2, changes=None):
+    """The run and its figures (yardstick.judge from the case's judging time on); `changes`: more
+    start values of the controller."""
     params, command, stop, since = CASES[name]
-    run = simulate(stop=stop, step=step, plant_params=dict(HEADLINE), controller_params=dict(params),
+    run = simulate(stop=stop, step=step, plant_params=dict(HEADLINE), controller_params={**params, **(changes or {})},
                    command=command, order=order, version=version)
     return run, metrics(run, since=since)

@@ -27,8 +27,9 @@ see nothing of this checkout, run the study as well.
 `robustness`); --write-large (a study of 10 000 runs) keeps its CSV compressed as
 docs/figures/robustness-<runs>.csv.gz, writes its summary into README.md (block
 `robustness-large`) and lists the runs outside twice the bars in docs/robustness-<runs>.md
-(--summarize-large CSV does so from the CSV of an earlier large study). --set changes a start value of every run (for measuring a
-mechanism reverted); --seed draws other cases (for tuning on draws other than those judged).
+(--summarize-large CSV does so from the CSV of an earlier large study). --set changes a start
+value of every run (for measuring a mechanism reverted); --seed draws other cases (for tuning on
+draws other than those judged).
 """
 
 import argparse
