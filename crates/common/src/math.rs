@@ -31,6 +31,13 @@ pub fn cos(x: f64) -> f64 {
     libm::cos(x)
 }
 
+/// (sin(x), cos(x)), x in radians: one argument reduction for both, the same bits as [`sin`]
+/// and [`cos`].
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    libm::sincos(x)
+}
+
 /// tan(x), x in radians.
 #[inline]
 pub fn tan(x: f64) -> f64 {
@@ -124,5 +131,33 @@ mod tests {
         // multiplication rounds away.
         let e = f64::EPSILON;
         assert_eq!(mul_add(1.0 + e, 1.0 - e, -1.0), -e * e);
+    }
+
+    #[test]
+    fn sin_cos_gives_the_bits_of_sin_and_cos() {
+        // Tiny, small, reduced (medium and large) arguments, both signs, and the non-finite.
+        let mut x = 1e-12;
+        while x < 1e9 {
+            for v in [x, -x, x * 1.37, -x * 2.91] {
+                let (s, c) = sin_cos(v);
+                assert_eq!(
+                    (s.to_bits(), c.to_bits()),
+                    (sin(v).to_bits(), cos(v).to_bits()),
+                    "{v}"
+                );
+            }
+            x *= 1.618;
+        }
+        for v in [0.0, -0.0, 2.0f64.powi(-27) * 1.5, f64::INFINITY, f64::NAN] {
+            let (s, c) = sin_cos(v);
+            assert!(
+                s.to_bits() == sin(v).to_bits() || s.is_nan() && sin(v).is_nan(),
+                "{v}"
+            );
+            assert!(
+                c.to_bits() == cos(v).to_bits() || c.is_nan() && cos(v).is_nan(),
+                "{v}"
+            );
+        }
     }
 }

@@ -99,7 +99,7 @@ impl Identifier {
     pub fn logistic_inputs(&self, x: &Vec8) -> [f64; 8] {
         let mut z = [0.0; 8];
         let first = if self.periodic_regressors {
-            let (s, c) = (math::sin(x[1]), math::cos(x[1]));
+            let (s, c) = math::sin_cos(x[1]);
             z[0] = 0.5 * (1.0 + c);
             z[1] = 0.5 * (1.0 + s);
             2
