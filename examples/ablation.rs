@@ -249,6 +249,12 @@ fn main() {
             "8",
             |p| p.hodnn.backstepping.derivative_mode = DerivativeMode::ModelFlowPrevU,
         ),
+        (
+            "C3",
+            "the Jacobian of that Newton step at every sample (`newton_period` = 1)",
+            "8",
+            |p| p.hodnn.backstepping.newton_period = 1,
+        ),
     ];
     let write = args.iter().any(|a| a == "--write");
     let study_head = match &cases {

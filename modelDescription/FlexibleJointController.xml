@@ -204,6 +204,8 @@
                  description="Cross term of eq. (8): 0 = g_(i-1)U e_(i-1) as printed, 1 = g^_(i-1)^T e_(i-1), 2 = none"/>
         <Integer name="backstepping.derivative_mode" start="1" min="0" max="1"
                  description="How the derivatives of the virtual controls in eq. (8) are formed (the paper does not say): 0 = exact along the model flow with the previous u, 1 = the same with one Newton step on the algebraic loop in u"/>
+        <Integer name="backstepping.newton_period" start="10" min="1" max="1000"
+                 description="With backstepping.derivative_mode = 1: recompute the Jacobian of the Newton step (two more evaluations of the chain of eq. (8)) every this many samples and hold it in between, a chord method (1 = every sample; see docs/performance.md)"/>
         <Boolean name="backstepping.vsc_enabled" start="false" paper="true" deviation="D7"
                  description="Smooth variable structure terms K^T phi of eq. (8) and their adaptation (9)"/>
         <Real name="backstepping.reference_jerk_tau" unit="s" start="0.0116" paper="0" deviation="D8" min="0"

@@ -48,6 +48,10 @@ flexible_joint_common::codec_struct! {
         pub g_upper: [[[f64; 2]; 2]; 3],
         pub cross_term: CrossTerm,
         pub derivative_mode: DerivativeMode,
+        /// With `derivative_mode` = 1: the Jacobian ∂Φ/∂u of the Newton step (two more
+        /// evaluations of the chain) recomputed every this many samples, held in between
+        /// (1 = every sample).
+        pub newton_period: u64,
         /// The smooth VSC terms K_ioᵀ φ̄_io and their adaptation (9) (Section IV: on).
         pub vsc_enabled: bool,
         /// Time constant τj (s) of a critically damped 2nd-order filter applied to the reference
@@ -273,7 +277,7 @@ impl HodnnController {
 
     /// Actual control u of (8), with the chosen treatment of the u-dependence of x4d.
     /// Returns u, the chain of (8) it came from and the u held in that chain's model flow.
-    pub(crate) fn control_law(&self, z0: &[f64; 8]) -> (Vector2<f64>, Chain, Vector2<f64>) {
+    pub(crate) fn control_law(&mut self, z0: &[f64; 8]) -> (Vector2<f64>, Chain, Vector2<f64>) {
         let u0 = self.model_input();
         let u0 = if u0[0].is_finite() && u0[1].is_finite() {
             u0
@@ -286,15 +290,21 @@ impl HodnnController {
         let u = match self.params.backstepping.derivative_mode {
             DerivativeMode::ModelFlowPrevU => phi0,
             DerivativeMode::ModelFlowSolve => {
-                let du = 1e-3;
-                let mut d = Matrix2::zeros();
-                for c in 0..2 {
-                    let mut up = u0;
-                    up[c] += du;
-                    let col = (control(&self.virtual_controls(z0, &up)) - phi0) / du;
-                    d.set_column(c, &col);
+                let period = self.params.backstepping.newton_period.max(1);
+                if self.newton_age == 0 || self.newton_age >= period {
+                    let du = 1e-3;
+                    let mut d = Matrix2::zeros();
+                    for c in 0..2 {
+                        let mut up = u0;
+                        up[c] += du;
+                        let col = (control(&self.virtual_controls(z0, &up)) - phi0) / du;
+                        d.set_column(c, &col);
+                    }
+                    self.newton_inverse = (Matrix2::identity() - d).try_inverse();
+                    self.newton_age = 0;
                 }
-                match (Matrix2::identity() - d).try_inverse() {
+                self.newton_age += 1;
+                match self.newton_inverse {
                     Some(m) => u0 + m * (phi0 - u0),
                     None => phi0,
                 }
@@ -362,5 +372,63 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_newton_jacobian_is_held_for_its_period_and_renewed_after_a_reinitialisation() {
+        // derivative_mode 1 with newton_period = 3: the Jacobian of u = Φ(u) is computed at the
+        // 1st, 4th and 7th control and held in between (x̂ moves every control, so a fresh one
+        // would differ); a re-initialisation of the supervisor makes the next control compute it.
+        // With newton_period = 1 every control computes it: the u of the held and the fresh
+        // Jacobian differ, and both solve the same loop to first order.
+        let mut p = HodnnParams::recommended();
+        assert_eq!(
+            p.backstepping.derivative_mode,
+            DerivativeMode::ModelFlowSolve
+        );
+        p.backstepping.newton_period = 3;
+        let mut held = HodnnController::new(p.clone(), 1e-3, 15.0);
+        p.backstepping.newton_period = 1;
+        let mut fresh = HodnnController::new(p, 1e-3, 15.0);
+        let mut inverses = vec![];
+        for k in 0..7 {
+            for c in [&mut held, &mut fresh] {
+                c.x_hat = Vec8::from_column_slice(&[
+                    0.1 * k as f64,
+                    -0.05 * k as f64,
+                    0.4,
+                    -0.3,
+                    0.1 * k as f64 + 0.02,
+                    -0.05 * k as f64,
+                    0.5 + 0.2 * k as f64,
+                    -0.2,
+                ]);
+                c.reference = [[0.1 * k as f64, 0.4, 0.0, 0.0, 0.0], [0.0; 5]];
+                c.u_applied = Vector2::new(0.3 * k as f64, -0.1);
+            }
+            let z0 = held.identifier.logistic_inputs(&held.x_hat);
+            let (u_held, ..) = held.control_law(&z0);
+            let (u_fresh, ..) = fresh.control_law(&z0);
+            inverses.push(held.newton_inverse.expect("invertible"));
+            assert_eq!(fresh.newton_age, 1, "a fresh Jacobian at every control");
+            if k % 3 == 0 {
+                assert_eq!(u_held, u_fresh, "control {k} computes the Jacobian");
+            } else {
+                assert_eq!(inverses[k], inverses[k - 1], "control {k} holds it");
+                assert_ne!(
+                    u_held, u_fresh,
+                    "control {k}: the held Jacobian is not the fresh one"
+                );
+            }
+        }
+        assert_ne!(inverses[3], inverses[2]);
+        assert_ne!(inverses[6], inverses[5]);
+        held.reinitialize_from([0.2, -0.1]);
+        assert_eq!(held.newton_age, 0);
+        let z0 = held.identifier.logistic_inputs(&held.x_hat);
+        fresh.x_hat = held.x_hat;
+        fresh.reference = held.reference;
+        fresh.u_applied = held.u_applied;
+        assert_eq!(held.control_law(&z0).0, fresh.control_law(&z0).0);
     }
 }

@@ -36,7 +36,7 @@ use crate::governor::{GovernorParams, GovernorState};
 use crate::identifier::Identifier;
 use crate::observer::{extended_chain_gain, observer_chain_gain, LogisticCache, ObserverParams};
 use crate::supervisor::SupervisorParams;
-use nalgebra::{SMatrix, SVector, Vector2, Vector4};
+use nalgebra::{Matrix2, SMatrix, SVector, Vector2, Vector4};
 
 pub type Vec8 = SVector<f64, 8>;
 pub type Mat8 = SMatrix<f64, 8, 8>;
@@ -107,6 +107,10 @@ flexible_joint_common::codec_struct! {
         /// The Jacobian ∂Ĥ/∂x̂ of the last refresh and the samples since (see `jacobian_period`).
         pub(crate) jacobian: Mat8,
         pub(crate) jacobian_age: u64,
+        /// (I − ∂Φ/∂u)⁻¹ of the Newton step on u = Φ(u) of the last refresh (`None`: singular)
+        /// and the samples since (see `backstepping.newton_period`).
+        pub(crate) newton_inverse: Option<Matrix2<f64>>,
+        pub(crate) newton_age: u64,
         /// Per joint, [θd, θ̇d, θ̈d, θd⁽³⁾, θd⁽⁴⁾] at the present sample (from the caller).
         pub(crate) reference: [[f64; 5]; 2],
         /// Per joint, the smoothed reference jerk and its derivative (see `reference_jerk_tau`).
@@ -153,6 +157,8 @@ impl HodnnController {
             xi_resets: 0,
             jacobian: Mat8::zeros(),
             jacobian_age: 0,
+            newton_inverse: None,
+            newton_age: 0,
             reference: [[0.0; 5]; 2],
             jerk_filter: [[0.0; 2]; 2],
             observer_gain,

@@ -121,6 +121,7 @@ impl HodnnController {
         self.xi = self.x_hat;
         self.w_hat = Vector2::zeros();
         self.jacobian_age = 0;
+        self.newton_age = 0;
         self.logistic_cache = LogisticCache::empty();
         self.diag.singular_jacobian_at = None;
     }
@@ -130,6 +131,7 @@ impl HodnnController {
         self.identifier = self.identifier0.clone();
         self.k_vsc = [[[0.0; 5]; 2]; 4];
         self.jacobian_age = 0;
+        self.newton_age = 0;
     }
 
     /// The observer correction of (7) at a sample instant with the measurement y, after a model
