@@ -71,6 +71,7 @@ fn knobs(c: &mut ControllerParams) {
                 }
                 "poles_abs" => h.observer.poles = [f(0), f(1), f(2), f(3)],
                 "slew" => c.u_slew_rate = f(0),
+                "umax" => c.u_max = f(0),
                 "dpole" => h.observer.disturbance_pole = f(0),
                 "spring" => h.identifier.spring_deflection = b,
                 "periodic" => h.identifier.periodic_regressors = b,
