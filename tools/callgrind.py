@@ -4,10 +4,12 @@ the inclusive instruction counts of the model's parts are divided by the number 
 steps. Prints a Markdown table and, with --write, puts it into docs/performance.md between the
 markers `<!-- callgrind: begin -->` and `<!-- callgrind: end -->`.
 
-    .venv/bin/python tools/callgrind.py [--write]     (needs valgrind; 10 s)
+    .venv/bin/python tools/callgrind.py [--before REV] [--write]     (needs valgrind; 10 s, with
+    --before REV also that revision's FMUs, built in a temporary worktree)
 """
 
 import argparse
+import os
 import re
 import subprocess
 import sys
@@ -33,8 +35,8 @@ PARTS = [
     ("· · the Jacobian ∂Ĥ/∂x̂, analytic", "output_derivative_jacobian_at"),
     ("· backstepping (8) on Taylor jets and the adaptation (9) (`HodnnController::control`)",
      "flexible_joint_controller::hodnn::HodnnController::control"),
-    ("· · the chain of (8), three times: at the u held and at the two perturbed u of the Newton step "
-     "(`derivative_mode` = 1) (`virtual_controls`)",
+    ("· · the chain of (8): at the u held, and every tenth sample at the two perturbed u of the "
+     "Newton step's Jacobian (`derivative_mode` = 1, `newton_period` = 10) (`virtual_controls`)",
      "flexible_joint_controller::backstepping::<impl flexible_joint_controller::hodnn::HodnnController>"
      "::virtual_controls"),
     ("· · · the model trajectory's jets and the terms f̂, ĝ on them (`Identifier::trajectory_and_terms`)",
@@ -47,18 +49,15 @@ PARTS = [
 ]
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--write", action="store_true", help="write the table into docs/performance.md")
-    args = ap.parse_args()
-    subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack"], cwd=REPO, check=True)
-    subprocess.run(["cargo", "build", "--release", "-q", "-p", "fmu-cosim"], cwd=REPO, check=True)
+def profile(dist: Path) -> dict:
+    """The inclusive instruction counts of every function inside the FMI calls, for the FMUs in
+    `dist`, by callgrind_annotate's name (the library's path cut off)."""
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "callgrind.out"
         subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", "--collect-atstart=no",
                         "--toggle-collect=fmi2DoStep", "--toggle-collect=fmi2GetReal",
                         "--toggle-collect=fmi2SetReal", str(REPO / "target/release/fmu-cosim"),
-                        "--dist", str(REPO / "dist"), "--stop", str(STOP),
+                        "--dist", str(dist), "--stop", str(STOP),
                         "--set", "plant.disturbance.atan_gain=0.01"],
                        check=True, capture_output=True)
         annotated = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", str(out)],
@@ -69,14 +68,51 @@ def main() -> None:
         if m:
             name = m[2].split(":", 1)[1] if m[2].startswith("???:") else m[2]
             counts.setdefault(name, int(m[1].replace(",", "")))
-    steps = round(STOP / STEP)
+    return counts
+
+
+def per_step(counts: dict, function: str) -> float:
+    """Instructions per closed-loop step inside `function` (inclusive)."""
+    found = [v for k, v in counts.items() if k == function or k.endswith(function)]
+    if not found:
+        raise SystemExit(f"callgrind_annotate has no function '{function}'")
+    return max(found) / round(STOP / STEP)
+
+
+def build_before(commit: str, tmp: Path) -> Path:
+    """The FMUs of `commit`, packed in a temporary worktree (the build cached in target/before/)."""
+    tree = tmp / "tree"
+    subprocess.run(["git", "worktree", "add", "-q", "--detach", str(tree), commit], cwd=REPO, check=True)
+    try:
+        env = dict(os.environ, CARGO_TARGET_DIR=str(REPO / "target" / "before"))
+        subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack", "--", "--out",
+                        str(tmp / "dist")], cwd=tree, env=env, check=True, stdout=subprocess.DEVNULL)
+    finally:
+        subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=REPO, check=True)
+    return tmp / "dist"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--write", action="store_true", help="write the table into docs/performance.md")
+    ap.add_argument("--before", metavar="REV",
+                    help="also count the controller's step of the FMUs of this git revision")
+    args = ap.parse_args()
+    subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack"], cwd=REPO, check=True)
+    subprocess.run(["cargo", "build", "--release", "-q", "-p", "fmu-cosim"], cwd=REPO, check=True)
+    counts = profile(REPO / "dist")
     lines = ["| part | instructions per closed-loop step |", "|---|---|"]
     for label, function in PARTS:
-        found = [v for k, v in counts.items() if k == function or k.endswith(function)]
-        if not found:
-            raise SystemExit(f"callgrind_annotate has no function '{function}'")
-        value = f"{max(found) / steps / 1000:.1f} k"
+        value = f"{per_step(counts, function) / 1000:.1f} k"
         lines.append(f"| {label} | {'**' + value + '**' if label.startswith('**') else value} |")
+    if args.before:
+        commit = subprocess.run(["git", "rev-parse", "--short", args.before], cwd=REPO, check=True,
+                                capture_output=True, text=True).stdout.strip()
+        with tempfile.TemporaryDirectory() as tmp:
+            before = profile(build_before(commit, Path(tmp)))
+        this, that = (per_step(c, PARTS[1][1]) for c in (counts, before))
+        lines.append(f"| controller `fmi2DoStep` of the build of commit {commit} (`--before {commit}`): "
+                     f"this build's / its | {this / 1000:.1f} k / {that / 1000:.1f} k: ratio {this / that:.3f} |")
     text = "\n".join(lines)
     print(text)
     if args.write:

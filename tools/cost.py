@@ -1,17 +1,18 @@
 """The per-step costs of both FMUs in both FMI versions, the per-call tail of the controller, and
 the native closed loop's real-time factor, on this machine (named from /proc/cpuinfo and lscpu).
 Prints a Markdown table and, with --write, puts it into README.md and docs/performance.md between
-the markers `<!-- cost: begin -->` and `<!-- cost: end -->`, and the table of
-`observer.jacobian_period` (speed and figures of the native loop) into docs/performance.md
-(`<!-- jacobian-period: ... -->`). With --before REV (a git revision: a commit, a tag) it
-builds that revision's FMUs in a temporary worktree (its build cached in target/before/) and
-times its controller against this one's in one run, alternating batches
-(`fmu-cosim --compare-cost`).
+the markers `<!-- cost: begin -->` and `<!-- cost: end -->`, and the tables of
+`observer.jacobian_period` and `backstepping.newton_period` (speed and figures of the native loop)
+into docs/performance.md (`<!-- jacobian-period: ... -->`, `<!-- newton-period: ... -->`). With
+--before REV (a git revision: a commit, a tag) it builds that revision's FMUs in a temporary
+worktree (its build cached in target/before/) and times its controller against this one's in
+three runs of alternating batches (`fmu-cosim --compare-cost`): the median and the range of their
+ratios.
 
     .venv/bin/python tools/cost.py [--before REV] [--write]
 
 Timings move with the host's load: the load average at the start is printed with the figures, and
-a before/after comparison is only made inside one run.
+a before/after comparison is only made inside one run of alternating batches.
 """
 
 import argparse
@@ -62,19 +63,21 @@ def stat(lines: list[str], prefix: str) -> str:
     raise SystemExit(f"no line '{prefix}' in the benchmark's output")
 
 
-def jacobian_period() -> str:
-    """What `observer.jacobian_period` buys: the native loop's speed and figures for 1, 2, 5, 10."""
-    lines = ["| `jacobian_period` | real-time factor (fastest of 3) | RMS (rad) j1 / j2 | "
+def period_sweep(name: str, periods, default: int) -> str:
+    """What the controller parameter `name` (a period in samples) buys: the native loop's speed
+    and figures for each of `periods`."""
+    short = name.split(".")[-1]
+    lines = [f"| `{short}` | real-time factor (fastest of 3) | RMS (rad) j1 / j2 | "
              "max after 2 s (rad) | mean abs(du) (N·m) |", "|---|---|---|---|---|"]
-    for period in (1, 2, 5, 10):
+    for period in periods:
         base = [str(COSIM), "--set", "plant.disturbance.atan_gain=0.01",
-                "--set", f"controller.observer.jacobian_period={period}"]
+                "--set", f"controller.{name}={period}"]
         speed = subprocess.run(base + ["--repeat", "3"], cwd=REPO, check=True, capture_output=True,
                                text=True).stdout.strip().splitlines()[-1]
         out = subprocess.run(base + ["--metrics"], cwd=REPO, check=True, capture_output=True,
                              text=True).stdout.strip().splitlines()[-1]
         f = json.loads(out)
-        label = f"{period} (default)" if period == 1 else str(period)
+        label = f"{period} (default)" if period == default else str(period)
         factor = re.search(r"factor (\d+)", speed)[1]
         lines.append(f"| {label} | {factor} | {f['rms1']:.4f} / {f['rms2']:.4f} | "
                      f"{f['max_after_settle1']:.4f} / {f['max_after_settle2']:.4f} | "
@@ -93,8 +96,10 @@ def compare_with(commit: str) -> str:
             env = dict(os.environ, CARGO_TARGET_DIR=str(REPO / "target" / "before"))
             subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack", "--", "--out", str(tree / "dist")],
                            cwd=tree, env=env, check=True, stdout=subprocess.DEVNULL)
-            return subprocess.run([str(COSIM), "--compare-cost", str(tree / "dist")], cwd=REPO, check=True,
-                                  capture_output=True, text=True).stdout
+            # Three alternating runs: a host whose speed changes within one run (a virtual machine
+            # beside busy neighbours) moves one run's ratio; the table gives the median and range.
+            return [subprocess.run([str(COSIM), "--compare-cost", str(tree / "dist")], cwd=REPO, check=True,
+                                   capture_output=True, text=True).stdout for _ in range(3)]
         finally:
             subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=REPO, check=True)
 
@@ -140,13 +145,17 @@ def main() -> None:
     if args.before:
         commit = subprocess.run(["git", "rev-parse", "--short", args.before], cwd=REPO, check=True,
                                 capture_output=True, text=True).stdout.strip()
-        out = compare_with(commit)
-        print(out, end="")
-        medians = re.findall(r"median ([\d.]+) us", out)
-        ratio = re.search(r"ratio of the medians.*: ([\d.]+)", out)[1]
+        runs = []
+        for out in compare_with(commit):
+            print(out, end="")
+            medians = re.findall(r"median ([\d.]+) us", out)
+            ratio = re.search(r"ratio of the medians.*: ([\d.]+)", out)[1]
+            runs.append((float(ratio), float(medians[0]), float(medians[1])))
+        runs.sort()
+        ratio, this, that = runs[1]
         rows.append((f"controller per step (set y, get u, `fmi2DoStep`): this build / the build of commit "
-                     f"{commit}, alternating batches in one run",
-                     f"{float(medians[0]):.2f} / {float(medians[1]):.2f} µs: ratio {float(ratio):.3f}",
+                     f"{commit}, alternating batches, the median of three runs (the range of their ratios)",
+                     f"{this:.2f} / {that:.2f} µs: ratio {ratio:.3f} ({runs[0][0]:.3f}–{runs[2][0]:.3f})",
                      f"`.venv/bin/python tools/cost.py --before {commit}`"))
     before = f" --before {commit}" if commit else ""
     table = [f"Machine: {where}. Written by `.venv/bin/python tools/cost.py --write{before}`.", "",
@@ -154,12 +163,15 @@ def main() -> None:
     table += [f"| {what} | {value} | {command} |" for what, value, command in rows]
     text = "\n".join(table)
     print(text)
-    period = jacobian_period()
+    period = period_sweep("observer.jacobian_period", (1, 2, 5, 10), 1)
     print(period)
+    newton = period_sweep("backstepping.newton_period", (1, 2, 5, 10, 20), 10)
+    print(newton)
     if args.write:
         write_block(REPO / "README.md", "cost", text)
         write_block(REPO / "docs" / "performance.md", "cost", text)
         write_block(REPO / "docs" / "performance.md", "jacobian-period", period)
+        write_block(REPO / "docs" / "performance.md", "newton-period", newton)
 
 
 if __name__ == "__main__":

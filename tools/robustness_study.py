@@ -346,7 +346,15 @@ def main():
                          "and --set given again)")
     ap.add_argument("--write-timing", action="store_true",
                     help="write the study's wall time and machine into README.md (block robustness-timing)")
+    ap.add_argument("--write-cases", type=Path, metavar="FILE",
+                    help="only write the draws of --runs and --seed as a --cases file of fmu-cosim (one run per "
+                         "line; also read by the tuning harness crates/closed-loop/examples/tune.rs)")
     args = ap.parse_args()
+    if args.write_cases:
+        cases = draw_cases(args.runs, args.seed, nominal_plant())
+        args.write_cases.write_text("\n".join(" ".join(case_options(c)) for c in cases) + "\n")
+        print(f"wrote {len(cases)} runs of seed {args.seed} to {args.write_cases}")
+        return
     args.out.mkdir(parents=True, exist_ok=True)
     if args.summarize_large:
         write_large(args.summarize_large, read_rows(args.summarize_large), args)
