@@ -96,7 +96,7 @@ def test_the_10000_run_csv_is_the_study_of_its_draws_and_the_readme_and_listing_
     assert outside and all(f"| {k} |" in listing for k in outside)
 
 
-@pytest.mark.parametrize("index", [3240, 8308])
+@pytest.mark.parametrize("index", [2551, 6444, 8308])
 def test_a_run_of_the_10000_where_the_supervisor_acted_gives_the_figures_the_csv_says(index):
     row = LARGE[index]
     m = run(index, cases=study.draw_cases(10000, 2026, study.nominal_plant()))
