@@ -65,21 +65,27 @@ def stat(lines: list[str], prefix: str) -> str:
 
 def period_sweep(name: str, periods, default: int) -> str:
     """What the controller parameter `name` (a period in samples) buys: the native loop's speed
-    and figures for each of `periods`."""
+    (the fastest of three rounds that take the periods in turn, so that a slow spell of the host
+    falls on all of them) and figures for each of `periods`."""
     short = name.split(".")[-1]
-    lines = [f"| `{short}` | real-time factor (fastest of 3) | RMS (rad) j1 / j2 | "
+    lines = [f"| `{short}` | real-time factor (fastest of 3 rounds of 3) | RMS (rad) j1 / j2 | "
              "max after 2 s (rad) | mean abs(du) (N·m) |", "|---|---|---|---|---|"]
+
+    def base(period):
+        return [str(COSIM), "--set", "plant.disturbance.atan_gain=0.01", "--set", f"controller.{name}={period}"]
+
+    factor = {p: 0 for p in periods}
+    for _ in range(3):
+        for period in periods:
+            speed = subprocess.run(base(period) + ["--repeat", "3"], cwd=REPO, check=True, capture_output=True,
+                                   text=True).stdout.strip().splitlines()[-1]
+            factor[period] = max(factor[period], int(re.search(r"factor (\d+)", speed)[1]))
     for period in periods:
-        base = [str(COSIM), "--set", "plant.disturbance.atan_gain=0.01",
-                "--set", f"controller.{name}={period}"]
-        speed = subprocess.run(base + ["--repeat", "3"], cwd=REPO, check=True, capture_output=True,
-                               text=True).stdout.strip().splitlines()[-1]
-        out = subprocess.run(base + ["--metrics"], cwd=REPO, check=True, capture_output=True,
+        out = subprocess.run(base(period) + ["--metrics"], cwd=REPO, check=True, capture_output=True,
                              text=True).stdout.strip().splitlines()[-1]
         f = json.loads(out)
         label = f"{period} (default)" if period == default else str(period)
-        factor = re.search(r"factor (\d+)", speed)[1]
-        lines.append(f"| {label} | {factor} | {f['rms1']:.4f} / {f['rms2']:.4f} | "
+        lines.append(f"| {label} | {factor[period]} | {f['rms1']:.4f} / {f['rms2']:.4f} | "
                      f"{f['max_after_settle1']:.4f} / {f['max_after_settle2']:.4f} | "
                      f"{f['mean_du1']:.4f} / {f['mean_du2']:.4f} |")
     return "\n".join(lines)
