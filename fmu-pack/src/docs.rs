@@ -301,9 +301,10 @@ mod tests {
         for line in notes.lines() {
             let cells: Vec<&str> = line.split('|').map(str::trim).collect();
             let Some(label) = cells.get(1).filter(|l| {
-                l.len() >= 2
-                    && matches!(&l[..1], "P" | "C" | "D")
-                    && l[1..].chars().all(|c| c.is_ascii_digit())
+                let mut chars = l.chars();
+                matches!(chars.next(), Some('P' | 'C' | 'D'))
+                    && l.len() >= 2
+                    && chars.all(|c| c.is_ascii_digit())
             }) else {
                 continue;
             };
