@@ -4,7 +4,7 @@ through the FMUs with the native master and judged here by the yardstick: the fi
 verdicts are those the committed CSV (docs/figures/robustness.csv) and so the README say. The
 runs: the first of each communication step kind, and the first three the study puts outside
 twice the bars. Then the README's paragraphs against the committed CSVs of the 500-run and the
-10 000-run study, and the two runs of the 10 000 in which the supervisor acted."""
+10 000-run study, and the runs of the 10 000 in which the supervisor acted."""
 
 import argparse
 import json
@@ -96,7 +96,12 @@ def test_the_10000_run_csv_is_the_study_of_its_draws_and_the_readme_and_listing_
     assert outside and all(f"| {k} |" in listing for k in outside)
 
 
-@pytest.mark.parametrize("index", [2551, 6444, 8308])
+# The runs in which the supervisor acted, as the committed CSV says (a run re-run through the FMUs
+# that gives other figures or no action fails below; pytest reports an empty list as a skip).
+ACTED = [int(r["run"]) for r in LARGE if r["supervisor_actions"] >= 1]
+
+
+@pytest.mark.parametrize("index", ACTED)
 def test_a_run_of_the_10000_where_the_supervisor_acted_gives_the_figures_the_csv_says(index):
     row = LARGE[index]
     m = run(index, cases=study.draw_cases(10000, 2026, study.nominal_plant()))

@@ -9,7 +9,6 @@ markers `<!-- callgrind: begin -->` and `<!-- callgrind: end -->`.
 """
 
 import argparse
-import os
 import re
 import subprocess
 import sys
@@ -21,6 +20,7 @@ REPO = HERE.parent
 sys.path.append(str(HERE))
 
 from blocks import write_block  # noqa: E402
+from revision import build_revision  # noqa: E402
 
 STOP, STEP = 0.3, 0.001
 # (label, the function's name as callgrind_annotate prints it, up to the first '[')
@@ -79,18 +79,6 @@ def per_step(counts: dict, function: str) -> float:
     return max(found) / round(STOP / STEP)
 
 
-def build_before(commit: str, tmp: Path) -> Path:
-    """The FMUs of `commit`, packed in a temporary worktree (the build cached in target/before/)."""
-    tree = tmp / "tree"
-    subprocess.run(["git", "worktree", "add", "-q", "--detach", str(tree), commit], cwd=REPO, check=True)
-    try:
-        env = dict(os.environ, CARGO_TARGET_DIR=str(REPO / "target" / "before"))
-        subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack", "--", "--out",
-                        str(tmp / "dist")], cwd=tree, env=env, check=True, stdout=subprocess.DEVNULL)
-    finally:
-        subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=REPO, check=True)
-    return tmp / "dist"
-
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -109,7 +97,7 @@ def main() -> None:
         commit = subprocess.run(["git", "rev-parse", "--short", args.before], cwd=REPO, check=True,
                                 capture_output=True, text=True).stdout.strip()
         with tempfile.TemporaryDirectory() as tmp:
-            before = profile(build_before(commit, Path(tmp)))
+            before = profile(build_revision(commit, Path(tmp)))
         this, that = (per_step(c, PARTS[1][1]) for c in (counts, before))
         lines.append(f"| controller `fmi2DoStep` of the build of commit {commit} (`--before {commit}`): "
                      f"this build's / its | {this / 1000:.1f} k / {that / 1000:.1f} k: ratio {this / that:.3f} |")

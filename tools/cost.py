@@ -91,23 +91,18 @@ def period_sweep(name: str, periods, default: int) -> str:
     return "\n".join(lines)
 
 
-def compare_with(commit: str) -> str:
-    """`fmu-cosim --compare-cost` against the FMUs of `commit`, built in a temporary worktree."""
+def compare_with(commit: str) -> list[str]:
+    """`fmu-cosim --compare-cost` against the FMUs of `commit` (tools/revision.py), three times: a
+    host whose speed changes within one run (a virtual machine beside busy neighbours) moves one
+    run's ratio; the table gives the median and the range."""
     import tempfile
 
+    from revision import build_revision
+
     with tempfile.TemporaryDirectory() as tmp:
-        tree = Path(tmp) / "tree"
-        subprocess.run(["git", "worktree", "add", "-q", "--detach", str(tree), commit], cwd=REPO, check=True)
-        try:
-            env = dict(os.environ, CARGO_TARGET_DIR=str(REPO / "target" / "before"))
-            subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack", "--", "--out", str(tree / "dist")],
-                           cwd=tree, env=env, check=True, stdout=subprocess.DEVNULL)
-            # Three alternating runs: a host whose speed changes within one run (a virtual machine
-            # beside busy neighbours) moves one run's ratio; the table gives the median and range.
-            return [subprocess.run([str(COSIM), "--compare-cost", str(tree / "dist")], cwd=REPO, check=True,
-                                   capture_output=True, text=True).stdout for _ in range(3)]
-        finally:
-            subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=REPO, check=True)
+        dist = build_revision(commit, Path(tmp))
+        return [subprocess.run([str(COSIM), "--compare-cost", str(dist)], cwd=REPO, check=True,
+                               capture_output=True, text=True).stdout for _ in range(3)]
 
 
 def main() -> None:

@@ -182,6 +182,11 @@ def case_options(case):
     return words
 
 
+def cases_file(cases):
+    """The runs as a --cases file of fmu-cosim: each run's options on a line of its own."""
+    return "\n".join(" ".join(case_options(c)) for c in cases) + "\n"
+
+
 def run_cases(cases, stop, master, shipped):
     """A batch of closed-loop runs (executes on a Dask worker): with the native master, one
     fmu-cosim process for the batch (`--cases`: the FMUs loaded once, reset between runs)."""
@@ -193,7 +198,7 @@ def run_cases(cases, stop, master, shipped):
     where = unpack(shipped)
     if master == "native":
         with tempfile.NamedTemporaryFile("w", suffix=".cases", delete=False) as f:
-            f.write("\n".join(" ".join(case_options(c)) for c in cases) + "\n")
+            f.write(cases_file(cases))
         try:
             done = subprocess.run([str(where / "fmu-cosim"), "--dist", str(where), "--stop", str(stop),
                                    "--cases", f.name], capture_output=True, text=True)
@@ -352,7 +357,7 @@ def main():
     args = ap.parse_args()
     if args.write_cases:
         cases = draw_cases(args.runs, args.seed, nominal_plant())
-        args.write_cases.write_text("\n".join(" ".join(case_options(c)) for c in cases) + "\n")
+        args.write_cases.write_text(cases_file(cases))
         print(f"wrote {len(cases)} runs of seed {args.seed} to {args.write_cases}")
         return
     args.out.mkdir(parents=True, exist_ok=True)

@@ -379,8 +379,8 @@ mod tests {
         // derivative_mode 1 with newton_period = 3: the Jacobian of u = Φ(u) is computed at the
         // 1st, 4th and 7th control and held in between (x̂ moves every control, so a fresh one
         // would differ); a re-initialisation of the supervisor makes the next control compute it.
-        // With newton_period = 1 every control computes it: the u of the held and the fresh
-        // Jacobian differ, and both solve the same loop to first order.
+        // With newton_period = 1 every control computes it: between the refreshes the u of the
+        // held Jacobian differs from the fresh one's.
         let mut p = HodnnParams::recommended();
         assert_eq!(
             p.backstepping.derivative_mode,
