@@ -340,7 +340,14 @@ impl Identifier {
                 } else {
                     (JetN::<N>::cst(u[0]), JetN::<N>::cst(u[1]))
                 };
-                d[2 * i + o] = f[i][o] + g[i][o][0] * n0 + g[i][o][1] * n1;
+                // ĝ1, ĝ3, ĝ4 are constants (regressor 1, see terms_jet).
+                d[2 * i + o] = if i == 1 {
+                    f[i][o] + g[i][o][0] * n0 + g[i][o][1] * n1
+                } else {
+                    f[i][o]
+                        + n0.times_constant(g[i][o][0].c[0])
+                        + n1.times_constant(g[i][o][1].c[0])
+                };
             }
         }
         d

@@ -151,6 +151,26 @@ impl<const N: usize> std::ops::Mul<f64> for JetN<N> {
         JetN { c }
     }
 }
+impl<const N: usize> JetN<N> {
+    /// Whether every coefficient after the value is zero (a constant in time).
+    #[inline]
+    pub fn is_constant(&self) -> bool {
+        self.c[1..].iter().all(|&c| c == 0.0)
+    }
+    /// The product with a constant `v` as the Cauchy product with `JetN::cst(v)` gives it:
+    /// coefficient k is 0 + self_k·v. With finite coefficients these are the bits of that
+    /// product, whose other terms are all ±0 (their sum from 0.0 is +0.0, and x + ±0 = x for
+    /// x ≠ 0), in N multiplications instead of N(N + 1)/2.
+    #[inline]
+    pub fn times_constant(self, v: f64) -> JetN<N> {
+        let mut c = self.c;
+        for k in 0..N {
+            c[k] = 0.0 + c[k] * v;
+        }
+        JetN { c }
+    }
+}
+
 impl<const N: usize> std::ops::Mul for JetN<N> {
     type Output = JetN<N>;
     fn mul(self, o: JetN<N>) -> JetN<N> {
@@ -197,6 +217,9 @@ pub(crate) fn jm_t_vec<const N: usize>(m: &JM<N>, v: &J2<N>) -> J2<N> {
 }
 /// −m⁻¹ v (NaN if m is singular at order 0).
 pub(crate) fn jm_neg_solve<const N: usize>(m: &JM<N>, v: &J2<N>) -> J2<N> {
+    if m.iter().flatten().all(JetN::is_constant) {
+        return jm_neg_solve_constant(m, v);
+    }
     let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
     if det.c[0] == 0.0 || !det.c[0].is_finite() {
         return [JetN::cst(f64::NAN); 2];
@@ -204,6 +227,24 @@ pub(crate) fn jm_neg_solve<const N: usize>(m: &JM<N>, v: &J2<N>) -> J2<N> {
     let a = (m[1][1] * v[0] - m[0][1] * v[1]) / det;
     let b = (m[0][0] * v[1] - m[1][0] * v[0]) / det;
     [-a, -b]
+}
+/// [`jm_neg_solve`] for a constant m (ĝ1, ĝ3, ĝ4): the jet operations with every term that is
+/// a product with an exact zero left out. With finite coefficients the same bits: each
+/// product is 0 + m·v_k (see [`JetN::times_constant`]), their difference is never −0, and the
+/// quotient's terms in the coefficients of det after the first are ±0.
+fn jm_neg_solve_constant<const N: usize>(m: &JM<N>, v: &J2<N>) -> J2<N> {
+    let [[m00, m01], [m10, m11]] = m.map(|row| row.map(|e| e.c[0]));
+    let det = (0.0 + m00 * m11) - (0.0 + m01 * m10);
+    if det == 0.0 || !det.is_finite() {
+        return [JetN::cst(f64::NAN); 2];
+    }
+    let mut x = [JetN::cst(0.0); 2];
+    for k in 0..N {
+        let (v0, v1) = (v[0].c[k], v[1].c[k]);
+        x[0].c[k] = -(((0.0 + m11 * v0) - (0.0 + m01 * v1)) / det);
+        x[1].c[k] = -(((0.0 + m00 * v1) - (0.0 + m10 * v0)) / det);
+    }
+    x
 }
 pub(crate) fn j2_truncate<const N: usize, const M: usize>(v: &J2<N>) -> J2<M> {
     [v[0].truncate(), v[1].truncate()]
@@ -250,6 +291,56 @@ mod tests {
             c: [1.0, -1.0, 0.0, 0.0],
         };
         assert!(close(JetN::cst(1.0) / one_minus_t, [1.0; 4]));
+    }
+
+    #[test]
+    fn the_constant_paths_give_the_bits_of_the_jet_operations() {
+        // times_constant against the Cauchy product with JetN::cst, and the solve with a
+        // constant matrix against the general one (forced by a constant written with a
+        // non-constant jet's operations), with signed zeros and extreme magnitudes.
+        let values = [1.7, -0.3, 0.0, -0.0, 1e-300, -2.5e300, 3.0, -4.0];
+        let bits = |j: &[JetN<4>; 2]| j.map(|j| j.c.map(f64::to_bits));
+        let mut compared = 0;
+        for (n, &a) in values.iter().enumerate() {
+            let b = values[(n + 3) % values.len()];
+            let x = JetN::<4> {
+                c: [b, -0.0, a, values[(n + 5) % values.len()]],
+            };
+            let y = JetN::<4> {
+                c: [a, 0.0, -b, 2.0],
+            };
+            assert_eq!(
+                x.times_constant(a).c.map(f64::to_bits),
+                (x * JetN::cst(a)).c.map(f64::to_bits)
+            );
+            assert_eq!(
+                x.times_constant(a).c.map(f64::to_bits),
+                (JetN::cst(a) * x).c.map(f64::to_bits)
+            );
+            let m: JM<4> = [
+                [JetN::cst(a + 2.0), JetN::cst(b)],
+                [JetN::cst(-0.0), JetN::cst(1.5 - a)],
+            ];
+            let v = [x, y];
+            let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+            let general = if det.c[0] == 0.0 || !det.c[0].is_finite() {
+                [JetN::cst(f64::NAN); 2]
+            } else {
+                let p = (m[1][1] * v[0] - m[0][1] * v[1]) / det;
+                let q = (m[0][0] * v[1] - m[1][0] * v[0]) / det;
+                [-p, -q]
+            };
+            let solved = jm_neg_solve(&m, &v);
+            if general[0].c[0].is_nan() {
+                assert!(solved[0].c[0].is_nan());
+            } else if v.iter().all(|j| j.c.iter().all(|c| c.is_finite()))
+                && general.iter().all(|j| j.c.iter().all(|c| c.is_finite()))
+            {
+                assert_eq!(bits(&solved), bits(&general), "{m:?} {v:?}");
+                compared += 1;
+            }
+        }
+        assert!(compared >= 4, "{compared} finite solves compared");
     }
 
     #[test]

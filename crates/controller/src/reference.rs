@@ -126,6 +126,38 @@ flexible_joint_common::codec_struct! {
     }
 }
 
+/// The last transition e^{Ah} of a prefilter, for the pole and the interval it was computed
+/// for: a master's steps repeat, and the matrix with them (a pure function of the two: the
+/// same bits whether taken from here or computed anew).
+#[derive(Debug, Clone, Copy)]
+pub struct TransitionCache {
+    pole: f64,
+    h: f64,
+    transition: Matrix3<f64>,
+}
+
+impl Default for TransitionCache {
+    fn default() -> Self {
+        TransitionCache {
+            pole: f64::NAN,
+            h: f64::NAN,
+            transition: Matrix3::zeros(),
+        }
+    }
+}
+
+impl TransitionCache {
+    /// e^{Ah} of `filter` (computed when its pole or h differs from the last).
+    pub fn transition(&mut self, filter: &Prefilter, h: f64) -> &Matrix3<f64> {
+        if filter.pole.to_bits() != self.pole.to_bits() || h.to_bits() != self.h.to_bits() {
+            self.transition = filter.transition(h);
+            self.pole = filter.pole;
+            self.h = h;
+        }
+        &self.transition
+    }
+}
+
 impl Prefilter {
     pub fn new(pole: f64) -> Self {
         Prefilter {
@@ -179,8 +211,18 @@ impl Prefilter {
 
     /// Advances by `h` with the present input held.
     pub fn advance(&mut self, h: f64) {
+        self.advance_by(&self.transition(h));
+    }
+
+    /// [`Prefilter::advance`] with its transition e^{Ah} given (of this filter's pole).
+    pub fn advance_by(&mut self, transition: &Matrix3<f64>) {
         let target = Vector3::new(self.input / self.pole.powi(3), 0.0, 0.0);
-        self.state = target + self.transition(h) * (self.state - target);
+        self.state = target + transition * (self.state - target);
+    }
+
+    /// The pole p of (s + p)³.
+    pub fn pole(&self) -> f64 {
+        self.pole
     }
 
     /// y⁽⁴⁾ with the present input held: the derivative of y⃛ = r − p³y − 3p²ẏ − 3pÿ.

@@ -17,7 +17,7 @@
 
 use crate::baseline::{PdGains, PdState};
 use crate::hodnn::{HodnnController, HodnnParams};
-use crate::reference::{Prefilter, ReferenceParams, ReferenceSource};
+use crate::reference::{Prefilter, ReferenceParams, ReferenceSource, TransitionCache};
 use crate::supervisor::SupervisorCause;
 
 flexible_joint_common::int_enum! {
@@ -197,11 +197,13 @@ flexible_joint_common::codec_struct! {
 pub struct SampledController {
     pub params: ControllerParams,
     start_time: f64,
-    /// The committed state. Boxed, as is `pending`: a step swaps the two pointers instead of
-    /// moving kilobytes of state.
+    /// The committed state. Boxed, as is `pending`: a step that may fail swaps the two pointers
+    /// instead of moving kilobytes of state.
     pub state: Box<ControllerState>,
     /// Where a step is computed before it is committed.
     pending: Box<ControllerState>,
+    /// The prefilters' last transition matrix (not state: a function of the pole and step).
+    transitions: TransitionCache,
 }
 
 impl SampledController {
@@ -212,6 +214,7 @@ impl SampledController {
             state,
             params,
             start_time: 0.0,
+            transitions: TransitionCache::default(),
         };
         c.initialize(0.0);
         c
@@ -289,6 +292,7 @@ impl SampledController {
         p: &ControllerParams,
         start_time: f64,
         filters: &mut [Prefilter; 2],
+        cache: &mut TransitionCache,
         t: f64,
         h: f64,
         command: &[f64; 2],
@@ -307,7 +311,7 @@ impl SampledController {
                 until - now
             };
             for filter in filters.iter_mut() {
-                filter.advance(dt);
+                filter.advance_by(cache.transition(filter, dt));
             }
             if until == end {
                 return;
@@ -446,8 +450,16 @@ impl SampledController {
         let p = &self.params;
         let ts = p.sample_period;
         let start = self.start_time;
-        self.pending.clone_from(&self.state);
-        let s = &mut *self.pending;
+        // With the supervisor on, the HODNN law's u is finite whatever happens (its last
+        // fallback is u = 0, applied here too): the step cannot fail, and is computed on the
+        // committed state itself. Otherwise on a copy, committed only if the step succeeds.
+        let infallible = p.law == ControlLaw::Hodnn && p.hodnn.supervisor.enabled;
+        let s = if infallible {
+            &mut *self.state
+        } else {
+            self.pending.clone_from(&self.state);
+            &mut *self.pending
+        };
         let mut report = StepReport::default();
         // 1. The sample instant t.
         if s.correction_due {
@@ -457,7 +469,15 @@ impl SampledController {
         if p.law == ControlLaw::Hodnn {
             s.hodnn.predict(h, ts);
         }
-        Self::advance_reference(p, start, &mut s.reference, t, h, &m.command);
+        Self::advance_reference(
+            p,
+            start,
+            &mut s.reference,
+            &mut self.transitions,
+            t,
+            h,
+            &m.command,
+        );
         let end = t + h;
         // 3. A sample due at t + h: u for t + h.
         if end >= start + s.next_sample as f64 * ts - 1e-6 * ts {
@@ -484,6 +504,13 @@ impl SampledController {
                 let u = u.clamp(previous[o] - slew, previous[o] + slew);
                 saturated |= u.abs() >= p.u_max;
                 s.output[o] = u;
+            }
+            if infallible && !s.output.iter().all(|u| u.is_finite()) {
+                report.add(end, SupervisorCause::ZeroTorque);
+                for (o, u) in s.output.iter_mut().enumerate() {
+                    *u = 0.0f64.clamp(previous[o] - slew, previous[o] + slew);
+                }
+                saturated = false;
             }
             if !s.output.iter().all(|u| u.is_finite()) {
                 let cause = match p.law {
@@ -520,7 +547,9 @@ impl SampledController {
             s.supervisor_actions += report.actions as u64;
             s.supervisor_last_time = report.first.map(|f| f.0);
         }
-        std::mem::swap(&mut self.state, &mut self.pending);
+        if !infallible {
+            std::mem::swap(&mut self.state, &mut self.pending);
+        }
         Ok(report)
     }
 
@@ -548,6 +577,7 @@ impl flexible_joint_common::codec::Codec for SampledController {
             start_time,
             pending: state.clone(),
             state,
+            transitions: TransitionCache::default(),
         })
     }
 }

@@ -188,6 +188,31 @@ fn without_the_supervisor_a_failure_is_reported_and_nothing_changes() {
 }
 
 #[test]
+fn with_the_supervisor_a_step_cannot_fail_and_puts_out_a_finite_torque() {
+    // The step is computed on the committed state (no copy) only because it cannot fail: a
+    // singular ĝ4 gives the law's last fallback u = 0; a non-finite torque after the governor's
+    // factor (which no law can produce) gives zero torque too, with the action reported.
+    let mut p = ControllerParams::default_configuration();
+    assert!(p.hodnn.supervisor.enabled);
+    p.hodnn.identifier.theta_g[3] = [[0.0; 2]; 2];
+    let mut c = SampledController::new(p);
+    let r = c.advance(0.0, 0.001, &still([0.1, -0.2])).unwrap();
+    assert!(r.actions > 0);
+    assert_eq!(c.state.output, [0.0; 2]);
+    let mut c = default_controller();
+    c.advance(0.0, 0.001, &still([0.0; 2])).unwrap();
+    c.state.hodnn.governor.factor = [0.0, 1.0]; // u / λ = 0 / 0
+    let r = c.advance(0.001, 0.001, &still([0.0; 2])).unwrap();
+    assert!(
+        matches!(r.first, Some((_, SupervisorCause::ZeroTorque))),
+        "{r:?}"
+    );
+    assert_eq!(c.state.output[0], 0.0);
+    assert!(c.state.output[1].is_finite());
+    assert_eq!(c.state.supervisor_actions, r.actions as u64);
+}
+
+#[test]
 fn the_tracking_error_stays_within_its_limit_through_restarts() {
     // The tracking restart (D14) is off by default: switched on here.
     let mut p = ControllerParams::default_configuration();
