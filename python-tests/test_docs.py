@@ -1,6 +1,8 @@
 """The README's variable tables match the model descriptions."""
 
 import re
+import subprocess
+import sys
 
 import pytest
 from fmpy import read_model_description
@@ -54,3 +56,11 @@ def test_where_the_deviations_are_counted_they_are_all_counted():
     for path in DOCS:
         for n in re.findall(r"D1[–-]D(\d+)\b", path.read_text()):
             assert int(n) == last, (path.name, f"D1–D{n}", f"the deviations go to D{last}")
+
+
+def test_the_exponentials_table_is_what_its_generator_writes():
+    # crates/common/src/exp_table.rs is generated (100-digit decimal arithmetic): a hand edit,
+    # or a generator changed without regenerating, fails here.
+    r = subprocess.run([sys.executable, str(REPO / "tools" / "exp_table.py"), "--check"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr

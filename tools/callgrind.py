@@ -43,7 +43,6 @@ PARTS = [
      "flexible_joint_controller::identifier::Identifier::trajectory_and_terms"),
     ("· the logistic regressors' inputs, at every RK4 stage (`Identifier::logistic_inputs`)",
      "flexible_joint_controller::identifier::Identifier::logistic_inputs"),
-    ("· `exp` of the libm crate (the logistic regressors)", "libm::math::exp::exp"),
     ("plant `fmi2DoStep`: RK4, deadzone, backlash, noise (`Plant::step`)",
      "flexible_joint_plant::dynamics::Plant::step"),
 ]

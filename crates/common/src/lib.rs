@@ -4,6 +4,7 @@
 //! platform). Neither model depends on the other; both depend on this.
 
 pub mod codec;
+mod exp_table;
 pub mod math;
 pub mod rk4;
 pub mod rng;

@@ -262,10 +262,16 @@ impl HodnnController {
         [u_out[0], u_out[1]]
     }
 
+    /// The relative change of the prediction interval that recomputes the observer gain: a
+    /// master's equal steps give intervals t_k − t_(k−1) that differ in their last bits (by
+    /// 5e-12 of 1 ms at t = 40 s), which would recompute it at most samples.
+    pub(crate) const OBSERVER_GAIN_DT_TOLERANCE: f64 = 1e-9;
+
     /// The discrete observer gain for a prediction interval of `dt` (recomputed when it
-    /// changes).
+    /// changes by more than [`Self::OBSERVER_GAIN_DT_TOLERANCE`] of itself).
     pub(crate) fn set_observer_gain(&mut self, dt: f64) {
-        if dt != self.observer_gain_dt && dt > 0.0 {
+        let moved = (dt - self.observer_gain_dt).abs() > Self::OBSERVER_GAIN_DT_TOLERANCE * dt;
+        if moved && dt > 0.0 {
             (self.observer_gain, self.observer_gain5) = Self::chain_gains(&self.params, dt);
             self.observer_gain_dt = dt;
         }

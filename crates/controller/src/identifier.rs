@@ -75,15 +75,17 @@ pub struct ModelTerms {
     pub g: [Matrix2<f64>; 4],
 }
 
-/// The logistic function s(v) = 1/(1 + e^(−v)) in the two forms that cannot overflow.
+/// The logistic function s(v) = 1/(1 + e^(−v)) in the two forms that cannot overflow,
+/// 1/(1 + e^(−v)) for v ≥ 0 and e^v/(1 + e^v) below, both from e = e^(−|v|): one exponential
+/// and one division whatever the sign, chosen without a branch on it (the rates the logistic
+/// inputs take change sign at random with the measurement noise).
 #[inline]
 pub fn logistic(v: f64) -> f64 {
-    if v >= 0.0 {
-        1.0 / (1.0 + math::exp(-v))
-    } else {
-        let e = math::exp(v);
-        e / (1.0 + e)
-    }
+    let e = math::exp(-v.abs());
+    // 1 or e by a mask (a compiler keeps an `if` on the sign as a branch).
+    let ones = ((v >= 0.0) as u64).wrapping_neg();
+    let numerator = f64::from_bits((1.0f64.to_bits() & ones) | (e.to_bits() & !ones));
+    numerator / (1.0 + e)
 }
 
 #[inline]
