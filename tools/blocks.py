@@ -16,3 +16,16 @@ def write_block(path: Path, name: str, text: str) -> None:
     _, tail = rest.split(end, 1)
     path.write_text(head + begin + text.rstrip("\n") + "\n" + end + tail)
     print(f"wrote the block '{name}' of {path}")
+
+
+def write_generated(path: Path, text: str, generator: str, check: bool) -> None:
+    """Writes the generated file `path`, or with `check` only compares it with `text` (exit 1 when
+    it differs): a hand edit, or a generator changed without running it, fails the check."""
+    path = Path(path)
+    if check:
+        if path.read_text() != text:
+            raise SystemExit(f"{path} is not what {generator} writes: run it")
+        print(f"{path} is current")
+        return
+    path.write_text(text)
+    print(f"wrote {path}")

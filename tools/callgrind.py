@@ -41,7 +41,7 @@ PARTS = [
      "::virtual_controls"),
     ("· · · the model trajectory's jets and the terms f̂, ĝ on them (`Identifier::trajectory_and_terms`)",
      "flexible_joint_controller::identifier::Identifier::trajectory_and_terms"),
-    ("· the logistic regressors' inputs, at every RK4 stage (`Identifier::logistic_inputs`)",
+    ("· the logistic regressors' inputs with their `exp` (inlined), at every RK4 stage (`Identifier::logistic_inputs`)",
      "flexible_joint_controller::identifier::Identifier::logistic_inputs"),
     ("plant `fmi2DoStep`: RK4, deadzone, backlash, noise (`Plant::step`)",
      "flexible_joint_plant::dynamics::Plant::step"),

@@ -19,7 +19,11 @@ import struct
 import sys
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parent.parent
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parent
+sys.path.insert(0, str(HERE))
+from blocks import write_generated  # noqa: E402
+
 OUT = REPO / "crates" / "common" / "src" / "exp_table.rs"
 N = 128
 # ln2/N is split into a head of HEAD_BITS significant bits, so that k·head is exact for every
@@ -98,14 +102,7 @@ def main() -> None:
             n += 1
         print(f"{n} arguments: math::exp at most {float(worst[0]):.3f} ulp from e^x, libm's {float(worst[1]):.3f} ulp")
         return
-    text = render()
-    if args.check:
-        if OUT.read_text() != text:
-            sys.exit(f"{OUT.relative_to(REPO)} differs from what tools/exp_table.py writes")
-        print(f"{OUT.relative_to(REPO)} is what tools/exp_table.py writes")
-        return
-    OUT.write_text(text)
-    print(f"wrote {OUT.relative_to(REPO)}")
+    write_generated(OUT, render(), "tools/exp_table.py", args.check)
 
 
 if __name__ == "__main__":

@@ -15,7 +15,11 @@ import subprocess
 import sys
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parent.parent
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parent
+sys.path.insert(0, str(HERE))
+from blocks import write_generated  # noqa: E402
+
 TARGET = REPO / "src" / "fmi3" / "abi.rs"
 
 HEAD = """//! The C signature of every function of the FMI 3.0 API (fmi3FunctionTypes.h of FMI 3.0.2;
@@ -104,14 +108,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--check", action="store_true", help="exit 1 if src/fmi3/abi.rs is not current")
     args = ap.parse_args()
-    written = render(header().read_text())
-    if args.check:
-        if TARGET.read_text() != written:
-            sys.exit(f"{TARGET} is not what tools/fmi3_abi.py writes: run it")
-        print(f"{TARGET} is current")
-        return
-    TARGET.write_text(written)
-    print(f"wrote {TARGET}")
+    write_generated(TARGET, render(header().read_text()), "tools/fmi3_abi.py", args.check)
 
 
 if __name__ == "__main__":
