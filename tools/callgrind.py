@@ -20,12 +20,12 @@ REPO = HERE.parent
 sys.path.append(str(HERE))
 
 from blocks import write_block  # noqa: E402
-from revision import build_revision  # noqa: E402
+from revision import build_revision, this_fmu_profile  # noqa: E402
 
 STOP, STEP = 0.3, 0.001
 # (label, the function's name as callgrind_annotate prints it, up to the first '[')
 PARTS = [
-    ("**one closed-loop step, both FMUs (all FMI calls)**", "flexible_joint_fmu::handles::with_instance"),
+    ("**one closed-loop step, both FMUs (all FMI calls)**", "PROGRAM TOTALS"),
     ("controller `fmi2DoStep`: one control period (`SampledController::advance`)",
      "flexible_joint_controller::sampled::SampledController::advance"),
     ("· prediction over the step: observer and identifier ξ, RK4 with the model (5) and the u held (`HodnnController::predict`)",
@@ -95,11 +95,19 @@ def main() -> None:
     if args.before:
         commit = subprocess.run(["git", "rev-parse", "--short", args.before], cwd=REPO, check=True,
                                 capture_output=True, text=True).stdout.strip()
-        with tempfile.TemporaryDirectory() as tmp:
-            before = profile(build_revision(commit, Path(tmp)))
-        this, that = (per_step(c, PARTS[1][1]) for c in (counts, before))
-        lines.append(f"| controller `fmi2DoStep` of the build of commit {commit} (`--before {commit}`): "
-                     f"this build's / its | {this / 1000:.1f} k / {that / 1000:.1f} k: ratio {this / that:.3f} |")
+
+        settings = this_fmu_profile()
+        described = ", ".join(f"{k.removeprefix('CARGO_PROFILE_FMU_').lower().replace('_', '-')} = {v}"
+                              for k, v in settings.items())
+        for label, override in ((f"the build of commit {commit}", None),
+                                (f"commit {commit} built with this build's profile ({described})", settings)):
+            with tempfile.TemporaryDirectory() as tmp:
+                before = profile(build_revision(commit, Path(tmp), override))
+            this, that = (per_step(c, PARTS[1][1]) for c in (counts, before))
+            lines.append(f"| controller `fmi2DoStep` of {label} (`--before {commit}`): this build's / its | "
+                         f"{this / 1000:.1f} k / {that / 1000:.1f} k: ratio {this / that:.3f} |")
+            if not settings:
+                break
     text = "\n".join(lines)
     print(text)
     if args.write:

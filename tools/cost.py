@@ -91,16 +91,17 @@ def period_sweep(name: str, periods, default: int) -> str:
     return "\n".join(lines)
 
 
-def compare_with(commit: str) -> list[str]:
-    """`fmu-cosim --compare-cost` against the FMUs of `commit` (tools/revision.py), three times: a
-    host whose speed changes within one run (a virtual machine beside busy neighbours) moves one
-    run's ratio; the table gives the median and the range."""
+def compare_with(commit: str, profile: dict | None = None) -> list[str]:
+    """`fmu-cosim --compare-cost` against the FMUs of `commit` (tools/revision.py; `profile`:
+    its build profile overridden), three times: a host whose speed changes within one run (a
+    virtual machine beside busy neighbours) moves one run's ratio; the table gives the median and
+    the range."""
     import tempfile
 
     from revision import build_revision
 
     with tempfile.TemporaryDirectory() as tmp:
-        dist = build_revision(commit, Path(tmp))
+        dist = build_revision(commit, Path(tmp), profile)
         return [subprocess.run([str(COSIM), "--compare-cost", str(dist)], cwd=REPO, check=True,
                                capture_output=True, text=True).stdout for _ in range(3)]
 
@@ -146,18 +147,27 @@ def main() -> None:
     if args.before:
         commit = subprocess.run(["git", "rev-parse", "--short", args.before], cwd=REPO, check=True,
                                 capture_output=True, text=True).stdout.strip()
-        runs = []
-        for out in compare_with(commit):
-            print(out, end="")
-            medians = re.findall(r"median ([\d.]+) us", out)
-            ratio = re.search(r"ratio of the medians.*: ([\d.]+)", out)[1]
-            runs.append((float(ratio), float(medians[0]), float(medians[1])))
-        runs.sort()
-        ratio, this, that = runs[1]
-        rows.append((f"controller per step (set y, get u, `fmi2DoStep`): this build / the build of commit "
-                     f"{commit}, alternating batches, the median of three runs (the range of their ratios)",
-                     f"{this:.2f} / {that:.2f} µs: ratio {ratio:.3f} ({runs[0][0]:.3f}–{runs[2][0]:.3f})",
-                     f"`.venv/bin/python tools/cost.py --before {commit}`"))
+        from revision import this_fmu_profile
+
+        profile = this_fmu_profile()
+        settings = ", ".join(f"{k.removeprefix('CARGO_PROFILE_FMU_').lower().replace('_', '-')} = {v}"
+                             for k, v in profile.items())
+        for label, override in ((f"the build of commit {commit}", None),
+                                (f"commit {commit} built with this build's profile ({settings})", profile)):
+            runs = []
+            for out in compare_with(commit, override):
+                print(out, end="")
+                medians = re.findall(r"median ([\d.]+) us", out)
+                ratio = re.search(r"ratio of the medians.*: ([\d.]+)", out)[1]
+                runs.append((float(ratio), float(medians[0]), float(medians[1])))
+            runs.sort()
+            ratio, this, that = runs[1]
+            rows.append((f"controller per step (set y, get u, `fmi2DoStep`): this build / {label}, alternating "
+                         "batches, the median of three runs (the range of their ratios)",
+                         f"{this:.2f} / {that:.2f} µs: ratio {ratio:.3f} ({runs[0][0]:.3f}–{runs[2][0]:.3f})",
+                         f"`.venv/bin/python tools/cost.py --before {commit}`"))
+            if not profile:
+                break
     before = f" --before {commit}" if commit else ""
     table = [f"Machine: {where}. Written by `.venv/bin/python tools/cost.py --write{before}`.", "",
              "| what | measured | command |", "|---|---|---|"]

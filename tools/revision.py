@@ -9,13 +9,24 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 
 
-def build_revision(commit: str, tmp: Path) -> Path:
+def this_fmu_profile() -> dict:
+    """This tree's `[profile.fmu]` settings that an earlier revision may lack (link-time
+    optimisation, codegen units), as the environment variables that impose them on its build."""
+    import tomllib
+
+    profile = tomllib.loads((REPO / "Cargo.toml").read_text())["profile"]["fmu"]
+    return {f"CARGO_PROFILE_FMU_{key.upper().replace('-', '_')}": str(profile[key]).lower()
+            for key in ("lto", "codegen-units") if key in profile}
+
+
+def build_revision(commit: str, tmp: Path, profile: dict | None = None) -> Path:
     """Packs the FMUs of `commit` into `tmp`/dist (its fmu-pack, every platform it packs) and
-    returns that directory; the worktree is removed again."""
+    returns that directory; the worktree is removed again. `profile`: environment variables that
+    override its build profile (see `this_fmu_profile`)."""
     tree = tmp / "tree"
     subprocess.run(["git", "worktree", "add", "-q", "--detach", str(tree), commit], cwd=REPO, check=True)
     try:
-        env = dict(os.environ, CARGO_TARGET_DIR=str(REPO / "target" / "before"))
+        env = dict(os.environ, CARGO_TARGET_DIR=str(REPO / "target" / "before"), **(profile or {}))
         subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack", "--", "--out", str(tmp / "dist")],
                        cwd=tree, env=env, check=True, stdout=subprocess.DEVNULL)
     finally:
