@@ -23,7 +23,7 @@ def write_generated(path: Path, text: str, generator: str, check: bool) -> None:
     it differs): a hand edit, or a generator changed without running it, fails the check."""
     path = Path(path)
     if check:
-        if path.read_text() != text:
+        if not path.exists() or path.read_text() != text:
             raise SystemExit(f"{path} is not what {generator} writes: run it")
         print(f"{path} is current")
         return

@@ -97,8 +97,13 @@ def main() -> None:
         for line in sys.stdin:
             x, *results = (struct.unpack("<d", struct.pack("<Q", int(b, 16)))[0] for b in line.split())
             exact = D(x).exp()
+            # the ulp of e^x's own binade (a result rounded up to a power of two has a larger one)
+            e = math.frexp(float(exact))[1]
+            if D(2) ** (e - 1) > exact:
+                e -= 1
+            ulp = D(2) ** (e - 53)
             for k, r in enumerate(results):
-                worst[k] = max(worst[k], abs(D(r) - exact) / D(math.ulp(r)))
+                worst[k] = max(worst[k], abs(D(r) - exact) / ulp)
             n += 1
         print(f"{n} arguments: math::exp at most {float(worst[0]):.3f} ulp from e^x, libm's {float(worst[1]):.3f} ulp")
         return

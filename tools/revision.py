@@ -26,7 +26,9 @@ def build_revision(commit: str, tmp: Path, profile: dict | None = None) -> Path:
     tree = tmp / "tree"
     subprocess.run(["git", "worktree", "add", "-q", "--detach", str(tree), commit], cwd=REPO, check=True)
     try:
-        env = dict(os.environ, CARGO_TARGET_DIR=str(REPO / "target" / "before"), **(profile or {}))
+        # The revision's own profile unless `profile` says otherwise, whatever the shell sets.
+        env = {k: v for k, v in os.environ.items() if not k.startswith("CARGO_PROFILE_FMU_")}
+        env.update(CARGO_TARGET_DIR=str(REPO / "target" / "before"), **(profile or {}))
         subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack", "--", "--out", str(tmp / "dist")],
                        cwd=tree, env=env, check=True, stdout=subprocess.DEVNULL)
     finally:

@@ -346,6 +346,7 @@ impl Identifier {
                 d[2 * i + o] = if i == 1 {
                     f[i][o] + g[i][o][0] * n0 + g[i][o][1] * n1
                 } else {
+                    debug_assert!(g[i][o].iter().all(JetN::is_constant), "ĝ{} moves", i + 1);
                     f[i][o]
                         + n0.times_constant(g[i][o][0].c[0])
                         + n1.times_constant(g[i][o][1].c[0])

@@ -158,8 +158,8 @@ impl<const N: usize> JetN<N> {
         self.c[1..].iter().all(|&c| c == 0.0)
     }
     /// The product with a constant `v` as the Cauchy product with `JetN::cst(v)` gives it:
-    /// coefficient k is 0 + self_k·v. With finite coefficients these are the bits of that
-    /// product, whose other terms are all ±0 (their sum from 0.0 is +0.0, and x + ±0 = x for
+    /// coefficient k is 0 + self_k·v. With finite coefficients (and a finite result) these are
+    /// the bits of that product, whose other terms are all ±0 (their sum from 0.0 is +0.0, and x + ±0 = x for
     /// x ≠ 0), in N multiplications instead of N(N + 1)/2.
     #[inline]
     pub fn times_constant(self, v: f64) -> JetN<N> {
@@ -229,7 +229,9 @@ pub(crate) fn jm_neg_solve<const N: usize>(m: &JM<N>, v: &J2<N>) -> J2<N> {
     [-a, -b]
 }
 /// [`jm_neg_solve`] for a constant m (ĝ1, ĝ3, ĝ4): the jet operations with every term that is
-/// a product with an exact zero left out. With finite coefficients the same bits: each
+/// a product with an exact zero left out. With finite coefficients and results the same bits
+/// (a quotient that overflows gives inf here where the general path's later terms are NaN;
+/// either way the supervisor sees a non-finite u): each
 /// product is 0 + m·v_k (see [`JetN::times_constant`]), their difference is never −0, and the
 /// quotient's terms in the coefficients of det after the first are ±0.
 fn jm_neg_solve_constant<const N: usize>(m: &JM<N>, v: &J2<N>) -> J2<N> {
