@@ -97,12 +97,13 @@ def test_the_10000_run_csv_is_the_study_of_its_draws_and_the_readme_and_listing_
 
 
 # The runs in which the supervisor acted, as the committed CSV says (a run re-run through the FMUs
-# that gives other figures or no action fails below; pytest reports an empty list as a skip).
+# that gives other figures or no action fails below; none at all fails too, not a skip).
 ACTED = [int(r["run"]) for r in LARGE if r["supervisor_actions"] >= 1]
 
 
-@pytest.mark.parametrize("index", ACTED)
+@pytest.mark.parametrize("index", ACTED or [None])
 def test_a_run_of_the_10000_where_the_supervisor_acted_gives_the_figures_the_csv_says(index):
+    assert index is not None, "the committed 10 000-run CSV has no run in which the supervisor acted"
     row = LARGE[index]
     m = run(index, cases=study.draw_cases(10000, 2026, study.nominal_plant()))
     assert m["supervisor_actions"] == row["supervisor_actions"] >= 1

@@ -20,7 +20,7 @@ REPO = HERE.parent
 sys.path.append(str(HERE))
 
 from blocks import write_block  # noqa: E402
-from revision import build_revision, this_fmu_profile  # noqa: E402
+from revision import before_builds, build_revision, short_commit  # noqa: E402
 
 STOP, STEP = 0.3, 0.001
 # (label, the function's name as callgrind_annotate prints it, up to the first '[')
@@ -93,21 +93,13 @@ def main() -> None:
         value = f"{per_step(counts, function) / 1000:.1f} k"
         lines.append(f"| {label} | {'**' + value + '**' if label.startswith('**') else value} |")
     if args.before:
-        commit = subprocess.run(["git", "rev-parse", "--short", args.before], cwd=REPO, check=True,
-                                capture_output=True, text=True).stdout.strip()
-
-        settings = this_fmu_profile()
-        described = ", ".join(f"{k.removeprefix('CARGO_PROFILE_FMU_').lower().replace('_', '-')} = {v}"
-                              for k, v in settings.items())
-        for label, override in ((f"the build of commit {commit}", None),
-                                (f"commit {commit} built with this build's profile ({described})", settings)):
+        commit = short_commit(args.before)
+        for label, override in before_builds(commit):
             with tempfile.TemporaryDirectory() as tmp:
                 before = profile(build_revision(commit, Path(tmp), override))
             this, that = (per_step(c, PARTS[1][1]) for c in (counts, before))
             lines.append(f"| controller `fmi2DoStep` of {label} (`--before {commit}`): this build's / its | "
                          f"{this / 1000:.1f} k / {that / 1000:.1f} k: ratio {this / that:.3f} |")
-            if not settings:
-                break
     text = "\n".join(lines)
     print(text)
     if args.write:

@@ -145,15 +145,10 @@ def main() -> None:
                  "`cargo run --release -p fmu-cosim -- --repeat 5 --set plant.disturbance.atan_gain=0.01`"))
     commit = None
     if args.before:
-        commit = subprocess.run(["git", "rev-parse", "--short", args.before], cwd=REPO, check=True,
-                                capture_output=True, text=True).stdout.strip()
-        from revision import this_fmu_profile
+        from revision import before_builds, short_commit
 
-        profile = this_fmu_profile()
-        settings = ", ".join(f"{k.removeprefix('CARGO_PROFILE_FMU_').lower().replace('_', '-')} = {v}"
-                             for k, v in profile.items())
-        for label, override in ((f"the build of commit {commit}", None),
-                                (f"commit {commit} built with this build's profile ({settings})", profile)):
+        commit = short_commit(args.before)
+        for label, override in before_builds(commit):
             runs = []
             for out in compare_with(commit, override):
                 print(out, end="")
@@ -166,8 +161,6 @@ def main() -> None:
                          "batches, the median of three runs (the range of their ratios)",
                          f"{this:.2f} / {that:.2f} µs: ratio {ratio:.3f} ({runs[0][0]:.3f}–{runs[2][0]:.3f})",
                          f"`.venv/bin/python tools/cost.py --before {commit}`"))
-            if not profile:
-                break
     before = f" --before {commit}" if commit else ""
     table = [f"Machine: {where}. Written by `.venv/bin/python tools/cost.py --write{before}`.", "",
              "| what | measured | command |", "|---|---|---|"]

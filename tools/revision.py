@@ -19,6 +19,25 @@ def this_fmu_profile() -> dict:
             for key in ("lto", "codegen-units") if key in profile}
 
 
+def short_commit(rev: str) -> str:
+    """The abbreviated commit of a git revision (a commit, a tag, HEAD~3)."""
+    return subprocess.run(["git", "rev-parse", "--short", rev], cwd=REPO, check=True,
+                          capture_output=True, text=True).stdout.strip()
+
+
+def before_builds(commit: str) -> list[tuple[str, dict | None]]:
+    """The builds of `commit` a before/after comparison measures, as (label, profile override):
+    as it was built, and, when this tree's FMU profile sets what an earlier one may lack, with
+    that profile too (what the code costs, apart from what the build gains)."""
+    settings = this_fmu_profile()
+    builds = [(f"the build of commit {commit}", None)]
+    if settings:
+        described = ", ".join(f"{k.removeprefix('CARGO_PROFILE_FMU_').lower().replace('_', '-')} = {v}"
+                              for k, v in settings.items())
+        builds.append((f"commit {commit} built with this build's profile ({described})", settings))
+    return builds
+
+
 def build_revision(commit: str, tmp: Path, profile: dict | None = None) -> Path:
     """Packs the FMUs of `commit` into `tmp`/dist (its fmu-pack, every platform it packs) and
     returns that directory; the worktree is removed again. `profile`: environment variables that

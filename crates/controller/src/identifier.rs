@@ -76,15 +76,11 @@ pub struct ModelTerms {
 }
 
 /// The logistic function s(v) = 1/(1 + e^(−v)) in the two forms that cannot overflow,
-/// 1/(1 + e^(−v)) for v ≥ 0 and e^v/(1 + e^v) below, both from e = e^(−|v|): one exponential
-/// and one division whatever the sign, chosen without a branch on it (the rates the logistic
-/// inputs take change sign at random with the measurement noise).
+/// 1/(1 + e^(−v)) for v ≥ 0 and e^v/(1 + e^v) below, both from e = e^(−|v|).
 #[inline]
 pub fn logistic(v: f64) -> f64 {
     let e = math::exp(-v.abs());
-    // 1 or e by a mask (a compiler keeps an `if` on the sign as a branch).
-    let ones = ((v >= 0.0) as u64).wrapping_neg();
-    let numerator = f64::from_bits((1.0f64.to_bits() & ones) | (e.to_bits() & !ones));
+    let numerator = if v >= 0.0 { 1.0 } else { e };
     numerator / (1.0 + e)
 }
 

@@ -220,11 +220,6 @@ impl Prefilter {
         self.state = target + transition * (self.state - target);
     }
 
-    /// The pole p of (s + p)³.
-    pub fn pole(&self) -> f64 {
-        self.pole
-    }
-
     /// y⁽⁴⁾ with the present input held: the derivative of y⃛ = r − p³y − 3p²ẏ − 3pÿ.
     pub fn snap(&self) -> f64 {
         let p = self.pole;
