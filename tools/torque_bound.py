@@ -1,0 +1,350 @@
+"""What no controller can beat: a lower bound, per run of the robustness study, on the largest
+tracking error after a payload edge that any controller with |T| <= u_max reaches.
+
+For each payload edge of a run (after 2 s), the plant is linearised along the default
+controller's run over [edge - pre, edge + post] on a 1 ms grid (crates/closed-loop/src/bound.rs,
+written by the example edge_windows), and a linear programme (scipy's HiGHS) minimises the
+largest error |theta - theta_ref| of both links over the window against the user's reference,
+over every torque sequence |T_k| <= u_max and every state at the window's start:
+
+- "told the edge": the run alone (a controller told in advance when the payload changes);
+- "causal": the run and the same run with the payload kept at its earlier value, the torques
+  equal up to the edge (a controller that cannot see the future measures the same up to then, so
+  it must serve both).
+
+The plant is the true one of the run (its constants, noise, payload, disturbances), the deadzone
+and the backlash left out (they only take torque away); the error is judged on the grid. Each
+bound is checked by applying its torques to the nonlinear plant from its start state: the
+largest error there ("replayed") against the programme's says how far the linearisation holds.
+A run's bound is the largest over its edges; a run whose bound exceeds 0.04 rad (twice the max
+bar) is outside twice the bars with every controller.
+
+    .venv/bin/python tools/torque_bound.py [--csv docs/figures/robustness.csv] [--runs 3,17]
+                                           [--failing] [--pre 0.3] [--post 0.7] [--write]
+
+--failing takes the runs of the CSV outside twice the bars; --write writes the table into
+docs/paper-notes.md (block `torque-bound`) and the CSV of every bound to
+docs/figures/torque-bound.csv.
+"""
+
+import argparse
+import csv
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.optimize import linprog
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parent
+sys.path.insert(0, str(HERE))
+from blocks import write_block  # noqa: E402
+from cost import machine  # noqa: E402
+
+TWICE_MAX = 0.04  # twice the max bar (rad)
+
+
+def read_window(stem):
+    meta = json.loads(Path(f"{stem}.json").read_text())
+    n = meta["steps"]
+    data = np.fromfile(f"{stem}.f64", dtype="<f8")
+    scenarios, at = [], 0
+
+    def take(rows, cols):
+        nonlocal at
+        block = data[at:at + rows * cols].reshape(rows, cols)
+        at += rows * cols
+        return block
+
+    for _ in range(2):
+        s = {"reference": take(n + 1, 2), "state": take(n + 1, 8), "torque": take(n, 2),
+             "a": take(n, 64).reshape(n, 8, 8), "b": take(n, 16).reshape(n, 8, 2)}
+        scenarios.append(s)
+    assert at == data.size, f"{stem}: {data.size - at} values left over"
+    return meta, scenarios
+
+
+def solve(meta, scenarios, delay=0, free_start=True, limit=None, variation=None):
+    """The least largest error over the window (rad) and, per scenario, the optimal start
+    deviation and torque deviations about the scenario's nominal. With two scenarios the torques
+    are the same up to `delay` grid steps after the edge (the time a controller takes to tell
+    them apart) and the start states are the same. `free_start` False starts from the nominal's
+    state; `limit` bounds |T| (u_max by default); `variation` bounds each joint's sum of
+    |T_(k+1) - T_k| over the window (N·m)."""
+    n = meta["steps"]
+    limit = meta["u_max"] if limit is None else limit
+    shared = min(meta["shared"] + delay, n)
+    nz, nv, nw = 8 * (n + 1), 2 * n, (2 * (n - 1) if variation is not None else 0)
+    width = nz + nv + nw
+    count = 1 + width * len(scenarios)  # e, then per scenario z (row-major), v, w
+    eq, ub = ([], [], [], []), ([], [], [], [])
+
+    def put(rows, row, cols, vals, rhs):
+        for c, v in zip(cols, vals):
+            rows[0].append(row), rows[1].append(c), rows[2].append(v)
+        rows[3].append(rhs)
+
+    bounds = [(0, None)]
+    for s_index, s in enumerate(scenarios):
+        base = 1 + s_index * width
+        z = lambda k, i: base + 8 * k + i  # noqa: E731
+        v = lambda k, j: base + nz + 2 * k + j  # noqa: E731
+        w = lambda k, j: base + nz + nv + 2 * k + j  # noqa: E731
+        start = [(None, None)] * 8 if free_start else [(0.0, 0.0)] * 8
+        bounds += start + [(None, None)] * (nz - 8)
+        bounds += [(-limit - s["torque"][k, j], limit - s["torque"][k, j])
+                   for k in range(n) for j in range(2)]
+        bounds += [(0, None)] * nw
+        for k in range(n):  # z_(k+1) - A_k z_k - B_k v_k = 0
+            a, b = s["a"][k], s["b"][k]
+            for i in range(8):
+                cols = [z(k + 1, i)] + [z(k, j) for j in range(8)] + [v(k, j) for j in range(2)]
+                vals = [1.0] + list(-a[i]) + list(-b[i])
+                put(eq, len(eq[3]), cols, vals, 0.0)
+        gap = s["reference"] - s["state"][:, :2]
+        for k in range(n + 1):  # |x̄ + z - r| <= e on both links at every grid point
+            for i in range(2):
+                for sign in (1.0, -1.0):
+                    put(ub, len(ub[3]), [z(k, i), 0], [sign, -1.0], sign * gap[k, i])
+        if variation is not None:  # w_k >= |T_(k+1) - T_k|, sum w <= variation
+            for k in range(n - 1):
+                for j in range(2):
+                    step = s["torque"][k + 1, j] - s["torque"][k, j]
+                    for sign in (1.0, -1.0):
+                        put(ub, len(ub[3]), [v(k + 1, j), v(k, j), w(k, j)],
+                            [sign, -sign, -1.0], -sign * step)
+            for j in range(2):
+                put(ub, len(ub[3]), [w(k, j) for k in range(n - 1)], [1.0] * (n - 1), variation)
+        if s_index > 0:  # the same start and the same torques up to the edge as scenario A
+            for i in range(8):
+                put(eq, len(eq[3]), [z(0, i), 1 + i], [1.0, -1.0],
+                    scenarios[0]["state"][0, i] - s["state"][0, i])
+            for k in range(shared):
+                for j in range(2):
+                    put(eq, len(eq[3]), [v(k, j), 1 + nz + 2 * k + j], [1.0, -1.0],
+                        scenarios[0]["torque"][k, j] - s["torque"][k, j])
+    a_eq = sp.csr_matrix((eq[2], (eq[0], eq[1])), shape=(len(eq[3]), count))
+    a_ub = sp.csr_matrix((ub[2], (ub[0], ub[1])), shape=(len(ub[3]), count))
+    cost = np.zeros(count)
+    cost[0] = 1.0
+    # HiGHS's choice first; its interior-point and dual simplex solvers where it gives up.
+    for method in ("highs", "highs-ipm", "highs-ds"):
+        res = linprog(cost, A_ub=a_ub, b_ub=ub[3], A_eq=a_eq, b_eq=eq[3], bounds=bounds,
+                      method=method)
+        if res.status == 0:
+            break
+    else:
+        raise RuntimeError(f"run {meta['run']}, edge {meta['edge']:.3f}: {res.message}")
+    x = res.x
+    out = []
+    for s_index in range(len(scenarios)):
+        base = 1 + s_index * width
+        out.append((x[base:base + 8], x[base + nz:base + nz + nv].reshape(n, 2)))
+    return float(x[0]), out
+
+
+def nominal_error(s):
+    return float(np.max(np.abs(s["reference"] - s["state"][:, :2])))
+
+
+def example(*args):
+    """Runs the example edge_windows (crates/closed-loop) with `args`."""
+    subprocess.run(["cargo", "run", "--release", "-q", "-p", "flexible-joint-loop", "--example",
+                    "edge_windows", "--", *map(str, args)], cwd=REPO, check=True)
+
+
+def replay(csv_path, meta, s_index, x0, inputs, work, drive="torque", linearised=True):
+    """Scenario `s_index` of the window replayed in eq. (1) from `x0` under `inputs` (torques, or
+    commands with drive "command:M1,M2"): its states, torques and linearisation."""
+    n = len(inputs)
+    kept = meta["scale_before"] if s_index == 1 else "-"
+    src, dst = Path(work) / "in.f64", Path(work) / "out.f64"
+    np.concatenate([x0, np.asarray(inputs).ravel()]).astype("<f8").tofile(src)
+    example("replay", csv_path, meta["run"], int(round(meta["start"] / meta["h"])), meta["h"],
+            kept, drive, "lin" if linearised else "nolin", src, dst)
+    data = np.fromfile(dst, dtype="<f8")
+    at = [0]
+
+    def take(rows, cols):
+        block = data[at[0]:at[0] + rows * cols].reshape(rows, cols)
+        at[0] += rows * cols
+        return block
+
+    out = {"state": take(n + 1, 8), "torque": take(n, 2)}
+    if linearised:
+        out["a"], out["b"] = take(n, 64).reshape(n, 8, 8), take(n, 16).reshape(n, 8, 2)
+    return out
+
+
+def largest_error(scenario, reference):
+    return float(np.max(np.abs(scenario["state"][:, :2] - reference)))
+
+
+def optimise(csv_path, meta, scenarios, work, iterations, **options):
+    """The programme solved about the nominal, then again about its optimum replayed in eq. (1),
+    `iterations` times in all: the last programme's value, the largest error of its optimum
+    replayed, and the replayed scenarios."""
+    current = scenarios
+    for _ in range(iterations):
+        value, optimum = solve(meta, current, **options)
+        moved = []
+        for s_index, (s, (z0, v)) in enumerate(zip(current, optimum)):
+            r = replay(csv_path, meta, s_index, s["state"][0] + z0, s["torque"] + v, work)
+            r["reference"] = s["reference"]
+            moved.append(r)
+        current = moved
+        replayed = max(largest_error(s, s["reference"]) for s in current)
+    return value, replayed, current
+
+
+def commands(torques, memory):
+    """The commands u that put out `torques` through the backlash (3) from `memory` and the
+    deadzone (2) (Section IV: gaps and break points 0.1 N·m, slopes 1): u = T ± 0.1 ± 0.1."""
+    out, last = [], np.asarray(memory, dtype=float)
+    for t in torques:
+        tau = np.where(t > last, t + 0.1, np.where(t < last, t - 0.1, t))
+        out.append(np.where(tau > 0, tau + 0.1, np.where(tau < 0, tau - 0.1, 0.0)))
+        last = t
+    return np.array(out)
+
+
+DELAY_MS = 20  # the certificate's controller tells the scenarios apart this long after the edge
+# N·m per ms: the certificate's sum of abs(dT) per joint over the window, the bar's mean abs(du)
+# (half of twice the bar, leaving room for the commands' 0.4 N·m jumps where T turns back).
+VARIATION_PER_MS = 0.02
+MARGIN = 0.3  # N·m: the certificate's |T| <= u_max - 0.3, so |u| <= u_max - 0.1 (no sample at u_max)
+
+
+def bound_window(job):
+    """Every figure of one window: the controller's error, the bound, the certificate."""
+    csv_path, stem, work = job
+    meta, scenarios = read_window(stem)
+    n, h = meta["steps"], meta["h"]
+    started = time.perf_counter()
+    row = {"run": meta["run"], "edge": meta["edge"], "scale_before": meta["scale_before"],
+           "scale_after": meta["scale_after"], "controller": nominal_error(scenarios[0]),
+           "controller_kept": nominal_error(scenarios[1])}
+    # The bound: any start, any |T| <= u_max, the edge seen the instant it comes.
+    row["bound"], row["bound_replayed"], _ = optimise(csv_path, meta, scenarios, work, 2)
+    row["bound_first"] = solve(meta, scenarios)[0]
+    # The certificate: from the controller's own state, |T| <= u_max - MARGIN, the bar on
+    # abs(du) within the window, the scenarios told apart DELAY_MS after the edge.
+    budget = VARIATION_PER_MS * n * h * 1e3
+    value, replayed, moved = optimise(
+        csv_path, meta, scenarios, work, 2, delay=int(round(DELAY_MS * 1e-3 / h)),
+        free_start=False, limit=meta["u_max"] - MARGIN, variation=budget)
+    row["certificate_programme"] = value
+    # Its torques as commands through the deadzone and the backlash of the plant itself.
+    worst, peak, du = 0.0, 0.0, 0.0  # du: the window's sum of abs(du), N·m
+    for s_index, s in enumerate(moved):
+        u = commands(s["torque"], meta["memory"])
+        r = replay(csv_path, meta, s_index, scenarios[s_index]["state"][0], u, work,
+                   drive="command:{},{}".format(*meta["memory"]), linearised=False)
+        worst = max(worst, largest_error(r, s["reference"]))
+        peak = max(peak, float(np.max(np.abs(u))))
+        du = max(du, float(np.max(np.sum(np.abs(np.diff(u, axis=0)), axis=0))))
+    row["certificate"], row["certificate_peak_u"], row["certificate_du_sum"] = worst, peak, du
+    row["seconds"] = time.perf_counter() - started
+    return row
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--csv", default=str(REPO / "docs/figures/robustness.csv"))
+    ap.add_argument("--runs", help="comma-separated run numbers")
+    ap.add_argument("--failing", action="store_true", help="the runs outside twice the bars")
+    ap.add_argument("--pre", type=float, default=0.2)
+    ap.add_argument("--post", type=float, default=0.4)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--out", default=str(REPO / "out/torque-bound"))
+    ap.add_argument("--write", action="store_true")
+    args = ap.parse_args()
+    rows = list(csv.DictReader(open(args.csv)))
+    if args.runs:
+        wanted = {int(r) for r in args.runs.split(",")}
+        rows = [r for r in rows if int(r["run"]) in wanted]
+    if args.failing:
+        rows = [r for r in rows if r["within_2x_bars"] != "True"]
+    worst = {int(r["run"]): max(float(r["max_after_settle1"]), float(r["max_after_settle2"]))
+             for r in rows}
+    started = time.perf_counter()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        example(args.csv, tmp, "--runs", ",".join(map(str, worst)), "--pre", args.pre,
+                "--post", args.post)
+        # The run's largest error on the windows' grid (the study's own steps differ).
+        worst = {r: max(json.loads((Path(tmp) / f"run-{r}.json").read_text())["max_after_2s"])
+                 for r in worst}
+        jobs = []
+        for stem in sorted(Path(tmp).glob("run-*-edge-*.json")):
+            meta, scenarios = read_window(stem.with_suffix(""))
+            # Where the controller itself stays within twice the max bar it proves the bar
+            # reachable; the programme is needed where it does not.
+            if nominal_error(scenarios[0]) > TWICE_MAX:
+                work = Path(tmp) / stem.stem
+                work.mkdir()
+                jobs.append((args.csv, str(stem.with_suffix("")), str(work)))
+        from multiprocessing import Pool
+        with Pool(args.workers) as pool:
+            bounds = pool.map(bound_window, jobs)
+    bounds.sort(key=lambda r: (r["run"], r["edge"]))
+    elapsed = time.perf_counter() - started
+    with open(out / "torque-bound.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(bounds[0]))
+        w.writeheader()
+        w.writerows(bounds)
+    summary = summarize(worst, bounds, args, elapsed)
+    print(summary)
+    if args.write:
+        (REPO / "docs/figures/torque-bound.csv").write_text((out / "torque-bound.csv").read_text())
+        write_block(REPO / "docs/paper-notes.md", "torque-bound", summary)
+
+
+def summarize(worst, bounds, args, elapsed):
+    by_run = {}
+    for b in bounds:
+        by_run.setdefault(b["run"], []).append(b)
+    covered = [r for r, bs in by_run.items()
+               if max(b["controller"] for b in bs) >= worst[r] - 1e-9]
+    lines = [
+        f"{len(worst)} runs; {len(bounds)} payload edges, in {len(by_run)} of them, where the "
+        f"default controller's error exceeds {TWICE_MAX} rad (windows from {args.pre} s before to "
+        f"{args.post} s after the edge, 1 ms grid); the run's largest error after 2 s falls in "
+        f"one of these windows in {len(covered)} of the {len(by_run)}. "
+        f"{elapsed / 60:.1f} min on {machine()}.",
+        "",
+        "| largest error over the window | median (rad) | largest (rad) | edges above 0.04 rad "
+        "| runs above 0.04 rad |",
+        "|---|---|---|---|---|",
+    ]
+    for key, name in [
+            ("controller", "the default controller (its run)"),
+            ("bound", "lower bound: any controller with abs(T) ≤ u_max, any start, the edge seen "
+                      "at once"),
+            ("certificate", f"reached: from the controller's state, abs(u) ≤ u_max − 0.1, the "
+                            f"edge seen after {DELAY_MS} ms, in eq. (1) with (2), (3)")]:
+        values = np.array([b[key] for b in bounds])
+        runs = sum(max(b[key] for b in bs) > TWICE_MAX for bs in by_run.values())
+        lines.append(f"| {name} | {np.median(values):.4f} | {values.max():.4f} | "
+                     f"{int((values > TWICE_MAX).sum())} | {runs} |")
+    gap = max(abs(b["bound_replayed"] - b["bound"]) for b in bounds)
+    lines += [
+        "",
+        f"The bound's optimum replayed in eq. (1): within {gap * 1e3:.2f} mrad of the programme's "
+        f"value (its second linearisation, about the first optimum). The certificates' commands: "
+        f"at most {max(b['certificate_peak_u'] for b in bounds):.2f} N·m; their sum of abs(du) over "
+        f"a window at most {max(b['certificate_du_sum'] for b in bounds):.0f} N·m, "
+        f"{max(b['certificate_du_sum'] for b in bounds) / (0.04 * 40000):.1%} of what twice the "
+        f"bar allows a 40 s run (0.04 N·m per ms).",
+    ]
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    main()
