@@ -347,7 +347,9 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
         };
         let h = if t + h > s.stop - 1e-9 { s.stop - t } else { h };
         if oracle {
-            let f = base_fit / plant.params.payload.scale(t);
+            // ORACLE_DELAY=S: the payload of S seconds ago (how fast it must be read).
+            let late: f64 = knob("ORACLE_DELAY").map_or(0.0, |v| v.parse().unwrap());
+            let f = base_fit / plant.params.payload.scale(t - late);
             let id = &mut c.state.hodnn.identifier;
             id.theta_g[1] = g2_0.map(|r| r.map(|v| v * f));
             id.theta_g2c = g2c_0.map(|r| r.map(|v| v * f));
