@@ -96,16 +96,17 @@ def test_the_bound_is_below_what_the_controller_did_and_holds_in_the_plant(windo
     assert told <= causal + 1e-9 <= late + 2e-9 <= fixed + 3e-9
     assert causal <= max(controller, tb.nominal_error(scenarios[1])) + 1e-9
     # The bound's optimum, linearised again about its replay, holds in eq. (1) itself.
-    value, replayed, _ = tb.optimise(STUDY, meta, scenarios, work, 2)
-    assert abs(replayed - value) < 1e-3, (value, replayed)
-    assert value < 0.04
+    values, replayed, _ = tb.optimise(STUDY, meta, scenarios, work, 2)
+    assert values[0] == pytest.approx(causal, abs=1e-9), "the first programme is about the nominal"
+    assert abs(replayed - values[-1]) < 1e-3, (values, replayed)
+    assert values[-1] < 0.04
 
 
 def test_the_certificate_is_reached_by_commands_in_the_plant(window):
     meta, scenarios, work = window
-    value, replayed, moved = tb.optimise(STUDY, meta, scenarios, work, 2, delay=20,
-                                         free_start=False, limit=meta["u_max"] - tb.MARGIN,
-                                         variation=0.02 * meta["steps"])
+    _, replayed, moved = tb.optimise(STUDY, meta, scenarios, work, 2, delay=20,
+                                      free_start=False, limit=meta["u_max"] - tb.MARGIN,
+                                      variation=0.02 * meta["steps"])
     for s_index, s in enumerate(moved):
         u = tb.commands(s["torque"], meta["memory"])
         assert np.max(np.abs(u)) <= meta["u_max"] - 0.1 + 1e-9

@@ -49,23 +49,29 @@ from cost import machine  # noqa: E402
 TWICE_MAX = 0.04  # twice the max bar (rad)
 
 
+class Reader:
+    """Consecutive row-major blocks of a flat array."""
+
+    def __init__(self, data):
+        self.data, self.at = data, 0
+
+    def take(self, rows, cols):
+        block = self.data[self.at:self.at + rows * cols].reshape(rows, cols)
+        self.at += rows * cols
+        return block
+
+
 def read_window(stem):
     meta = json.loads(Path(f"{stem}.json").read_text())
     n = meta["steps"]
-    data = np.fromfile(f"{stem}.f64", dtype="<f8")
-    scenarios, at = [], 0
-
-    def take(rows, cols):
-        nonlocal at
-        block = data[at:at + rows * cols].reshape(rows, cols)
-        at += rows * cols
-        return block
-
+    data = Reader(np.fromfile(f"{stem}.f64", dtype="<f8"))
+    scenarios = []
     for _ in range(2):
-        s = {"reference": take(n + 1, 2), "state": take(n + 1, 8), "torque": take(n, 2),
-             "a": take(n, 64).reshape(n, 8, 8), "b": take(n, 16).reshape(n, 8, 2)}
+        s = {"reference": data.take(n + 1, 2), "state": data.take(n + 1, 8),
+             "torque": data.take(n, 2), "a": data.take(n, 64).reshape(n, 8, 8),
+             "b": data.take(n, 16).reshape(n, 8, 2)}
         scenarios.append(s)
-    assert at == data.size, f"{stem}: {data.size - at} values left over"
+    assert data.at == data.data.size, f"{stem}: {data.data.size - data.at} values left over"
     return meta, scenarios
 
 
@@ -167,17 +173,11 @@ def replay(csv_path, meta, s_index, x0, inputs, work, drive="torque", linearised
     np.concatenate([x0, np.asarray(inputs).ravel()]).astype("<f8").tofile(src)
     example("replay", csv_path, meta["run"], int(round(meta["start"] / meta["h"])), meta["h"],
             kept, drive, "lin" if linearised else "nolin", src, dst)
-    data = np.fromfile(dst, dtype="<f8")
-    at = [0]
-
-    def take(rows, cols):
-        block = data[at[0]:at[0] + rows * cols].reshape(rows, cols)
-        at[0] += rows * cols
-        return block
-
-    out = {"state": take(n + 1, 8), "torque": take(n, 2)}
+    data = Reader(np.fromfile(dst, dtype="<f8"))
+    out = {"state": data.take(n + 1, 8), "torque": data.take(n, 2)}
     if linearised:
-        out["a"], out["b"] = take(n, 64).reshape(n, 8, 8), take(n, 16).reshape(n, 8, 2)
+        out["a"] = data.take(n, 64).reshape(n, 8, 8)
+        out["b"] = data.take(n, 16).reshape(n, 8, 2)
     return out
 
 
@@ -187,11 +187,12 @@ def largest_error(scenario, reference):
 
 def optimise(csv_path, meta, scenarios, work, iterations, **options):
     """The programme solved about the nominal, then again about its optimum replayed in eq. (1),
-    `iterations` times in all: the last programme's value, the largest error of its optimum
-    replayed, and the replayed scenarios."""
-    current = scenarios
+    `iterations` times in all: every programme's value (the first about the nominal), the
+    largest error of the last optimum replayed, and the replayed scenarios."""
+    current, values = scenarios, []
     for _ in range(iterations):
         value, optimum = solve(meta, current, **options)
+        values.append(value)
         moved = []
         for s_index, (s, (z0, v)) in enumerate(zip(current, optimum)):
             r = replay(csv_path, meta, s_index, s["state"][0] + z0, s["torque"] + v, work)
@@ -199,7 +200,7 @@ def optimise(csv_path, meta, scenarios, work, iterations, **options):
             moved.append(r)
         current = moved
         replayed = max(largest_error(s, s["reference"]) for s in current)
-    return value, replayed, current
+    return values, replayed, current
 
 
 def commands(torques, memory):
@@ -230,15 +231,15 @@ def bound_window(job):
            "scale_after": meta["scale_after"], "controller": nominal_error(scenarios[0]),
            "controller_kept": nominal_error(scenarios[1])}
     # The bound: any start, any |T| <= u_max, the edge seen the instant it comes.
-    row["bound"], row["bound_replayed"], _ = optimise(csv_path, meta, scenarios, work, 2)
-    row["bound_first"] = solve(meta, scenarios)[0]
+    values, replayed, _ = optimise(csv_path, meta, scenarios, work, 2)
+    row["bound"], row["bound_replayed"], row["bound_first"] = values[-1], replayed, values[0]
     # The certificate: from the controller's own state, |T| <= u_max - MARGIN, the bar on
     # abs(du) within the window, the scenarios told apart DELAY_MS after the edge.
     budget = VARIATION_PER_MS * n * h * 1e3
-    value, replayed, moved = optimise(
+    values, _, moved = optimise(
         csv_path, meta, scenarios, work, 2, delay=int(round(DELAY_MS * 1e-3 / h)),
         free_start=False, limit=meta["u_max"] - MARGIN, variation=budget)
-    row["certificate_programme"] = value
+    row["certificate_programme"] = values[-1]
     # Its torques as commands through the deadzone and the backlash of the plant itself.
     worst, peak, du = 0.0, 0.0, 0.0  # du: the window's sum of abs(du), N·m
     for s_index, s in enumerate(moved):
@@ -324,7 +325,7 @@ def summarize(worst, bounds, args, elapsed):
         "|---|---|---|---|---|",
     ]
     for key, name in [
-            ("controller", "the default controller (its run)"),
+            ("controller", "the default controller (its run on the 1 ms grid)"),
             ("bound", "lower bound: any controller with abs(T) ≤ u_max, any start, the edge seen "
                       "at once"),
             ("certificate", f"reached: from the controller's state, abs(u) ≤ u_max − 0.1, the "

@@ -12,8 +12,9 @@
 //! commands u through the deadzone and the backlash from the memory M1, M2; writes the states
 //! ((n+1)×8), the torques (n×2) and with lin the linearisation about them (A n×64, B n×16).
 //!
-//! Per run OUT_DIR/run-R.json (the run's largest error after 2 s on the grid), per window OUT_DIR/run-R-edge-I.json (the edge, the grid, the shared steps, the payload
-//! factors) and OUT_DIR/run-R-edge-I.f64 (little-endian f64: for scenario A, then B, the
+//! Per run OUT_DIR/run-R.json (the run's largest error after 2 s on the grid), per window
+//! OUT_DIR/run-R-edge-I.json (the edge, the grid, the shared steps, the payload factors, the
+//! backlash memory) and OUT_DIR/run-R-edge-I.f64 (little-endian f64: for scenario A, then B, the
 //! reference (n+1)×2, the state (n+1)×8, the torque n×2, A n×64, B n×16, each row-major).
 
 use flexible_joint_controller::ControllerParams;
@@ -90,6 +91,8 @@ fn main() {
     });
 }
 
+/// A scenario's reference, states, torques, A and B, each row-major, little-endian (an empty
+/// field writes nothing).
 fn put(bytes: &mut Vec<u8>, s: &Scenario) {
     let mut f = |v: &[f64]| {
         for x in v {
@@ -132,11 +135,8 @@ fn replay_main(args: &[String]) {
     let x0: [f64; 8] = v[..8].try_into().unwrap();
     let inputs: Vec<[f64; 2]> = v[8..].chunks_exact(2).map(|c| [c[0], c[1]]).collect();
     let s = replay(case, kept, (k0, h), x0, &inputs, drive, linearised);
+    // A replay has no reference: put() writes its states, torques and (with lin) A, B.
     let mut out = Vec::new();
-    let mut f = |v: &[f64]| out.extend(v.iter().flat_map(|x| x.to_le_bytes()));
-    s.state.iter().for_each(|r| f(r));
-    s.torque.iter().for_each(|r| f(r));
-    s.a.iter().for_each(|r| f(r));
-    s.b.iter().for_each(|r| f(r));
+    put(&mut out, &s);
     std::fs::write(&args[8], out).expect("OUT");
 }

@@ -282,6 +282,8 @@ struct Extra {
 fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     let mut extra = Extra::default();
     let oracle = knob("ORACLE").is_some();
+    // ORACLE_DELAY=S: the oracle tells the payload of S seconds ago (how fast it must be read).
+    let late: f64 = knob("ORACLE_DELAY").map_or(0.0, |v| v.parse().unwrap());
     let base_fit: f64 = knob("ORACLE").map_or(1.3, |v| v.parse().unwrap_or(1.3));
     let id0 = &s.controller.hodnn.identifier;
     let (g2_0, g2c_0, g2cc_0) = (id0.theta_g[1], id0.theta_g2c, id0.theta_g2cc);
@@ -347,8 +349,6 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
         };
         let h = if t + h > s.stop - 1e-9 { s.stop - t } else { h };
         if oracle {
-            // ORACLE_DELAY=S: the payload of S seconds ago (how fast it must be read).
-            let late: f64 = knob("ORACLE_DELAY").map_or(0.0, |v| v.parse().unwrap());
             let f = base_fit / plant.params.payload.scale(t - late);
             let id = &mut c.state.hodnn.identifier;
             id.theta_g[1] = g2_0.map(|r| r.map(|v| v * f));

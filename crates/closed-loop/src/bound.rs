@@ -258,9 +258,10 @@ pub enum Drive {
     Command([f64; 2]),
 }
 
-/// The states of the plant of `case` from `x0` at grid index `k0` (of the grid of step `h`) under
-/// `inputs` held over each step, the payload kept at `kept` (scenario B) when given, with the linearisation of every
-/// step about them when `linearised`: a linear programme's optimum, replayed in eq. (1) itself.
+/// The states of the plant of `case` from `x0` at grid index `k0` (of the grid of step `h`)
+/// under `inputs` held over each step, the payload kept at `kept` (scenario B) when given, with
+/// the linearisation of every step about them when `linearised`: a linear programme's optimum,
+/// replayed in eq. (1) itself.
 pub fn replay(
     case: &Case,
     kept: Option<f64>,
