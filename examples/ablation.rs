@@ -244,6 +244,12 @@ fn main() {
         ),
         ("D24", "no slew limit", "8", |p| p.u_slew_rate = 0.0),
         (
+            "D25",
+            "step 3's feedback bounded (b3 = 100 rad/s)",
+            "8",
+            |p| p.hodnn.backstepping.bound[2] = 100.0,
+        ),
+        (
             "C3",
             "the u of the previous sample in the model flow of (8) (`derivative_mode` = 0)",
             "8",

@@ -208,6 +208,9 @@
                  description="With backstepping.derivative_mode = 1: recompute the Jacobian of the Newton step (two more evaluations of the chain of eq. (8)) every this many samples and hold it in between, a chord method (1 = every sample; see docs/performance.md)"/>
         <Boolean name="backstepping.vsc_enabled" start="false" paper="true" deviation="D7"
                  description="Smooth variable structure terms K^T phi of eq. (8) and their adaptation (9)"/>
+        <Real name="backstepping.bound" size="4" unit="rad/s rad/s2 rad/s rad/s2" start="0" paper="0" deviation="D25" min="0"
+              unitNote="c_i e_i in step i of eq. (8) has the unit of the derivative of x_i: rad/s, rad/s2, rad/s, rad/s2"
+              description="Bound b{I} of the feedback term of step {I} of eq. (8): c_i e_i becomes (2 b_i/pi) atan(pi c_i e_i/(2 b_i)), the same slope at zero and never beyond b_i (0 = linear, the paper)"/>
         <Real name="backstepping.reference_jerk_tau" unit="s" start="0.0116" paper="0" deviation="D8" min="0"
               description="Time constant of the critically damped filter on the reference jerk used in the feed-forward of x4d and u (0 = none)"/>
       </Struct>

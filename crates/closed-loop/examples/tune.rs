@@ -71,6 +71,7 @@ fn knobs(c: &mut ControllerParams) {
                 }
                 "poles_abs" => h.observer.poles = [f(0), f(1), f(2), f(3)],
                 "slew" => c.u_slew_rate = f(0),
+                "bound" => h.backstepping.bound = [f(0), f(1), f(2), f(3)],
                 "umax" => c.u_max = f(0),
                 "dpole" => h.observer.disturbance_pole = f(0),
                 "spring" => h.identifier.spring_deflection = b,
@@ -285,12 +286,28 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     // ORACLE_DELAY=S: the oracle tells the payload of S seconds ago (how fast it must be read).
     let late: f64 = knob("ORACLE_DELAY").map_or(0.0, |v| v.parse().unwrap());
     let base_fit: f64 = knob("ORACLE").map_or(1.3, |v| v.parse().unwrap_or(1.3));
-    let id0 = &s.controller.hodnn.identifier;
+    // FITTRUE=1: the identifier fitted to the run's own plant (its constants, the fit's payload
+    // ×1.49 of D2) instead of Section IV's: what a perfect identification of the ±30 % buys.
+    let mut controller = s.controller.clone();
+    if knob("FITTRUE").is_some() {
+        let mut p = s.plant.clone();
+        p.payload.enabled = false;
+        flexible_joint_loop::fit::fit(&mut controller.hodnn, &p, 4000, 7, 1.49, false);
+    }
+    let id0 = &controller.hodnn.identifier;
     let (g2_0, g2c_0, g2cc_0) = (id0.theta_g[1], id0.theta_g2c, id0.theta_g2cc);
     let mut last_scale = 1.0;
     let mut edge = -1.0;
+    // ORACLE_TAU=S: the told factor reaches the payload's through a first-order lag of S seconds.
+    let tau: f64 = knob("ORACLE_TAU").map_or(0.0, |v| v.parse().unwrap());
+    let mut told = f64::NAN;
+    // READ=BASE: instead of the oracle, the payload read from y alone (`EdgeRead`).
+    let read = knob("READ").map(|v| v.parse::<f64>().unwrap());
+    let mut reader = EdgeRead::from_knobs();
+    let read_log = knob("READ_LOG").is_some();
+    let mut s_hat = 1.0;
     let mut plant = Plant::new(s.plant.clone());
-    let mut c = SampledController::new(s.controller.clone());
+    let mut c = SampledController::new(controller.clone());
     let mut figures = Figures::new(c.params.u_max).since(s.since);
     let y0 = *plant.state();
     let mut reference =
@@ -348,8 +365,32 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
             Steps::Random(lo, hi, _) => lo + (hi - lo) * rng.uniform(),
         };
         let h = if t + h > s.stop - 1e-9 { s.stop - t } else { h };
+        if let Some(base) = read {
+            if let Some(r) = reader.push(t, y, |t1| plant.params.payload.scale(t1)) {
+                s_hat = if r > 1.0 { 1.0 } else { 1.0 / r };
+                if read_log {
+                    let true_s = plant.params.payload.scale(t);
+                    let near = edge >= 0.0 && t - edge < 0.03;
+                    let right = (s_hat - true_s).abs() < 0.25 * true_s;
+                    eprintln!(
+                        "READ t {t:.4} r {r:.3} s_hat {s_hat:.3} true {true_s:.3} edge_near {near} right {right}"
+                    );
+                }
+            }
+            let f = base / s_hat;
+            let id = &mut c.state.hodnn.identifier;
+            id.theta_g[1] = g2_0.map(|r| r.map(|v| v * f));
+            id.theta_g2c = g2c_0.map(|r| r.map(|v| v * f));
+            id.theta_g2cc = g2cc_0.map(|r| r.map(|v| v * f));
+        }
         if oracle {
-            let f = base_fit / plant.params.payload.scale(t - late);
+            let target = base_fit / plant.params.payload.scale(t - late);
+            told = if told.is_nan() || tau <= 0.0 {
+                target
+            } else {
+                told + (target - told) * (1.0 - (-h / tau).exp())
+            };
+            let f = told;
             let id = &mut c.state.hodnn.identifier;
             id.theta_g[1] = g2_0.map(|r| r.map(|v| v * f));
             id.theta_g2c = g2c_0.map(|r| r.map(|v| v * f));
@@ -369,6 +410,108 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
         };
     }
     (figures.judged(true), extra)
+}
+
+/// A read of the payload from the link angles alone (a prototype; READ=BASE): second differences
+/// of y give ÿ; a payload edge multiplies the ÿ of the spring's torque by a ratio r common to both
+/// joints (M and V scale together, the torque is continuous). Against a line fitted to the four
+/// second differences before it, two samples skipped (they may straddle the edge), the two after
+/// must lie on r times the line, off it by more than the line's scatter. With the payload windows
+/// alternating, r > 1 reads the arm's own inertia and r < 1 a payload of 1/r.
+struct EdgeRead {
+    ys: std::collections::VecDeque<(f64, [f64; 2])>,
+    acc: std::collections::VecDeque<(f64, [f64; 2])>,
+    holdoff: u32,
+    /// READ_REL: the relative tolerance of the samples after on r times the line.
+    rel: f64,
+    /// READ_AMIN: the least ÿ (rad/s²) of the line at the first sample after, on a joint.
+    amin: f64,
+    /// READ_JUMP: the least jump (rad/s²) off the line, on a joint.
+    jump: f64,
+    /// READ_TRACE=T0:T1: print ÿ there.
+    trace: Option<(f64, f64)>,
+}
+
+impl EdgeRead {
+    fn from_knobs() -> Self {
+        let num = |k: &str, d: f64| knob(k).map_or(d, |v| v.parse().unwrap());
+        EdgeRead {
+            ys: Default::default(),
+            acc: Default::default(),
+            holdoff: 0,
+            rel: num("READ_REL", 0.15),
+            amin: num("READ_AMIN", 0.5),
+            jump: num("READ_JUMP", 0.4),
+            trace: knob("READ_TRACE").map(|w| {
+                let (a, b) = w.split_once(':').unwrap();
+                (a.parse().unwrap(), b.parse().unwrap())
+            }),
+        }
+    }
+
+    /// Takes the sample y(t); the ratio r when it reads an edge.
+    fn push(&mut self, t: f64, y: [f64; 2], scale: impl Fn(f64) -> f64) -> Option<f64> {
+        self.ys.push_back((t, y));
+        if self.ys.len() > 3 {
+            self.ys.pop_front();
+        }
+        if self.ys.len() == 3 {
+            let [(t0, y0), (t1, y1), (t2, y2)] = [self.ys[0], self.ys[1], self.ys[2]];
+            let a = [0, 1].map(|o| {
+                2.0 * ((y2[o] - y1[o]) / (t2 - t1) - (y1[o] - y0[o]) / (t1 - t0)) / (t2 - t0)
+            });
+            if self.trace.is_some_and(|(x0, x1)| t1 >= x0 && t1 <= x1) {
+                eprintln!("acc {t1:.5} {:+.4} {:+.4} scale {}", a[0], a[1], scale(t1));
+            }
+            self.acc.push_back((t1, a));
+            if self.acc.len() > 8 {
+                self.acc.pop_front();
+            }
+        }
+        self.holdoff = self.holdoff.saturating_sub(1);
+        if self.acc.len() < 8 || self.holdoff > 0 {
+            return None;
+        }
+        let acc = &self.acc;
+        let tm = (0..4).map(|i| acc[i].0).sum::<f64>() / 4.0;
+        let line = |o: usize| {
+            let am = (0..4).map(|i| acc[i].1[o]).sum::<f64>() / 4.0;
+            let sxy: f64 = (0..4).map(|i| (acc[i].0 - tm) * (acc[i].1[o] - am)).sum();
+            let sxx: f64 = (0..4).map(|i| (acc[i].0 - tm).powi(2)).sum();
+            (am, sxy / sxx)
+        };
+        let l = [line(0), line(1)];
+        let scatter = (0..4)
+            .flat_map(|i| (0..2).map(move |o| (i, o)))
+            .map(|(i, o)| (acc[i].1[o] - l[o].0 - l[o].1 * (acc[i].0 - tm)).abs())
+            .fold(0.02, f64::max);
+        let ext = |t: f64| [0, 1].map(|o| l[o].0 + l[o].1 * (t - tm));
+        let after = [acc[6], acc[7]];
+        let p = after.map(|(t, _)| ext(t));
+        let (mut num, mut den) = (0.0, 0.0);
+        for k in 0..2 {
+            for o in 0..2 {
+                num += after[k].1[o] * p[k][o];
+                den += p[k][o] * p[k][o];
+            }
+        }
+        let r = num / den;
+        let off = |o: usize| (after[0].1[o] - p[0][o]).abs();
+        let big = (0..2).any(|o| p[0][o].abs() > self.amin);
+        let jump = (0..2).any(|o| off(o) > self.jump);
+        let clear = (0..2).any(|o| off(o) > 4.0 * scatter);
+        let fits = (0..2).all(|o| {
+            (0..2).all(|k| {
+                let a = after[k].1[o];
+                (a - r * p[k][o]).abs() < self.rel * a.abs() + 2.0 * scatter
+            })
+        });
+        if big && jump && clear && fits && (r - 1.0).abs() > 0.2 && r > 0.2 && r < 5.0 {
+            self.holdoff = 8;
+            return Some(r);
+        }
+        None
+    }
 }
 
 fn show(name: &str, m: &Judged) {

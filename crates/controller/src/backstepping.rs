@@ -58,6 +58,9 @@ flexible_joint_common::codec_struct! {
         /// jerk θ⃛d (and hence snap) used in the x4d and u feed-forward; θd, θ̇d, θ̈d stay exact.
         /// 0 = exact jets (the square-wave edges then demand an impulsive motor velocity).
         pub reference_jerk_tau: f64,
+        /// Bounds b_i of the feedback terms c_i e_i (deviation D25): (2 b_i/π) atan(π c_i e_i /
+        /// (2 b_i)); 0 = linear (the paper).
+        pub bound: [f64; 4],
     }
 }
 
@@ -267,10 +270,19 @@ impl HodnnController {
         };
         let vs = self.vsc_jet(i, &ei);
         let c = self.params.backstepping.c[i];
+        let b = self.params.backstepping.bound[i];
+        let feedback = |e: JetN<M>| {
+            if b > 0.0 {
+                let k = std::f64::consts::FRAC_PI_2 * c / b;
+                (e * k).atan() * (b * std::f64::consts::FRAC_2_PI)
+            } else {
+                e * c
+            }
+        };
         let fi: J2<M> = j2_truncate(fi);
         let rhs: J2<M> = [
-            cross[0] + ei[0] * c + fi[0] - dxd[0] + vs[0],
-            cross[1] + ei[1] * c + fi[1] - dxd[1] + vs[1],
+            cross[0] + feedback(ei[0]) + fi[0] - dxd[0] + vs[0],
+            cross[1] + feedback(ei[1]) + fi[1] - dxd[1] + vs[1],
         ];
         (jm_neg_solve(&jm_truncate(gi), &rhs), ei)
     }
@@ -370,6 +382,67 @@ mod tests {
                         i + 2
                     );
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn a_bounded_feedback_term_keeps_the_slope_at_zero_and_stays_within_its_bound() {
+        // D25 on step 3 (x4d): with c3 e3 replaced by (2b/π) atan(π c3 e3 / (2b)), x4d moves from
+        // its value without feedback (c3 = 0) by −ĝ3⁻¹ times that term, which never exceeds b and
+        // tends to c3 e3 as b grows; b = 0 is the paper's linear term.
+        let mut p = HodnnParams::recommended();
+        p.backstepping.vsc_enabled = false;
+        let mut c = HodnnController::new(p, 1e-3, 15.0);
+        c.identifier = structured_identifier(true, true);
+        c.x_hat = Vec8::from_column_slice(&[0.8, -0.4, 1.1, -0.7, 3.9, -2.2, 2.0, -1.5]);
+        c.reference = [[0.5, 0.3, -0.2, 1.0, -2.0], [-0.4, 0.1, 0.6, -1.5, 3.0]];
+        let z0 = c.identifier.logistic_inputs(&c.x_hat);
+        let u0 = Vector2::new(1.2, -0.6);
+        let g3 = Matrix2::new(
+            c.identifier.theta_g[2][0][0],
+            c.identifier.theta_g[2][0][1],
+            c.identifier.theta_g[2][1][0],
+            c.identifier.theta_g[2][1][1],
+        );
+        let c3 = c.params.backstepping.c[2];
+        let feedback = |c: &mut HodnnController, gain: f64, bound: f64| {
+            c.params.backstepping.c[2] = gain;
+            c.params.backstepping.bound[2] = bound;
+            let ch = c.virtual_controls(&z0, &u0);
+            (Vector2::new(ch.xd[2][0], ch.xd[2][1]), ch.e[2])
+        };
+        let (x4d_free, e3) = feedback(&mut c, 0.0, 0.0);
+        let term = |x4d: Vector2<f64>| -(g3 * (x4d - x4d_free));
+        let linear = term(feedback(&mut c, c3, 0.0).0);
+        for o in 0..2 {
+            assert!((linear[o] - c3 * e3[o]).abs() < 1e-9 * (1.0 + linear[o].abs()));
+        }
+        let largest = e3[0].abs().max(e3[1].abs()) * c3;
+        assert!(largest > 1.0, "a large error to bound: {largest}");
+        for bound in [0.05 * largest, largest, 1e6 * largest] {
+            let bounded = term(feedback(&mut c, c3, bound).0);
+            for o in 0..2 {
+                let expected = bound
+                    * std::f64::consts::FRAC_2_PI
+                    * (std::f64::consts::FRAC_PI_2 * c3 * e3[o] / bound).atan();
+                assert!(
+                    (bounded[o] - expected).abs() < 1e-9 * (1.0 + expected.abs()),
+                    "joint {o}, bound {bound}: {} against {expected}",
+                    bounded[o]
+                );
+                assert!(bounded[o].abs() < bound);
+            }
+            if bound > largest * 1e5 {
+                assert!(
+                    (bounded - linear).amax() < 1e-6 * largest,
+                    "a wide bound is linear"
+                );
+            } else if bound < largest * 0.1 {
+                assert!(
+                    bounded.amax() < 0.2 * largest,
+                    "a tight bound holds the term"
+                );
             }
         }
     }
