@@ -58,15 +58,37 @@ def test_the_programme_finds_what_is_known_without_it():
     assert value == pytest.approx(0.3, abs=1e-9)
 
 
+def through_the_actuator(u, memory, dz, bl):
+    """Eq. (2), then the play operator of (3), written out here: the torques T the commands u
+    put out."""
+    out, last = [], np.asarray(memory, dtype=float)
+    for c in u:
+        tau = np.where(c >= dz["d_plus"], dz["m_plus"] * (c - dz["d_plus"]),
+                       np.where(c <= dz["d_minus"], dz["m_minus"] * (c - dz["d_minus"]), 0.0))
+        last = np.minimum(np.maximum(last, bl["m"] * (tau - bl["d_plus"])),
+                          bl["m"] * (tau - bl["d_minus"]))
+        out.append(last)
+    return np.array(out)
+
+
 def test_the_commands_put_out_the_torques_through_the_deadzone_and_the_backlash():
     torques = np.array([[1.0, -1.0], [1.5, -0.5], [1.5, -0.5], [0.2, 0.0], [-3.0, 0.0]])
+    section_iv = tb.SECTION_IV_ACTUATOR
     u = tb.commands(torques, [0.0, 0.0])
-    # The play operator and the deadzone of Section IV (gaps, break points 0.1; slopes 1).
-    last = np.zeros(2)
-    for t, c in zip(torques, u):
-        tau = np.where(c >= 0.1, c - 0.1, np.where(c <= -0.1, c + 0.1, 0.0))
-        last = np.clip(last, tau - 0.1, tau + 0.1)
-        assert np.allclose(last, t, atol=1e-12), (t, c)
+    assert np.allclose(through_the_actuator(u, [0.0, 0.0], section_iv["deadzone"],
+                                            section_iv["backlash"]), torques, atol=1e-12)
+    # Other numbers than Section IV's: uneven break points and gaps, slopes other than 1.
+    other = {"deadzone": {"enabled": True, "d_minus": -0.3, "d_plus": 0.05, "m_minus": 0.8,
+                          "m_plus": 1.25},
+             "backlash": {"enabled": True, "d_minus": -0.02, "d_plus": 0.2, "m": 0.9}}
+    u = tb.commands(torques, [0.4, -0.2], other)
+    assert np.allclose(through_the_actuator(u, [0.4, -0.2], other["deadzone"], other["backlash"]),
+                       torques, atol=1e-12)
+    assert not np.allclose(u, tb.commands(torques, [0.4, -0.2])), "the numbers are used"
+    # Both off: the commands are the torques.
+    off = {"deadzone": dict(other["deadzone"], enabled=False),
+           "backlash": dict(other["backlash"], enabled=False)}
+    assert np.array_equal(tb.commands(torques, [0.0, 0.0], off), torques)
 
 
 @pytest.fixture(scope="module")
@@ -108,7 +130,7 @@ def test_the_certificate_is_reached_by_commands_in_the_plant(window):
                                       free_start=False, limit=meta["u_max"] - tb.MARGIN,
                                       variation=0.02 * meta["steps"])
     for s_index, s in enumerate(moved):
-        u = tb.commands(s["torque"], meta["memory"])
+        u = tb.commands(s["torque"], meta["memory"], meta["actuator"])
         assert np.max(np.abs(u)) <= meta["u_max"] - 0.1 + 1e-9
         r = tb.replay(STUDY, meta, s_index, scenarios[s_index]["state"][0], u, work,
                       drive="command:{},{}".format(*meta["memory"]), linearised=False)

@@ -203,13 +203,32 @@ def optimise(csv_path, meta, scenarios, work, iterations, **options):
     return values, replayed, current
 
 
-def commands(torques, memory):
+SECTION_IV_ACTUATOR = {
+    "deadzone": {"enabled": True, "d_minus": -0.1, "d_plus": 0.1, "m_minus": 1.0, "m_plus": 1.0},
+    "backlash": {"enabled": True, "d_minus": -0.1, "d_plus": 0.1, "m": 1.0},
+}
+
+
+def commands(torques, memory, actuator=SECTION_IV_ACTUATOR):
     """The commands u that put out `torques` through the backlash (3) from `memory` and the
-    deadzone (2) (Section IV: gaps and break points 0.1 N·m, slopes 1): u = T ± 0.1 ± 0.1."""
+    deadzone (2) with the plant's numbers (`actuator`, as the window's meta gives them): where T
+    rises, tau on the line T = m(tau - d+); where it falls, on T = m(tau - d-); where it holds, in
+    the middle of the gap; then u = tau/m+ + d+ for tau > 0, tau/m- + d- for tau < 0, 0 for tau = 0."""
+    dz, bl = actuator["deadzone"], actuator["backlash"]
     out, last = [], np.asarray(memory, dtype=float)
     for t in torques:
-        tau = np.where(t > last, t + 0.1, np.where(t < last, t - 0.1, t))
-        out.append(np.where(tau > 0, tau + 0.1, np.where(tau < 0, tau - 0.1, 0.0)))
+        if bl["enabled"]:
+            mid = 0.5 * (bl["d_plus"] + bl["d_minus"])
+            tau = np.where(t > last, t / bl["m"] + bl["d_plus"],
+                           np.where(t < last, t / bl["m"] + bl["d_minus"], t / bl["m"] + mid))
+        else:
+            tau = np.asarray(t, dtype=float)
+        if dz["enabled"]:
+            u = np.where(tau > 0, tau / dz["m_plus"] + dz["d_plus"],
+                         np.where(tau < 0, tau / dz["m_minus"] + dz["d_minus"], 0.0))
+        else:
+            u = tau
+        out.append(u)
         last = t
     return np.array(out)
 
@@ -218,7 +237,7 @@ DELAY_MS = 20  # the certificate's controller tells the scenarios apart this lon
 # N·m per ms: the certificate's sum of abs(dT) per joint over the window, the bar's mean abs(du)
 # (half of twice the bar, leaving room for the commands' 0.4 N·m jumps where T turns back).
 VARIATION_PER_MS = 0.02
-MARGIN = 0.3  # N·m: the certificate's |T| <= u_max - 0.3, so |u| <= u_max - 0.1 (no sample at u_max)
+MARGIN = 0.3  # N·m: the certificate's |T| <= u_max - 0.3, so |u| <= u_max - 0.1 with Section IV's gaps
 
 
 def bound_window(job):
@@ -243,7 +262,7 @@ def bound_window(job):
     # Its torques as commands through the deadzone and the backlash of the plant itself.
     worst, peak, du = 0.0, 0.0, 0.0  # du: the window's sum of abs(du), N·m
     for s_index, s in enumerate(moved):
-        u = commands(s["torque"], meta["memory"])
+        u = commands(s["torque"], meta["memory"], meta["actuator"])
         r = replay(csv_path, meta, s_index, scenarios[s_index]["state"][0], u, work,
                    drive="command:{},{}".format(*meta["memory"]), linearised=False)
         worst = max(worst, largest_error(r, s["reference"]))

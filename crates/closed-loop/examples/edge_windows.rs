@@ -14,7 +14,7 @@
 //!
 //! Per run OUT_DIR/run-R.json (the run's largest error after 2 s on the grid), per window
 //! OUT_DIR/run-R-edge-I.json (the edge, the grid, the shared steps, the payload factors, the
-//! backlash memory) and OUT_DIR/run-R-edge-I.f64 (little-endian f64: for scenario A, then B, the
+//! backlash memory, the deadzone's and the backlash's numbers) and OUT_DIR/run-R-edge-I.f64 (little-endian f64: for scenario A, then B, the
 //! reference (n+1)×2, the state (n+1)×8, the torque n×2, A n×64, B n×16, each row-major).
 
 use flexible_joint_controller::ControllerParams;
@@ -70,11 +70,16 @@ fn main() {
                     {
                         let name = format!("run-{}-edge-{i}", case.run);
                         let n = w.a.torque.len();
+                        let (dz, bl) = (&case.plant.deadzone, &case.plant.backlash);
                         let meta = format!(
                             "{{\"run\": {}, \"edge\": {}, \"start\": {}, \"h\": {}, \"steps\": {n}, \
-                             \"shared\": {}, \"scale_before\": {}, \"scale_after\": {}, \"memory\": [{}, {}], \"u_max\": {}}}\n",
+                             \"shared\": {}, \"scale_before\": {}, \"scale_after\": {}, \"memory\": [{}, {}], \"u_max\": {}, \
+                             \"actuator\": {{\"deadzone\": {{\"enabled\": {}, \"d_minus\": {}, \"d_plus\": {}, \"m_minus\": {}, \"m_plus\": {}}}, \
+                             \"backlash\": {{\"enabled\": {}, \"d_minus\": {}, \"d_plus\": {}, \"m\": {}}}}}}}\n",
                             case.run, w.edge, w.start, w.h, w.shared, w.scale_before,
-                            w.scale_after, w.memory[0], w.memory[1], params.u_max
+                            w.scale_after, w.memory[0], w.memory[1], params.u_max,
+                            dz.enabled, dz.d_minus, dz.d_plus, dz.m_minus, dz.m_plus,
+                            bl.enabled, bl.d_minus, bl.d_plus, bl.m
                         );
                         std::fs::write(out.join(format!("{name}.json")), meta).expect("write");
                         let mut bytes = Vec::new();
