@@ -271,18 +271,18 @@ impl HodnnController {
         let vs = self.vsc_jet(i, &ei);
         let c = self.params.backstepping.c[i];
         let b = self.params.backstepping.bound[i];
-        let feedback = |e: JetN<M>| {
-            if b > 0.0 {
-                let k = std::f64::consts::FRAC_PI_2 * c / b;
-                (e * k).atan() * (b * std::f64::consts::FRAC_2_PI)
-            } else {
-                e * c
-            }
+        let feedback: J2<M> = if b > 0.0 {
+            // D25: (2b/π) atan(π c e / (2b)).
+            let k = std::f64::consts::FRAC_PI_2 * c / b;
+            let s = b * std::f64::consts::FRAC_2_PI;
+            [(ei[0] * k).atan() * s, (ei[1] * k).atan() * s]
+        } else {
+            [ei[0] * c, ei[1] * c]
         };
         let fi: J2<M> = j2_truncate(fi);
         let rhs: J2<M> = [
-            cross[0] + feedback(ei[0]) + fi[0] - dxd[0] + vs[0],
-            cross[1] + feedback(ei[1]) + fi[1] - dxd[1] + vs[1],
+            cross[0] + feedback[0] + fi[0] - dxd[0] + vs[0],
+            cross[1] + feedback[1] + fi[1] - dxd[1] + vs[1],
         ];
         (jm_neg_solve(&jm_truncate(gi), &rhs), ei)
     }
