@@ -263,9 +263,11 @@ impl HodnnController {
     }
 
     /// The relative change of the prediction interval that recomputes the observer gain: a
-    /// master's equal steps give intervals t_k − t_(k−1) that differ in their last bits (by
-    /// 5e-12 of 1 ms at t = 40 s), which would recompute it at most samples.
-    pub(crate) const OBSERVER_GAIN_DT_TOLERANCE: f64 = 1e-9;
+    /// master's equal steps give intervals t_k − t_(k−1) that differ in their last bits, by up to
+    /// two ulps of t (5e-12 of 1 ms at t = 40 s, 1.5e-8 at 10⁵ s, 4e-7 at 30 days), which would
+    /// recompute it at most samples; a gain for an interval 1e-6 off moves the discrete poles by
+    /// as little (1e-9 until this build: beyond t ≈ 8000 s it was recomputed at most samples).
+    pub(crate) const OBSERVER_GAIN_DT_TOLERANCE: f64 = 1e-6;
 
     /// The discrete observer gain for a prediction interval of `dt` (recomputed when it
     /// changes by more than [`Self::OBSERVER_GAIN_DT_TOLERANCE`] of itself).

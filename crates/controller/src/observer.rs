@@ -288,22 +288,25 @@ mod tests {
         let p = linear_params();
         let mut c = HodnnController::new(p.clone(), 1e-3, 15.0);
         let k = c.observer_gain;
-        // 40 s of 1 ms steps: t_k − t_(k−1) is 1 ms to within a few ulps of 40.
-        let jittered = 40.001 - 40.0;
-        assert_ne!(jittered, 1e-3);
-        c.set_observer_gain(jittered);
-        assert_eq!(c.observer_gain, k);
-        assert_eq!(c.observer_gain_dt, 1e-3);
+        // 1 ms steps at 40 s and at 10⁵ s (28 h): t_k − t_(k−1) is 1 ms to within a few ulps
+        // of t.
+        for t in [40.0, 1e5] {
+            let jittered = (t + 1e-3) - t;
+            assert_ne!(jittered, 1e-3);
+            c.set_observer_gain(jittered);
+            assert_eq!(c.observer_gain, k, "at t = {t}");
+            assert_eq!(c.observer_gain_dt, 1e-3);
+        }
         c.set_observer_gain(2e-3);
         assert_eq!(
             c.observer_gain,
             observer_chain_gain(&p.observer.poles, 2e-3)
         );
         assert_ne!(c.observer_gain, k);
-        // Beyond 1e-9 of itself the interval counts as changed; within, not.
-        c.set_observer_gain(2e-3 * (1.0 + 2e-9));
-        assert_eq!(c.observer_gain_dt, 2e-3 * (1.0 + 2e-9));
-        c.set_observer_gain(2e-3 * (1.0 + 2.5e-9));
-        assert_eq!(c.observer_gain_dt, 2e-3 * (1.0 + 2e-9));
+        // Beyond 1e-6 of itself the interval counts as changed; within, not.
+        c.set_observer_gain(2e-3 * (1.0 + 2e-6));
+        assert_eq!(c.observer_gain_dt, 2e-3 * (1.0 + 2e-6));
+        c.set_observer_gain(2e-3 * (1.0 + 2.5e-6));
+        assert_eq!(c.observer_gain_dt, 2e-3 * (1.0 + 2e-6));
     }
 }
