@@ -425,7 +425,7 @@ mod tests {
             for o in 0..2 {
                 let expected = bound
                     * std::f64::consts::FRAC_2_PI
-                    * (std::f64::consts::FRAC_PI_2 * c3 * e3[o] / bound).atan();
+                    * math::atan(std::f64::consts::FRAC_PI_2 * c3 * e3[o] / bound);
                 assert!(
                     (bounded[o] - expected).abs() < 1e-9 * (1.0 + expected.abs()),
                     "joint {o}, bound {bound}: {} against {expected}",

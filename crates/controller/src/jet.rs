@@ -383,8 +383,8 @@ mod tests {
     fn sine_and_cosine_match_their_closed_form_derivatives() {
         // v(t) = 0.3 + 1.5 t + 0.4 t²: sin(v)' = cos(v) v', sin(v)'' = −sin(v) v'² + cos(v) v''.
         let v = JetN::<3> { c: [0.3, 1.5, 0.4] };
-        let (s, c) = v.sin_cos_from(0.3f64.sin(), 0.3f64.cos());
-        let (s0, c0) = (0.3f64.sin(), 0.3f64.cos());
+        let (s, c) = v.sin_cos_from(math::sin(0.3), math::cos(0.3));
+        let (s0, c0) = (math::sin(0.3), math::cos(0.3));
         assert!(close(s, [s0, c0 * 1.5, (-s0 * 1.5 * 1.5 + c0 * 0.8) / 2.0]));
         assert!(close(
             c,

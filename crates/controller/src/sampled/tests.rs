@@ -522,8 +522,8 @@ fn the_torque_put_out_changes_at_most_by_the_slew_rate_and_the_observer_is_told(
     };
     let limited = run(slew);
     for w in limited.windows(2) {
-        for j in 0..2 {
-            assert!((w[1][j] - w[0][j]).abs() <= slew * 0.002 * (1.0 + 1e-12) + 1e-12);
+        for (now, before) in w[1].iter().zip(&w[0]) {
+            assert!((now - before).abs() <= slew * 0.002 * (1.0 + 1e-12) + 1e-12);
         }
     }
     // Without the limit the same law jumps by more than the limit allows at some step.

@@ -1,5 +1,6 @@
 use super::*;
 use crate::PlantParams;
+use flexible_joint_common::math;
 use flexible_joint_common::rk4::rk4_step;
 
 /// A plant at a state away from every kink, with the disturbance on and inside a payload window.
@@ -133,9 +134,9 @@ fn a_term_dropped_from_the_jacobian_shows_in_the_differences() {
     let m = plant.inertia(x[1], d.scale);
     let z = plant.hybrid_derivative(&d);
     let dm = Matrix2::new(
-        -plant.params.m11_cos * x[1].sin(),
-        -plant.params.m12_cos * x[1].sin(),
-        -plant.params.m12_cos * x[1].sin(),
+        -plant.params.m11_cos * math::sin(x[1]),
+        -plant.params.m12_cos * math::sin(x[1]),
+        -plant.params.m12_cos * math::sin(x[1]),
         0.0,
     ) * d.scale;
     let missing = (m.try_inverse().unwrap() * (dm * Vector2::new(z[2], z[3])))[0];
@@ -161,7 +162,7 @@ fn the_hybrid_right_hand_side_is_the_one_the_rk4_substeps_integrate() {
     let h = 0.001;
     for k in 0..1000 {
         let t = k as f64 * h;
-        let u = [0.6 * (7.0 * t).sin(), -0.4 * (5.0 * t).cos()];
+        let u = [0.6 * math::sin(7.0 * t), -0.4 * math::cos(5.0 * t)];
         cs.set_input(u);
         cs.step(h).unwrap();
         me.set_input(u);
@@ -231,7 +232,7 @@ fn under_a_continuous_input_the_indicators_announce_where_t_starts_and_stops_fol
     let mut d = plant.discrete_now();
     let n = 2000;
     let h = 1.0 / n as f64;
-    let u = |t: f64| 0.6 * (2.0 * std::f64::consts::PI * t).sin();
+    let u = |t: f64| 0.6 * math::sin(2.0 * std::f64::consts::PI * t);
     let taus: Vec<f64> = (0..=n).map(|k| dz.output(u(k as f64 * h))).collect();
     let exact = play(&b, &taus);
     let mut previous = plant.event_indicators(&d);
