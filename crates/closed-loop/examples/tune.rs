@@ -305,6 +305,9 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     let read = knob("READ").map(|v| v.parse::<f64>().unwrap());
     let mut reader = EdgeRead::from_knobs();
     let read_log = knob("READ_LOG").is_some();
+    // INNOV=BASE: the payload read from the observer's innovation instead (`InnovationRead`).
+    let innov = knob("INNOV").map(|v| v.parse::<f64>().unwrap());
+    let mut innov_read = InnovationRead::from_knobs();
     let mut s_hat = 1.0;
     let mut plant = Plant::new(s.plant.clone());
     let mut c = SampledController::new(controller.clone());
@@ -388,7 +391,7 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
             told = if told.is_nan() || tau <= 0.0 {
                 target
             } else {
-                told + (target - told) * (1.0 - (-h / tau).exp())
+                told + (target - told) * (1.0 - flexible_joint_common::math::exp(-h / tau))
             };
             let f = told;
             let id = &mut c.state.hodnn.identifier;
@@ -396,8 +399,32 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
             id.theta_g2c = g2c_0.map(|r| r.map(|v| v * f));
             id.theta_g2cc = g2cc_0.map(|r| r.map(|v| v * f));
         }
+        let sampled_before = c.state.next_sample;
         if c.advance(t, h, &Measurement { y, command }).is_err() {
             return (figures.judged(false), extra);
+        }
+        if let Some(base) = innov {
+            if c.state.next_sample != sampled_before {
+                if let Some(r) = innov_read.sample(t, y) {
+                    s_hat = if r > 1.0 { 1.0 } else { 1.0 / r };
+                    if read_log {
+                        let true_s = plant.params.payload.scale(t);
+                        let near = edge >= 0.0 && t - edge < 0.03;
+                        let right = (s_hat - true_s).abs() < 0.25 * true_s;
+                        eprintln!(
+                            "READ t {t:.4} r {r:.3} s_hat {s_hat:.3} true {true_s:.3} edge_near {near} right {right}"
+                        );
+                    }
+                }
+            }
+            let f = base / s_hat;
+            let id = &mut c.state.hodnn.identifier;
+            id.theta_g[1] = g2_0.map(|r| r.map(|v| v * f));
+            id.theta_g2c = g2c_0.map(|r| r.map(|v| v * f));
+            id.theta_g2cc = g2cc_0.map(|r| r.map(|v| v * f));
+            if c.state.next_sample != sampled_before {
+                innov_read.store(t, h, &c.state.hodnn);
+            }
         }
         plant.set_input(u);
         if plant.step(h).is_err() {
@@ -489,10 +516,10 @@ impl EdgeRead {
         let after = [acc[6], acc[7]];
         let p = after.map(|(t, _)| ext(t));
         let (mut num, mut den) = (0.0, 0.0);
-        for k in 0..2 {
-            for o in 0..2 {
-                num += after[k].1[o] * p[k][o];
-                den += p[k][o] * p[k][o];
+        for ((_, a), p) in after.iter().zip(&p) {
+            for (a, p) in a.iter().zip(p) {
+                num += a * p;
+                den += p * p;
             }
         }
         let r = num / den;
@@ -511,6 +538,97 @@ impl EdgeRead {
             return Some(r);
         }
         None
+    }
+}
+
+/// A read of the payload from the observer's innovation (a prototype; INNOV=BASE): at each sample
+/// the controller's x̂1 predicted at the last sample to this one (a copy of its state) against y;
+/// the innovation as an acceleration, 2(y − ŷ)/Δt², carries what the model misses,
+/// the process noise and, at a payload edge, the jump of ÿ. A sample whose innovation exceeds
+/// INNOV_K times its running RMS (and INNOV_FLOOR rad/s²) reads an edge: r = the measured ÿ (the
+/// model's plus the innovation) over the model's, projected on the model's; r > 1 the arm's own
+/// inertia, r < 1 a payload of 1/r (the windows alternate).
+struct InnovationRead {
+    last: Option<(f64, f64, Box<flexible_joint_controller::HodnnController>)>,
+    mean_square: f64,
+    previous: [f64; 2],
+    holdoff: u32,
+    k: f64,
+    floor: f64,
+    trace: Option<(f64, f64)>,
+}
+
+impl InnovationRead {
+    fn from_knobs() -> Self {
+        let num = |k: &str, d: f64| knob(k).map_or(d, |v| v.parse().unwrap());
+        InnovationRead {
+            last: None,
+            mean_square: f64::NAN,
+            previous: [0.0; 2],
+            holdoff: 0,
+            k: num("INNOV_K", 6.0),
+            floor: num("INNOV_FLOOR", 0.1),
+            trace: knob("INNOV_TRACE").map(|w| {
+                let (a, b) = w.split_once(':').unwrap();
+                (a.parse().unwrap(), b.parse().unwrap())
+            }),
+        }
+    }
+
+    /// At a sample of the controller at `t` (after it): the ratio r when it reads an edge.
+    fn sample(&mut self, t: f64, y: [f64; 2]) -> Option<f64> {
+        let mut found = None;
+        if let Some((t0, h0, mut probe)) = self.last.take() {
+            // The controller's x̂ after its sample at t0 is already predicted over the step h0
+            // after it (`output_timing` = 0, the default), then on to this sample with its u.
+            let dt = t - t0;
+            if t - (t0 + h0) > 1e-12 {
+                probe.predict(t - (t0 + h0), 1e-3);
+            }
+            let a = [0, 1].map(|o| 2.0 * (y[o] - probe.x_hat[o]) / (dt * dt));
+            let u = probe.u_applied + probe.w_hat;
+            let model = probe.identifier.flow(&probe.x_hat, &u);
+            let m = [model[2], model[3]];
+            if self.trace.is_some_and(|(x0, x1)| t >= x0 && t <= x1) {
+                eprintln!(
+                    "innov {t:.5} dt {dt:.5} a {:+.4} {:+.4} rms {:.4} model {:+.4} {:+.4}",
+                    a[0],
+                    a[1],
+                    self.mean_square.sqrt(),
+                    m[0],
+                    m[1]
+                );
+            }
+            self.holdoff = self.holdoff.saturating_sub(1);
+            // The change of the innovation from the last sample: a payload edge steps it.
+            let d = [a[0] - self.previous[0], a[1] - self.previous[1]];
+            self.previous = a;
+            let norm2 = d[0] * d[0] + d[1] * d[1];
+            let big = d.iter().any(|v| v.abs() > self.floor)
+                && norm2 > self.k * self.k * self.mean_square;
+            if big && self.holdoff == 0 && self.mean_square.is_finite() {
+                let den = m[0] * m[0] + m[1] * m[1];
+                let r = ((m[0] + a[0]) * m[0] + (m[1] + a[1]) * m[1]) / den;
+                if den > 0.0 && (r - 1.0).abs() > 0.2 && r > 0.2 && r < 5.0 {
+                    found = Some(r);
+                    self.holdoff = 8;
+                }
+            }
+            if found.is_none() {
+                self.mean_square = if self.mean_square.is_finite() {
+                    0.98 * self.mean_square + 0.02 * norm2
+                } else {
+                    norm2
+                };
+            }
+        }
+        found
+    }
+
+    /// The controller's state after its sample at `t` and the step `h` it was predicted over,
+    /// which the next sample's prediction starts from.
+    fn store(&mut self, t: f64, h: f64, now: &flexible_joint_controller::HodnnController) {
+        self.last = Some((t, h, Box::new(now.clone())));
     }
 }
 
