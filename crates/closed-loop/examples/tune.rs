@@ -305,6 +305,11 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     let read = knob("READ").map(|v| v.parse::<f64>().unwrap());
     let mut reader = EdgeRead::from_knobs();
     let read_log = knob("READ_LOG").is_some();
+    // EDGE_GAIN=F1,F2,F3,F4,S: the gains c_i times F_i for S seconds after each payload edge (the
+    // plant's own edges: an oracle of when, for what transient gains would buy).
+    let edge_gain: Option<Vec<f64>> =
+        knob("EDGE_GAIN").map(|v| v.split(',').map(|x| x.parse().unwrap()).collect());
+    let c_base = s.controller.hodnn.backstepping.c;
     // INNOV=BASE: the payload read from the observer's innovation instead (`InnovationRead`).
     let innov = knob("INNOV").map(|v| v.parse::<f64>().unwrap());
     let mut innov_read = InnovationRead::from_knobs();
@@ -398,6 +403,13 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
             id.theta_g[1] = g2_0.map(|r| r.map(|v| v * f));
             id.theta_g2c = g2c_0.map(|r| r.map(|v| v * f));
             id.theta_g2cc = g2cc_0.map(|r| r.map(|v| v * f));
+        }
+        if let Some(g) = &edge_gain {
+            let on = edge >= 0.0 && t - edge < g[4];
+            let gains = &mut c.state.hodnn.params.backstepping.c;
+            for i in 0..4 {
+                gains[i] = if on { c_base[i] * g[i] } else { c_base[i] };
+            }
         }
         let sampled_before = c.state.next_sample;
         if c.advance(t, h, &Measurement { y, command }).is_err() {
