@@ -271,11 +271,15 @@ impl HodnnController {
         let vs = self.vsc_jet(i, &ei);
         let c = self.params.backstepping.c[i];
         let b = self.params.backstepping.bound[i];
-        let feedback: J2<M> = if b > 0.0 {
+        let k = std::f64::consts::FRAC_PI_2 * c / b;
+        let feedback: J2<M> = if b > 0.0 && k.is_finite() {
             // D25: (2b/π) atan(π c e / (2b)).
-            let k = std::f64::consts::FRAC_PI_2 * c / b;
             let s = b * std::f64::consts::FRAC_2_PI;
             [(ei[0] * k).atan() * s, (ei[1] * k).atan() * s]
+        } else if b > 0.0 {
+            // A bound so small that c/b overflows: the term's limit, ±b (0 at e = 0).
+            let edge = |e: f64| JetN::cst(if e == 0.0 { 0.0 } else { b.copysign(e) });
+            [edge(ei[0].c[0]), edge(ei[1].c[0])]
         } else {
             [ei[0] * c, ei[1] * c]
         };
@@ -420,18 +424,21 @@ mod tests {
         }
         let largest = e3[0].abs().max(e3[1].abs()) * c3;
         assert!(largest > 1.0, "a large error to bound: {largest}");
-        for bound in [0.05 * largest, largest, 1e6 * largest] {
+        for bound in [1e-310, 0.05 * largest, largest, 1e6 * largest] {
             let bounded = term(feedback(&mut c, c3, bound).0);
             for o in 0..2 {
-                let expected = bound
-                    * std::f64::consts::FRAC_2_PI
-                    * math::atan(std::f64::consts::FRAC_PI_2 * c3 * e3[o] / bound);
+                let k = std::f64::consts::FRAC_PI_2 * c3 / bound;
+                let expected = if k.is_finite() {
+                    bound * std::f64::consts::FRAC_2_PI * math::atan(k * e3[o])
+                } else {
+                    bound.copysign(e3[o])
+                };
                 assert!(
                     (bounded[o] - expected).abs() < 1e-9 * (1.0 + expected.abs()),
                     "joint {o}, bound {bound}: {} against {expected}",
                     bounded[o]
                 );
-                assert!(bounded[o].abs() < bound);
+                assert!(bounded[o].is_finite() && bounded[o].abs() <= bound);
             }
             if bound > largest * 1e5 {
                 assert!(
