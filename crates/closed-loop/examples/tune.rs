@@ -295,7 +295,13 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
         flexible_joint_loop::fit::fit(&mut controller.hodnn, &p, 4000, 7, 1.49, false);
     }
     let id0 = &controller.hodnn.identifier;
-    let (g2_0, g2c_0, g2cc_0) = (id0.theta_g[1], id0.theta_g2c, id0.theta_g2cc);
+    let g2_0 = (id0.theta_g[1], id0.theta_g2c, id0.theta_g2cc);
+    // ĝ2 (and its periodic weights) of the fit times f.
+    let told_g2 = |id: &mut flexible_joint_controller::identifier::Identifier, f: f64| {
+        id.theta_g[1] = g2_0.0.map(|r| r.map(|v| v * f));
+        id.theta_g2c = g2_0.1.map(|r| r.map(|v| v * f));
+        id.theta_g2cc = g2_0.2.map(|r| r.map(|v| v * f));
+    };
     let mut last_scale = 1.0;
     let mut edge = -1.0;
     // ORACLE_TAU=S: the told factor reaches the payload's through a first-order lag of S seconds.
@@ -375,21 +381,13 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
         let h = if t + h > s.stop - 1e-9 { s.stop - t } else { h };
         if let Some(base) = read {
             if let Some(r) = reader.push(t, y, |t1| plant.params.payload.scale(t1)) {
-                s_hat = if r > 1.0 { 1.0 } else { 1.0 / r };
+                s_hat = payload_of(r);
                 if read_log {
-                    let true_s = plant.params.payload.scale(t);
-                    let near = edge >= 0.0 && t - edge < 0.03;
-                    let right = (s_hat - true_s).abs() < 0.25 * true_s;
-                    eprintln!(
-                        "READ t {t:.4} r {r:.3} s_hat {s_hat:.3} true {true_s:.3} edge_near {near} right {right}"
-                    );
+                    log_read(t, r, s_hat, plant.params.payload.scale(t), edge);
                 }
             }
             let f = base / s_hat;
-            let id = &mut c.state.hodnn.identifier;
-            id.theta_g[1] = g2_0.map(|r| r.map(|v| v * f));
-            id.theta_g2c = g2c_0.map(|r| r.map(|v| v * f));
-            id.theta_g2cc = g2cc_0.map(|r| r.map(|v| v * f));
+            told_g2(&mut c.state.hodnn.identifier, f);
         }
         if oracle {
             let target = base_fit / plant.params.payload.scale(t - late);
@@ -399,10 +397,7 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
                 told + (target - told) * (1.0 - flexible_joint_common::math::exp(-h / tau))
             };
             let f = told;
-            let id = &mut c.state.hodnn.identifier;
-            id.theta_g[1] = g2_0.map(|r| r.map(|v| v * f));
-            id.theta_g2c = g2c_0.map(|r| r.map(|v| v * f));
-            id.theta_g2cc = g2cc_0.map(|r| r.map(|v| v * f));
+            told_g2(&mut c.state.hodnn.identifier, f);
         }
         if let Some(g) = &edge_gain {
             let on = edge >= 0.0 && t - edge < g[4];
@@ -418,22 +413,14 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
         if let Some(base) = innov {
             if c.state.next_sample != sampled_before {
                 if let Some(r) = innov_read.sample(t, y) {
-                    s_hat = if r > 1.0 { 1.0 } else { 1.0 / r };
+                    s_hat = payload_of(r);
                     if read_log {
-                        let true_s = plant.params.payload.scale(t);
-                        let near = edge >= 0.0 && t - edge < 0.03;
-                        let right = (s_hat - true_s).abs() < 0.25 * true_s;
-                        eprintln!(
-                            "READ t {t:.4} r {r:.3} s_hat {s_hat:.3} true {true_s:.3} edge_near {near} right {right}"
-                        );
+                        log_read(t, r, s_hat, plant.params.payload.scale(t), edge);
                     }
                 }
             }
             let f = base / s_hat;
-            let id = &mut c.state.hodnn.identifier;
-            id.theta_g[1] = g2_0.map(|r| r.map(|v| v * f));
-            id.theta_g2c = g2c_0.map(|r| r.map(|v| v * f));
-            id.theta_g2cc = g2cc_0.map(|r| r.map(|v| v * f));
+            told_g2(&mut c.state.hodnn.identifier, f);
             if c.state.next_sample != sampled_before {
                 innov_read.store(t, h, &c.state.hodnn);
             }
@@ -449,6 +436,25 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
         };
     }
     (figures.judged(true), extra)
+}
+
+/// The payload a read ratio r of ÿ means, the windows alternating: r > 1 the arm's own inertia,
+/// r < 1 a payload of 1/r.
+fn payload_of(r: f64) -> f64 {
+    if r > 1.0 {
+        1.0
+    } else {
+        1.0 / r
+    }
+}
+
+/// One line per read (READ_LOG): whether it came within 30 ms of an edge and was within 25 %.
+fn log_read(t: f64, r: f64, s_hat: f64, true_s: f64, edge: f64) {
+    let near = edge >= 0.0 && t - edge < 0.03;
+    let right = (s_hat - true_s).abs() < 0.25 * true_s;
+    eprintln!(
+        "READ t {t:.4} r {r:.3} s_hat {s_hat:.3} true {true_s:.3} edge_near {near} right {right}"
+    );
 }
 
 /// A read of the payload from the link angles alone (a prototype; READ=BASE): second differences
