@@ -126,9 +126,11 @@ def test_the_bound_is_below_what_the_controller_did_and_holds_in_the_plant(windo
 
 def test_the_certificate_is_reached_by_commands_in_the_plant(window):
     meta, scenarios, work = window
-    _, replayed, moved = tb.optimise(STUDY, meta, scenarios, work, 2, delay=20,
-                                      free_start=False, limit=meta["u_max"] - tb.MARGIN,
-                                      variation=0.02 * meta["steps"])
+    options = tb.certificate_options(meta)
+    # As docs/paper-notes.md states it: told apart 20 ms after the edge, 0.02 N·m per ms.
+    assert options["delay"] * meta["h"] == pytest.approx(0.020)
+    assert options["variation"] == pytest.approx(0.02 * meta["steps"] * meta["h"] * 1e3)
+    _, replayed, moved = tb.optimise(STUDY, meta, scenarios, work, 2, **options)
     for s_index, s in enumerate(moved):
         u = tb.commands(s["torque"], meta["memory"], meta["actuator"])
         assert np.max(np.abs(u)) <= meta["u_max"] - 0.1 + 1e-9

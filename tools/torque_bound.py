@@ -1,29 +1,28 @@
-"""What no controller can beat: a lower bound, per run of the robustness study, on the largest
-tracking error after a payload edge that any controller with |T| <= u_max reaches.
+"""What any controller could do through a payload edge of a run of the robustness study: a lower
+bound on the largest tracking error, and a certificate of what a controller can reach.
 
-For each payload edge of a run (after 2 s), the plant is linearised along the default
-controller's run over [edge - pre, edge + post] on a 1 ms grid (crates/closed-loop/src/bound.rs,
-written by the example edge_windows), and a linear programme (scipy's HiGHS) minimises the
-largest error |theta - theta_ref| of both links over the window against the user's reference,
-over every torque sequence |T_k| <= u_max and every state at the window's start:
+For each payload edge of a run (after 2 s) where the default controller's error exceeds 0.04 rad
+(twice the max bar), the plant of the run (its constants, noise, payload, disturbances) is
+linearised along the default controller's own run over [edge - pre, edge + post] on a 1 ms grid
+(crates/closed-loop/src/bound.rs, written by the example edge_windows), in two scenarios: the run,
+and the same run with the payload kept at its value before the edge. A linear programme (scipy's
+HiGHS) minimises the largest error |theta - theta_ref| of both links over the window against the
+user's reference, linearised again about its optimum replayed in eq. (1) and solved once more:
 
-- "told the edge": the run alone (a controller told in advance when the payload changes);
-- "causal": the run and the same run with the payload kept at its earlier value, the torques
-  equal up to the edge (a controller that cannot see the future measures the same up to then, so
-  it must serve both).
+- the lower bound: any torque |T| <= u_max, any start state, the torques shared by the two
+  scenarios up to the edge (a controller that cannot see the future measures the same in both);
+- the certificate: from the controller's own state, |u| <= u_max - 0.1, a bounded variation of
+  T, the scenarios told apart DELAY_MS after the edge (`certificate_options`), its torques
+  turned into commands through the plant's deadzone (2) and backlash (3) and replayed with them.
 
-The plant is the true one of the run (its constants, noise, payload, disturbances), the deadzone
-and the backlash left out (they only take torque away); the error is judged on the grid. Each
-bound is checked by applying its torques to the nonlinear plant from its start state: the
-largest error there ("replayed") against the programme's says how far the linearisation holds.
-A run's bound is the largest over its edges; a run whose bound exceeds 0.04 rad (twice the max
-bar) is outside twice the bars with every controller.
+The deadzone and the backlash are left out of the programme (they only take torque away); the
+error is judged on the grid; every optimum is replayed in eq. (1) itself.
 
     .venv/bin/python tools/torque_bound.py [--csv docs/figures/robustness.csv] [--runs 3,17]
-                                           [--failing] [--pre 0.3] [--post 0.7] [--write]
+                                           [--failing] [--pre 0.2] [--post 0.4] [--write]
 
 --failing takes the runs of the CSV outside twice the bars; --write writes the table into
-docs/paper-notes.md (block `torque-bound`) and the CSV of every bound to
+docs/paper-notes.md (block `torque-bound`) and the CSV of every window to
 docs/figures/torque-bound.csv.
 """
 
@@ -240,11 +239,19 @@ VARIATION_PER_MS = 0.02
 MARGIN = 0.3  # N·m: the certificate's |T| <= u_max - 0.3, so |u| <= u_max - 0.1 with Section IV's gaps
 
 
+def certificate_options(meta):
+    """The certificate's programme for the window of `meta`: from the controller's own state,
+    |T| <= u_max - MARGIN, each joint's sum of abs(dT) within VARIATION_PER_MS per ms of window,
+    the scenarios told apart DELAY_MS after the edge."""
+    n, h = meta["steps"], meta["h"]
+    return {"delay": int(round(DELAY_MS * 1e-3 / h)), "free_start": False,
+            "limit": meta["u_max"] - MARGIN, "variation": VARIATION_PER_MS * n * h * 1e3}
+
+
 def bound_window(job):
     """Every figure of one window: the controller's error, the bound, the certificate."""
     csv_path, stem, work = job
     meta, scenarios = read_window(stem)
-    n, h = meta["steps"], meta["h"]
     started = time.perf_counter()
     row = {"run": meta["run"], "edge": meta["edge"], "scale_before": meta["scale_before"],
            "scale_after": meta["scale_after"], "controller": nominal_error(scenarios[0]),
@@ -252,12 +259,8 @@ def bound_window(job):
     # The bound: any start, any |T| <= u_max, the edge seen the instant it comes.
     values, replayed, _ = optimise(csv_path, meta, scenarios, work, 2)
     row["bound"], row["bound_replayed"], row["bound_first"] = values[-1], replayed, values[0]
-    # The certificate: from the controller's own state, |T| <= u_max - MARGIN, the bar on
-    # abs(du) within the window, the scenarios told apart DELAY_MS after the edge.
-    budget = VARIATION_PER_MS * n * h * 1e3
-    values, _, moved = optimise(
-        csv_path, meta, scenarios, work, 2, delay=int(round(DELAY_MS * 1e-3 / h)),
-        free_start=False, limit=meta["u_max"] - MARGIN, variation=budget)
+    # The certificate (certificate_options).
+    values, _, moved = optimise(csv_path, meta, scenarios, work, 2, **certificate_options(meta))
     row["certificate_programme"] = values[-1]
     # Its torques as commands through the deadzone and the backlash of the plant itself.
     worst, peak, du = 0.0, 0.0, 0.0  # du: the window's sum of abs(du), N·m
@@ -339,8 +342,8 @@ def summarize(worst, bounds, args, elapsed):
         f"one of these windows in {len(covered)} of the {len(by_run)}. "
         f"{elapsed / 60:.1f} min on {machine()}.",
         "",
-        "| largest error over the window | median (rad) | largest (rad) | edges above 0.04 rad "
-        "| runs above 0.04 rad |",
+        f"| largest error over the window | median (rad) | largest (rad) | edges above {TWICE_MAX} "
+        f"rad | runs above {TWICE_MAX} rad |",
         "|---|---|---|---|---|",
     ]
     for key, name in [

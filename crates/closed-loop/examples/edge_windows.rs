@@ -14,8 +14,9 @@
 //!
 //! Per run OUT_DIR/run-R.json (the run's largest error after 2 s on the grid), per window
 //! OUT_DIR/run-R-edge-I.json (the edge, the grid, the shared steps, the payload factors, the
-//! backlash memory, the deadzone's and the backlash's numbers) and OUT_DIR/run-R-edge-I.f64 (little-endian f64: for scenario A, then B, the
-//! reference (n+1)×2, the state (n+1)×8, the torque n×2, A n×64, B n×16, each row-major).
+//! backlash memory, the deadzone's and the backlash's numbers) and OUT_DIR/run-R-edge-I.f64
+//! (little-endian f64: for scenario A, then B, the reference (n+1)×2, the state (n+1)×8, the
+//! torque n×2, A n×64, B n×16, each row-major).
 
 use flexible_joint_controller::ControllerParams;
 use flexible_joint_loop::bound::{replay, windows, Drive, Scenario};

@@ -32,6 +32,17 @@ fn knob(name: &str) -> Option<String> {
     std::env::var(name).ok()
 }
 
+/// The number of the knob `name`, `default` without it.
+fn number(name: &str, default: f64) -> f64 {
+    knob(name).map_or(default, |v| v.parse().unwrap())
+}
+
+/// T0:T1.
+fn interval(v: &str) -> (f64, f64) {
+    let (a, b) = v.split_once(':').unwrap();
+    (a.parse().unwrap(), b.parse().unwrap())
+}
+
 fn knobs(c: &mut ControllerParams) {
     // Overrides from the environment, for quick experiments: CSET="a=1;b=2" by the struct path.
     if let Some(s) = knob("CSET") {
@@ -284,7 +295,7 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     let mut extra = Extra::default();
     let oracle = knob("ORACLE").is_some();
     // ORACLE_DELAY=S: the oracle tells the payload of S seconds ago (how fast it must be read).
-    let late: f64 = knob("ORACLE_DELAY").map_or(0.0, |v| v.parse().unwrap());
+    let late: f64 = number("ORACLE_DELAY", 0.0);
     let base_fit: f64 = knob("ORACLE").map_or(1.3, |v| v.parse().unwrap_or(1.3));
     // FITTRUE=1: the identifier fitted to the run's own plant (its constants, the fit's payload
     // ×1.49 of D2) instead of Section IV's: what a perfect identification of the ±30 % buys.
@@ -305,7 +316,7 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     let mut last_scale = 1.0;
     let mut edge = -1.0;
     // ORACLE_TAU=S: the told factor reaches the payload's through a first-order lag of S seconds.
-    let tau: f64 = knob("ORACLE_TAU").map_or(0.0, |v| v.parse().unwrap());
+    let tau: f64 = number("ORACLE_TAU", 0.0);
     let mut told = f64::NAN;
     // READ=BASE: instead of the oracle, the payload read from y alone (`EdgeRead`).
     let read = knob("READ").map(|v| v.parse::<f64>().unwrap());
@@ -479,18 +490,14 @@ struct EdgeRead {
 
 impl EdgeRead {
     fn from_knobs() -> Self {
-        let num = |k: &str, d: f64| knob(k).map_or(d, |v| v.parse().unwrap());
         EdgeRead {
             ys: Default::default(),
             acc: Default::default(),
             holdoff: 0,
-            rel: num("READ_REL", 0.15),
-            amin: num("READ_AMIN", 0.5),
-            jump: num("READ_JUMP", 0.4),
-            trace: knob("READ_TRACE").map(|w| {
-                let (a, b) = w.split_once(':').unwrap();
-                (a.parse().unwrap(), b.parse().unwrap())
-            }),
+            rel: number("READ_REL", 0.15),
+            amin: number("READ_AMIN", 0.5),
+            jump: number("READ_JUMP", 0.4),
+            trace: knob("READ_TRACE").as_deref().map(interval),
         }
     }
 
@@ -578,18 +585,14 @@ struct InnovationRead {
 
 impl InnovationRead {
     fn from_knobs() -> Self {
-        let num = |k: &str, d: f64| knob(k).map_or(d, |v| v.parse().unwrap());
         InnovationRead {
             last: None,
             mean_square: f64::NAN,
             previous: [0.0; 2],
             holdoff: 0,
-            k: num("INNOV_K", 6.0),
-            floor: num("INNOV_FLOOR", 0.1),
-            trace: knob("INNOV_TRACE").map(|w| {
-                let (a, b) = w.split_once(':').unwrap();
-                (a.parse().unwrap(), b.parse().unwrap())
-            }),
+            k: number("INNOV_K", 6.0),
+            floor: number("INNOV_FLOOR", 0.1),
+            trace: knob("INNOV_TRACE").as_deref().map(interval),
         }
     }
 
@@ -682,9 +685,7 @@ fn main() {
     let mut it = args.iter();
     while let Some(a) = it.next() {
         if a == "--trace" {
-            let v = it.next().unwrap();
-            let (x, y) = v.split_once(':').unwrap();
-            trace = Some((x.parse().unwrap(), y.parse().unwrap()));
+            trace = Some(interval(it.next().unwrap()));
         } else {
             names.push(a.clone());
         }
@@ -698,9 +699,7 @@ fn main() {
         let cases = study::read_csv(&text).unwrap();
         let case = &cases[idx.parse::<usize>().unwrap()];
         let (_, c) = base(0.01);
-        let mut p = c.clone();
-        p.reference.amplitude = case.amplitude;
-        p.reference.period = case.period;
+        let p = study::case_params(case, &c);
         let s = Scenario {
             plant: case.plant.clone(),
             controller: p,

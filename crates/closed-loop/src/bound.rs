@@ -191,9 +191,7 @@ pub fn windows(
     since: f64,
     stop: f64,
 ) -> Vec<Window> {
-    let mut p = params.clone();
-    p.reference.amplitude = case.amplitude;
-    p.reference.period = case.period;
+    let p = crate::study::case_params(case, params);
     let plant = Plant::new(case.plant.clone());
     let y0 = *plant.state();
     let mut run = Loop {
@@ -350,14 +348,7 @@ mod tests {
                 }
             );
             assert_eq!(w.shared, 50);
-            let kept = PayloadSchedule {
-                enabled: true,
-                factor: w.scale_before,
-                first_on: 0.0,
-                duration: 1e9,
-                period: 1e9,
-                count: 1,
-            };
+            let kept = constant_payload(w.scale_before);
             for (s, schedule) in [(&w.a, case.plant.payload), (&w.b, kept)] {
                 let mut p = case.plant.clone();
                 p.payload = schedule;

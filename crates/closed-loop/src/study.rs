@@ -212,12 +212,18 @@ pub fn simulate_steps(
     figures.judged(true)
 }
 
-/// One run of a study with the controller `params` (its reference's amplitude and period set
-/// from the case), 40 s.
-pub fn run_case(case: &Case, params: &ControllerParams) -> Judged {
+/// The controller `params` with its reference's amplitude and period set from the case.
+pub fn case_params(case: &Case, params: &ControllerParams) -> ControllerParams {
     let mut p = params.clone();
     p.reference.amplitude = case.amplitude;
     p.reference.period = case.period;
+    p
+}
+
+/// One run of a study with the controller `params` (its reference from the case, see
+/// [`case_params`]), 40 s.
+pub fn run_case(case: &Case, params: &ControllerParams) -> Judged {
+    let p = case_params(case, params);
     simulate_steps(
         &mut Plant::new(case.plant.clone()),
         &mut SampledController::new(p),
