@@ -3,6 +3,11 @@
 //!
 //! cargo run --release -p flexible-joint-loop --example tune -- SCENARIO... [--trace T0:T1]
 
+#[path = "tune/mpc.rs"]
+mod mpc;
+#[path = "tune/wread.rs"]
+mod wread;
+
 use flexible_joint_common::rng::SplitMix64;
 use flexible_joint_controller::reference::ReferenceSource;
 use flexible_joint_controller::{ControllerParams, Measurement, SampledController};
@@ -330,7 +335,28 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     // INNOV=BASE: the payload read from the observer's innovation instead (`InnovationRead`).
     let innov = knob("INNOV").map(|v| v.parse::<f64>().unwrap());
     let mut innov_read = InnovationRead::from_knobs();
-    let mut s_hat = 1.0;
+    // WREAD_REVERT=1: the payload read holds for the MPC's time only, then ĝ2 is the fit's again
+    // (the default's compromise, also before any read).
+    let revert = knob("WREAD_REVERT").is_some();
+    let mut s_hat = if revert { wread_base_knob() } else { 1.0 };
+    // MPC=T: for T s after each of the plant's payload edges, the u of `mpc::EdgeMpc` in place of
+    // (8)'s (the oracle of when; ORACLE for what).
+    let mpc_for: f64 = number("MPC", 0.0);
+    let mut edge_mpc = mpc::EdgeMpc::from_knobs(number);
+    let mpc_log = knob("MPC_LOG").is_some();
+    // REPLAY=1 (with ORACLE_DELAY): when the payload is told, the controller is put back to its
+    // state at the edge and re-run over the samples since with the payload told (the torques it
+    // put out kept): what a read that finds the edge's time afterwards can give the observer.
+    // WREAD=BASE: the payload read over a window (`wread::WindowRead`), the controller re-run
+    // from the edge it finds with the payload read, and the MPC started there.
+    let wread_base = knob("WREAD").map(|v| v.parse::<f64>().unwrap());
+    let mut wr = wread::WindowRead::from_knobs(number);
+    let mut window: std::collections::VecDeque<wread::Sample> = Default::default();
+    let mut mpc_start = -1.0f64;
+    let replay = knob("REPLAY").is_some() || wread_base.is_some();
+    let mut ring: std::collections::VecDeque<(f64, f64, Measurement, SampledController, [f64; 2])> =
+        Default::default();
+    let mut replayed = -1.0;
     let mut plant = Plant::new(s.plant.clone());
     let mut c = SampledController::new(controller.clone());
     let mut figures = Figures::new(c.params.u_max).since(s.since);
@@ -401,7 +427,9 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
             told_g2(&mut c.state.hodnn.identifier, f);
         }
         if oracle {
-            let target = base_fit / plant.params.payload.scale(t - late);
+            // ORACLE_ERR=E: the told payload (1 + E) times the true one (a read that far off).
+            let err = number("ORACLE_ERR", 0.0);
+            let target = base_fit / (plant.params.payload.scale(t - late) * (1.0 + err));
             told = if told.is_nan() || tau <= 0.0 {
                 target
             } else {
@@ -417,9 +445,154 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
                 gains[i] = if on { c_base[i] * g[i] } else { c_base[i] };
             }
         }
+        if replay {
+            // The controller put back to its state at `from` and re-run to now, ĝ2's factor
+            // given by `factor` at each step, the torques it put out kept.
+            let rerun = |ring: &std::collections::VecDeque<(
+                f64,
+                f64,
+                Measurement,
+                SampledController,
+                [f64; 2],
+            )>,
+                         from: f64,
+                         factor: &dyn Fn(f64) -> f64|
+             -> Option<SampledController> {
+                let i = ring.iter().position(|r| r.0 >= from - 1e-12)?;
+                let mut cc = ring[i].3.clone();
+                for r in ring.iter().skip(i) {
+                    told_g2(&mut cc.state.hodnn.identifier, factor(r.0));
+                    let _ = cc.advance(r.0, r.1, &r.2);
+                    cc.state.output = r.4;
+                    cc.state.hodnn.hold(r.4);
+                }
+                Some(cc)
+            };
+            if oracle && edge >= 0.0 && t - late >= edge && replayed != edge {
+                replayed = edge;
+                let payload = &plant.params.payload;
+                let err = number("ORACLE_ERR", 0.0);
+                let told_at = |t1: f64| base_fit / (payload.scale(t1) * (1.0 + err));
+                if let Some(mut cc) = rerun(&ring, edge, &told_at) {
+                    told_g2(&mut cc.state.hodnn.identifier, told);
+                    c = cc;
+                }
+            }
+            if let Some(base) = wread_base {
+                if c.state.correction_due {
+                    window.push_back(wread::Sample {
+                        t,
+                        y,
+                        x_hat: c.state.hodnn.x_hat,
+                        u,
+                    });
+                    while window.len() > 8
+                        && window.front().is_some_and(|w| w.t < t - wr.window - 1e-9)
+                    {
+                        window.pop_front();
+                    }
+                    let f_now = base / s_hat;
+                    let model = |f: f64| {
+                        let mut id = c.state.hodnn.identifier.clone();
+                        told_g2(&mut id, f);
+                        id
+                    };
+                    let w: Vec<wread::Sample> = window.iter().copied().collect();
+                    // WREAD_DRY=1: log the reads, act on none.
+                    let dry = knob("WREAD_DRY").is_some();
+                    let read = wr.test(&w, f_now, model);
+                    if let (true, Some((t_on, f_star))) = (dry, read) {
+                        eprintln!(
+                            "DRY {t:.4} onset {t_on:.4} f* {f_star:.3} s* {:.3} true {}",
+                            base / f_star,
+                            plant.params.payload.scale(t)
+                        );
+                    }
+                    // WREAD_RATIO=1: the read taken as a ratio of inertias across the edge, the
+                    // edge either picking a payload up onto the bare arm (ratio > 1: the payload
+                    // is the ratio) or releasing it (the bare arm).
+                    let ratio_mode = knob("WREAD_RATIO").is_some();
+                    let read = if ratio_mode {
+                        read.and_then(|(t_on, f_star)| {
+                            let r = f_now / f_star;
+                            let s_new = if r > 1.0 { r } else { 1.0 };
+                            (r > 0.2 && r < 5.0).then_some((t_on, base / s_new))
+                        })
+                    } else {
+                        read.filter(|r| r.1 >= base / 5.0 && r.1 <= base / 0.8)
+                    };
+                    if let (false, Some((t_on, f_star))) = (dry, read) {
+                        let s_new = base / f_star;
+                        if read_log {
+                            log_read(t, 1.0 / s_new, s_new, plant.params.payload.scale(t), edge);
+                        }
+                        s_hat = s_new;
+                        if let Some(mut cc) = rerun(&ring, t_on, &|_| f_star) {
+                            told_g2(&mut cc.state.hodnn.identifier, f_star);
+                            c = cc;
+                        }
+                        mpc_start = t;
+                        window.clear();
+                    }
+                    if revert && mpc_start >= 0.0 && t - mpc_start >= mpc_for {
+                        s_hat = base;
+                        mpc_start = -1.0;
+                    }
+                    told_g2(&mut c.state.hodnn.identifier, base / s_hat);
+                }
+            }
+            ring.push_back((t, h, Measurement { y, command }, c.clone(), [0.0; 2]));
+            while ring
+                .front()
+                .is_some_and(|r| r.0 < t - late.max(wr.window) - 0.05)
+            {
+                ring.pop_front();
+            }
+        }
         let sampled_before = c.state.next_sample;
         if c.advance(t, h, &Measurement { y, command }).is_err() {
             return (figures.judged(false), extra);
+        }
+        if mpc_for > 0.0 && c.state.next_sample != sampled_before {
+            let t1 = t + h;
+            let e0 = if wread_base.is_some() {
+                mpc_start
+            } else {
+                edge + late
+            };
+            if e0 >= 0.0 && t1 - e0 < mpc_for && t1 >= e0 {
+                let n = edge_mpc.n;
+                let d = edge_mpc.dt;
+                let mut fut = reference.clone();
+                let p: Vec<[f64; 2]> = (0..=n + 1).map(|k| fut.at(t1 + k as f64 * d)).collect();
+                let refs: Vec<[f64; 4]> = (0..=n)
+                    .map(|k| {
+                        let (a, b) = if k == 0 { (0, 1) } else { (k - 1, k + 1) };
+                        let dd = (b - a) as f64 * d;
+                        [
+                            p[k][0],
+                            p[k][1],
+                            (p[b][0] - p[a][0]) / dd,
+                            (p[b][1] - p[a][1]) / dd,
+                        ]
+                    })
+                    .collect();
+                let hs = &c.state.hodnn;
+                let w = [hs.w_hat[0], hs.w_hat[1]];
+                let clock = std::time::Instant::now();
+                let um = edge_mpc.solve(&hs.identifier, t1, &hs.x_hat, u, w, &refs);
+                edge_mpc.nanos += clock.elapsed().as_nanos();
+                if mpc_log {
+                    eprintln!(
+                        "MPC {t1:.4} law {:+.3} {:+.3} mpc {:+.3} {:+.3}",
+                        c.state.output[0], c.state.output[1], um[0], um[1]
+                    );
+                }
+                c.state.output = um;
+                c.state.hodnn.hold(um);
+            } else {
+                edge_mpc.reset();
+            }
         }
         if let Some(base) = innov {
             if c.state.next_sample != sampled_before {
@@ -436,6 +609,9 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
                 innov_read.store(t, h, &c.state.hodnn);
             }
         }
+        if replay {
+            ring.back_mut().unwrap().4 = c.state.output;
+        }
         plant.set_input(u);
         if plant.step(h).is_err() {
             return (figures.judged(false), extra);
@@ -446,11 +622,22 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
             _ => t + h,
         };
     }
+    if mpc_for > 0.0 && trace.is_some() {
+        eprintln!(
+            "MPC solves {}, mean {:.1} µs",
+            edge_mpc.solves,
+            edge_mpc.nanos as f64 / edge_mpc.solves.max(1) as f64 / 1e3
+        );
+    }
     (figures.judged(true), extra)
 }
 
 /// The payload a read ratio r of ÿ means, the windows alternating: r > 1 the arm's own inertia,
 /// r < 1 a payload of 1/r.
+fn wread_base_knob() -> f64 {
+    knob("WREAD").map_or(1.0, |v| v.parse().unwrap())
+}
+
 fn payload_of(r: f64) -> f64 {
     if r > 1.0 {
         1.0
