@@ -579,9 +579,15 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
                     .collect();
                 let hs = &c.state.hodnn;
                 let w = [hs.w_hat[0], hs.w_hat[1]];
-                let clock = std::time::Instant::now();
-                let um = edge_mpc.solve(&hs.identifier, t1, &hs.x_hat, u, w, &refs);
-                edge_mpc.nanos += clock.elapsed().as_nanos();
+                let um = match edge_mpc.planned(t1) {
+                    Some(um) => um,
+                    None => {
+                        let clock = std::time::Instant::now();
+                        let um = edge_mpc.solve(&hs.identifier, t1, &hs.x_hat, u, w, &refs);
+                        edge_mpc.nanos += clock.elapsed().as_nanos();
+                        um
+                    }
+                };
                 if mpc_log {
                     eprintln!(
                         "MPC {t1:.4} law {:+.3} {:+.3} mpc {:+.3} {:+.3}",

@@ -27,6 +27,10 @@ pub struct EdgeMpc {
     plan_t: f64,
     pub solves: u64,
     pub nanos: u128,
+    /// Linearised once, at x̂ (MPC_LTI=1), not along the plan.
+    pub lti: bool,
+    /// At most one solve per `every` seconds; the plan's u between (MPC_EVERY).
+    pub every: f64,
 }
 
 pub fn rk4(id: &Identifier, x: &Vec8, u: &Vector2<f64>, h: f64) -> Vec8 {
@@ -57,7 +61,20 @@ impl EdgeMpc {
             plan_t: f64::NAN,
             solves: 0,
             nanos: 0,
+            lti: number("MPC_LTI", 0.0) > 0.0,
+            every: number("MPC_EVERY", 0.0),
         }
+    }
+
+    /// The plan's u at `t` when the last solve is less than `every` old.
+    pub fn planned(&self, t: f64) -> Option<[f64; 2]> {
+        let nb = self.n / self.block;
+        let age = t - self.plan_t;
+        if self.plan.len() != nb || age.is_nan() || age >= self.every - 1e-9 || age < 0.0 {
+            return None;
+        }
+        let j = ((age / (self.dt * self.block as f64)).floor() as usize).min(nb - 1);
+        Some(self.plan[j])
     }
 
     pub fn reset(&mut self) {
@@ -98,6 +115,12 @@ impl EdgeMpc {
             let u = Vector2::new(ubar[j][0] + w[0], ubar[j][1] + w[1]);
             let x = xs[k];
             let x1 = rk4(id, &x, &u, h);
+            if self.lti && k > 0 {
+                a_k.push(a_k[0]);
+                b_k.push(b_k[0]);
+                xs.push(x1);
+                continue;
+            }
             let mut a = Mat8::zeros();
             for i in 0..8 {
                 let eps = 1e-6 * (1.0 + x[i].abs());

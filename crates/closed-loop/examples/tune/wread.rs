@@ -43,6 +43,9 @@ pub struct WindowRead {
     quiet_tests: u64,
     /// The onset, f and count of the tests in a row that read it.
     candidate: Option<(f64, f64, u32)>,
+    /// At most one test per `every` seconds.
+    every: f64,
+    last_test: f64,
 }
 
 type Normal = (SMatrix<f64, 9, 9>, SVector<f64, 9>, f64);
@@ -65,6 +68,8 @@ impl WindowRead {
             level: 0.0,
             quiet_tests: 0,
             candidate: None,
+            every: number("WREAD_EVERY", 0.0),
+            last_test: f64::NEG_INFINITY,
         }
     }
 
@@ -111,9 +116,11 @@ impl WindowRead {
     ) -> Option<(f64, f64)> {
         let m = s.len();
         let now = s.last()?.t;
-        if m < 6 || now - self.last_read < self.holdoff {
+        if m < 6 || now - self.last_read < self.holdoff || now - self.last_test < self.every - 1e-9
+        {
             return None;
         }
+        self.last_test = now;
         let (id0, df) = (model(f), 0.1 * f);
         let id1 = model(f + df);
         let p0 = self.predict(s, 0, &id0, &id0);
