@@ -3,6 +3,8 @@
 //!
 //! cargo run --release -p flexible-joint-loop --example tune -- SCENARIO... [--trace T0:T1]
 
+#[path = "tune/incread.rs"]
+mod incread;
 #[path = "tune/mpc.rs"]
 mod mpc;
 #[path = "tune/wread.rs"]
@@ -352,6 +354,9 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     let wread_base = knob("WREAD").map(|v| v.parse::<f64>().unwrap());
     let mut wr = wread::WindowRead::from_knobs(number);
     let mut window: std::collections::VecDeque<wread::Sample> = Default::default();
+    // WREAD_INC=1: the read of `incread::IncRead` instead (the same tests, incremental).
+    let inc_on = knob("WREAD_INC").is_some();
+    let mut inc = incread::IncRead::from_knobs(number);
     let mut mpc_start = -1.0f64;
     let replay = knob("REPLAY").is_some() || wread_base.is_some();
     let mut ring: std::collections::VecDeque<(f64, f64, Measurement, SampledController, [f64; 2])> =
@@ -500,7 +505,12 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
                     let w: Vec<wread::Sample> = window.iter().copied().collect();
                     // WREAD_DRY=1: log the reads, act on none.
                     let dry = knob("WREAD_DRY").is_some();
-                    let read = wr.test(&w, f_now, model);
+                    let read = if inc_on {
+                        let sample = *window.back().unwrap();
+                        inc.push(sample, f_now, model)
+                    } else {
+                        wr.test(&w, f_now, model)
+                    };
                     if let (true, Some((t_on, f_star))) = (dry, read) {
                         eprintln!(
                             "DRY {t:.4} onset {t_on:.4} f* {f_star:.3} s* {:.3} true {}",
@@ -533,6 +543,7 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
                         }
                         mpc_start = t;
                         window.clear();
+                        inc.clear();
                     }
                     if revert && mpc_start >= 0.0 && t - mpc_start >= mpc_for {
                         s_hat = base;
