@@ -6,7 +6,7 @@
 //! onset's change by the Schur complement. The same tests as `WindowRead` (level, change,
 //! confirmation).
 
-use super::wread::Sample;
+use super::wread::{Sample, Verdict};
 use flexible_joint_controller::hodnn::Vec8;
 use flexible_joint_controller::identifier::Identifier;
 use nalgebra::{Matrix4, Vector2, Vector4};
@@ -15,26 +15,14 @@ pub struct IncRead {
     /// The window kept after a re-anchor and the longest before one (s).
     w_min: f64,
     w_max: f64,
-    sigma: f64,
-    k: f64,
-    min_change: f64,
-    holdoff: f64,
-    t0: f64,
-    warmup: u64,
-    confirm: u32,
-    agree: f64,
     substep: f64,
-    debug: bool,
-    /// The samples since the anchor, the model's state and position at each, and ∂ÿ/∂f there.
+    /// The samples since the anchor, the model's state at each, and ∂ÿ/∂f there.
     samples: Vec<Sample>,
     state: Vec<Vec8>,
     sens: Vec<[f64; 2]>,
-    /// The models at f and f + df, and the f they were made for.
+    /// The f the models were made for, the models at f and 1.1 f.
     ids: Option<(f64, Identifier, Identifier)>,
-    last_read: f64,
-    level: f64,
-    quiet_tests: u64,
-    candidate: Option<(f64, f64, u32)>,
+    verdict: Verdict,
 }
 
 impl IncRead {
@@ -42,24 +30,12 @@ impl IncRead {
         IncRead {
             w_min: number("WINC_WMIN", 0.012),
             w_max: number("WINC_WMAX", 0.03),
-            sigma: number("WREAD_SIG", 1e-7),
-            k: number("WREAD_K", 300.0),
-            min_change: number("WREAD_MIN", 0.2),
-            holdoff: number("WREAD_HOLD", 0.1),
-            t0: number("WREAD_T0", 2.0),
-            warmup: number("WREAD_WARMUP", 200.0) as u64,
-            confirm: number("WREAD_CONFIRM", 3.0) as u32,
-            agree: number("WREAD_AGREE", 0.35),
             substep: number("WREAD_SUB", 1e-3),
-            debug: number("WREAD_DEBUG", 0.0) > 0.0,
             samples: vec![],
             state: vec![],
             sens: vec![],
             ids: None,
-            last_read: f64::NEG_INFINITY,
-            level: 0.0,
-            quiet_tests: 0,
-            candidate: None,
+            verdict: Verdict::from_knobs(&number, 300.0),
         }
     }
 
@@ -106,15 +82,6 @@ impl IncRead {
         x
     }
 
-    fn update_level(&mut self, level: f64) {
-        self.level = if self.level > 0.0 {
-            0.98 * self.level + 0.02 * level
-        } else {
-            level
-        };
-        self.quiet_tests += 1;
-    }
-
     /// Takes the sample `s` (the model's factor `f`): Some((time of the edge, factor read)).
     pub fn push(
         &mut self,
@@ -146,7 +113,7 @@ impl IncRead {
         }
         let m = self.samples.len();
         let now = s.t;
-        if m < 8 || now - self.last_read < self.holdoff {
+        if m < 8 || !self.verdict.ready(now) {
             return None;
         }
         let t_a = self.samples[0].t;
@@ -171,8 +138,7 @@ impl IncRead {
         let av = [inv[0] * v[0], inv[1] * v[1]];
         let sse_drift = (rr - v[0].dot(&av[0]) - v[1].dot(&av[1])).max(0.0);
         let level = sse_drift / (2 * m - 8) as f64;
-        if self.quiet_tests < self.warmup || now < self.t0 {
-            self.update_level(level);
+        if self.verdict.warming(now, level) {
             return None;
         }
         let mut best: Option<(f64, usize, f64)> = None;
@@ -200,33 +166,8 @@ impl IncRead {
             }
         }
         let (gain, k0, f_star) = best?;
-        let stat = gain / self.level.max(self.sigma * self.sigma);
-        if self.debug {
-            eprintln!("ITEST {now:.4} n {m} level {level:.3e} run {:.3e} stat {stat:.1} k0 {k0} f {f:.3} f* {f_star:.3}", self.level);
-        }
-        if stat < self.k || (f_star / f - 1.0).abs() < self.min_change {
-            self.update_level(level);
-            if self.candidate.is_some_and(|c| c.0 < t_a) {
-                self.candidate = None;
-            }
-            return None;
-        }
-        let onset = self.samples[k0].t;
         let step = now - self.samples[m - 2].t;
-        let (t1, f1, count) = match self.candidate {
-            Some((t1, f1, c))
-                if (onset - t1).abs() <= 1.5 * step && (f_star / f1 - 1.0).abs() < self.agree =>
-            {
-                (t1, (f1 * c as f64 + f_star) / (c + 1) as f64, c + 1)
-            }
-            _ => (onset, f_star, 1),
-        };
-        if count < self.confirm {
-            self.candidate = Some((t1, f1, count));
-            return None;
-        }
-        self.candidate = None;
-        self.last_read = now;
-        Some((t1, f1))
+        self.verdict
+            .judge(now, t_a, step, level, gain, self.samples[k0].t, f, f_star)
     }
 }
