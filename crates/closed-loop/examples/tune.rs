@@ -340,7 +340,7 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     // WREAD_REVERT=1: the payload read holds for the MPC's time only, then ĝ2 is the fit's again
     // (the default's compromise, also before any read).
     let revert = knob("WREAD_REVERT").is_some();
-    let mut s_hat = if revert { wread_base_knob() } else { 1.0 };
+    let mut s_hat = 1.0;
     // MPC=T: for T s after each of the plant's payload edges, the u of `mpc::EdgeMpc` in place of
     // (8)'s (the oracle of when; ORACLE for what).
     let mpc_for: f64 = number("MPC", 0.0);
@@ -359,6 +359,16 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     let mut inc = incread::IncRead::from_knobs(number);
     let mut mpc_start = -1.0f64;
     let replay = knob("REPLAY").is_some() || wread_base.is_some();
+    if revert {
+        s_hat = wread_base.unwrap_or(1.0);
+    }
+    // ORACLE_ERR=E: the told payload (1 + E) times the true one (a read that far off).
+    let oracle_err = number("ORACLE_ERR", 0.0);
+    // WREAD_DRY=1: log the reads, act on none. WREAD_RATIO=1: the read taken as a ratio of
+    // inertias across the edge, the edge either picking a payload up onto the bare arm (ratio
+    // > 1: the payload is the ratio) or releasing it (the bare arm).
+    let dry = knob("WREAD_DRY").is_some();
+    let ratio_mode = knob("WREAD_RATIO").is_some();
     let mut ring: std::collections::VecDeque<(f64, f64, Measurement, SampledController, [f64; 2])> =
         Default::default();
     let mut replayed = -1.0;
@@ -432,9 +442,7 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
             told_g2(&mut c.state.hodnn.identifier, f);
         }
         if oracle {
-            // ORACLE_ERR=E: the told payload (1 + E) times the true one (a read that far off).
-            let err = number("ORACLE_ERR", 0.0);
-            let target = base_fit / (plant.params.payload.scale(t - late) * (1.0 + err));
+            let target = base_fit / (plant.params.payload.scale(t - late) * (1.0 + oracle_err));
             told = if told.is_nan() || tau <= 0.0 {
                 target
             } else {
@@ -476,8 +484,7 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
             if oracle && edge >= 0.0 && t - late >= edge && replayed != edge {
                 replayed = edge;
                 let payload = &plant.params.payload;
-                let err = number("ORACLE_ERR", 0.0);
-                let told_at = |t1: f64| base_fit / (payload.scale(t1) * (1.0 + err));
+                let told_at = |t1: f64| base_fit / (payload.scale(t1) * (1.0 + oracle_err));
                 if let Some(mut cc) = rerun(&ring, edge, &told_at) {
                     told_g2(&mut cc.state.hodnn.identifier, told);
                     c = cc;
@@ -503,8 +510,6 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
                         id
                     };
                     let w: Vec<wread::Sample> = window.iter().copied().collect();
-                    // WREAD_DRY=1: log the reads, act on none.
-                    let dry = knob("WREAD_DRY").is_some();
                     let read = if inc_on {
                         let sample = *window.back().unwrap();
                         inc.push(sample, f_now, model)
@@ -518,10 +523,6 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
                             plant.params.payload.scale(t)
                         );
                     }
-                    // WREAD_RATIO=1: the read taken as a ratio of inertias across the edge, the
-                    // edge either picking a payload up onto the bare arm (ratio > 1: the payload
-                    // is the ratio) or releasing it (the bare arm).
-                    let ratio_mode = knob("WREAD_RATIO").is_some();
                     let read = if ratio_mode {
                         read.and_then(|(t_on, f_star)| {
                             let r = f_now / f_star;
@@ -651,10 +652,6 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
 
 /// The payload a read ratio r of ÿ means, the windows alternating: r > 1 the arm's own inertia,
 /// r < 1 a payload of 1/r.
-fn wread_base_knob() -> f64 {
-    knob("WREAD").map_or(1.0, |v| v.parse().unwrap())
-}
-
 fn payload_of(r: f64) -> f64 {
     if r > 1.0 {
         1.0
