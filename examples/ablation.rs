@@ -250,6 +250,24 @@ fn main() {
             |p| p.hodnn.backstepping.bound[2] = 100.0,
         ),
         (
+            "D26",
+            "no programme after a read ((8)'s u throughout)",
+            "8",
+            |p| p.edge.programme = false,
+        ),
+        (
+            "D27",
+            "no re-run from the edge read",
+            "7",
+            |p| p.edge.rerun = false,
+        ),
+        (
+            "D28",
+            "no read of the payload's edges (ĝ2 adapted as (9) has it; D26, D27 with it)",
+            "5, 9",
+            |p| p.edge.read = false,
+        ),
+        (
             "C3",
             "the u of the previous sample in the model flow of (8) (`derivative_mode` = 0)",
             "8",

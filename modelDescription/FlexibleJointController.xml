@@ -73,6 +73,10 @@
           description="The loop-gain governor's factor lambda on the input gain of joint {I} in the control law: u{I} is the law's u over lambda; 1 unless u{I} chattered (health; see governor.enabled)"/>
     <Integer name="identifier_resyncs" get="saturating_i32(self.controller.state.hodnn.xi_resets)"
           description="How many times the open-loop identifier state xi was re-synchronised to x^ because its output drifted from y (health)"/>
+    <Integer name="edge_reads" get="saturating_i32(self.controller.edge_counts()[0])"
+          description="How many payload edges were read from the link angles (health; see edge.read)"/>
+    <Integer name="edge_programme_solves" get="saturating_i32(self.controller.edge_counts()[2])"
+          description="How many times the programme after a read was solved (health; see edge.programme)"/>
   </Outputs>
 
   <Parameters type="ControllerParams" at="self.controller.params" changed="self.parameters_changed()">
@@ -303,6 +307,27 @@
             description="PD baseline: derivative gain of joint {I}"/>
       <Real name="pd.derivative_time_constant" unit="s" start="0.002" min="0"
             description="PD baseline: time constant of the filter on the differenced link angle"/>
+    </Struct>
+    <!-- The answer to a payload edge, not in the paper. -->
+    <Struct field="edge" type="EdgeParams">
+      <Boolean name="edge.read" start="false" paper="false" deviation="D28"
+               description="Read a payload's edges from the link angles: the identifier's model run open loop from x^ over the last samples with the torques put out, an edge read where a change of the factor of g^2 from one instant on removes edge.threshold times the residual's running level, confirmed by 3 tests; the factor read holds for edge.hold s, then g^2 is the fit's again (while on, g^2 is the fit's times the factor read: it is not adapted). Not before 2 s. Reads are counted in edge_reads"/>
+      <Boolean name="edge.rerun" start="true" paper="false" deviation="D27"
+               description="On a read, put the controller back to its state before the edge and run it again over the steps since with the factor read (the torques put out kept), so the observer's misreading of the first milliseconds after the edge does not stay in x^"/>
+      <Boolean name="edge.programme" start="true" paper="false" deviation="D26"
+               description="For edge.hold s after a read, the first move of a programme on the identifier's model (0.3 s of 5 ms steps, u held over 10 ms blocks, cost of the squared angle and 0.05 s times rate errors, +-edge.programme_u_max) is put out in place of the u of (8)"/>
+      <Real name="edge.fit_payload" unit="1" start="1.49" min="0"
+            description="The payload factor the identifier was fitted with: a read ratio of inertias r above 1 is a payload r picked up onto the bare arm (the factor of g^2 becomes edge.fit_payload / r), below 1 its release (the factor edge.fit_payload)"/>
+      <Real name="edge.hold" unit="s" start="0.4" min="0"
+            description="How long a read holds (and the programme acts) before g^2 is the fit's again"/>
+      <Real name="edge.threshold" unit="1" start="600" min="0"
+            description="How many times the residual's running level a read must remove"/>
+      <Real name="edge.programme_u_max" unit="N.m" start="14.5" min="0"
+            description="The programme's bound on abs(u) (below u_max: no sample at the limit)"/>
+      <Real name="edge.programme_period" unit="s" start="0.005" min="0"
+            description="The programme is solved at most once per this period; between solves its plan's u is put out"/>
+      <Real name="edge.programme_abort" unit="rad" start="0" min="0"
+            description="A tracking error abs(y - theta_d) above which the programme gives the arm back to (8) for the rest of edge.hold (0 = never)"/>
     </Struct>
   </Parameters>
 </Model>

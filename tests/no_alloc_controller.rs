@@ -1,7 +1,8 @@
 //! The success paths of the controller FMU's step, get and set functions allocate nothing, in
-//! FMI 2.0 and FMI 3.0: a counting global allocator sees zero allocations over 2000 closed-loop
+//! FMI 2.0 and FMI 3.0: a counting global allocator sees zero allocations over 3000 closed-loop
 //! steps through its exported C API (FMI 3.0: communication steps of 0.25 to 4 ms), the plant
-//! in plain Rust.
+//! in plain Rust, the square wave's edge at 2 s and a payload picked up at 2.15 s (so the
+//! edge's read, re-run and programme run inside the count).
 
 mod alloc_counter;
 include!("apis/controller.rs");
@@ -14,14 +15,34 @@ use api::*;
 use flexible_joint_fmu::fmi2::*;
 use flexible_joint_plant::{Plant, PlantParams};
 
+/// Section IV's plant with one payload window of ×3 from 2.15 s.
+fn with_payload_edge() -> PlantParams {
+    let mut p = PlantParams::paper();
+    p.payload.enabled = true;
+    p.payload.factor = 3.0;
+    p.payload.first_on = 2.15;
+    p.payload.duration = 5.0;
+    p.payload.count = 1;
+    p
+}
+
 #[test]
 fn do_step_get_real_and_set_real_do_not_allocate() {
     let _serial = SERIAL.lock().unwrap();
     let log: &'static common::Log = Box::leak(Box::new(std::sync::Mutex::new(Vec::new())));
     let c = common::instantiate(log);
+    unsafe {
+        assert_eq!(
+            fmi2SetBoolean(c, [vr::EDGE_READ].as_ptr(), 1, [1].as_ptr()),
+            Fmi2Status::Ok
+        );
+    }
     // A threshold the loop never reaches: the alarm's warning is (rightly) formatted.
-    common::initialize(c, &[(vr::ERROR_THRESHOLD, 100.0)]);
-    let mut plant = Plant::new(PlantParams::paper());
+    common::initialize(
+        c,
+        &[(vr::ERROR_THRESHOLD, 100.0), (vr::REFERENCE_PERIOD, 4.0)],
+    );
+    let mut plant = Plant::new(with_payload_edge());
     let health = [
         vr::XHAT41,
         vr::F21_HAT,
@@ -33,7 +54,7 @@ fn do_step_get_real_and_set_real_do_not_allocate() {
     let mut t = 0.0;
     let (steps, allocations) = allocations_of(|| unsafe {
         let mut steps = 0;
-        for _ in 0..2000 {
+        for _ in 0..3000 {
             let x = plant.state();
             let y = [x[0], x[1]];
             let mut u = [0.0; 2];
@@ -55,8 +76,21 @@ fn do_step_get_real_and_set_real_do_not_allocate() {
         }
         steps
     });
-    unsafe { fmi2FreeInstance(c) };
-    assert_eq!(steps, 2000);
+    let mut counts = [0; 2];
+    unsafe {
+        fmi2GetInteger(
+            c,
+            [vr::EDGE_READS, vr::EDGE_PROGRAMME_SOLVES].as_ptr(),
+            2,
+            counts.as_mut_ptr(),
+        );
+        fmi2FreeInstance(c)
+    };
+    assert_eq!(steps, 3000);
+    assert!(
+        counts[0] >= 1 && counts[1] > 0,
+        "the edge read and answered: {counts:?}"
+    );
     assert_eq!(allocations, 0, "allocations on the success path");
 }
 
@@ -67,13 +101,22 @@ fn fmi3_do_step_get_and_set_do_not_allocate_at_any_step() {
     let _serial = SERIAL.lock().unwrap();
     let log: &'static common3::Log = Box::leak(Box::new(std::sync::Mutex::new(Vec::new())));
     let c = common3::instantiate(log);
-    common3::initialize(c, &[(vr::ERROR_THRESHOLD, 100.0)]);
-    let mut plant = Plant::new(PlantParams::paper());
+    unsafe {
+        assert_eq!(
+            fmi3SetBoolean(c, [vr::EDGE_READ].as_ptr(), 1, [true].as_ptr(), 1),
+            Fmi3Status::Ok
+        );
+    }
+    common3::initialize(
+        c,
+        &[(vr::ERROR_THRESHOLD, 100.0), (vr::REFERENCE_PERIOD, 4.0)],
+    );
+    let mut plant = Plant::new(with_payload_edge());
     let steps_cycle = [0.001, 0.002, 0.0005, 0.004, 0.00025];
     let mut t = 0.0;
     let (steps, allocations) = allocations_of(|| unsafe {
         let mut steps = 0;
-        for k in 0..2000 {
+        for k in 0..3000 {
             let h = steps_cycle[k % steps_cycle.len()];
             let x = plant.state();
             let y = [x[0], x[1]];
@@ -97,8 +140,13 @@ fn fmi3_do_step_get_and_set_do_not_allocate_at_any_step() {
         }
         steps
     });
-    unsafe { fmi3FreeInstance(c) };
-    assert_eq!(steps, 2000);
+    let mut reads = [0i32];
+    unsafe {
+        fmi3GetInt32(c, [vr::EDGE_READS].as_ptr(), 1, reads.as_mut_ptr(), 1);
+        fmi3FreeInstance(c)
+    };
+    assert_eq!(steps, 3000);
+    assert!(reads[0] >= 1, "the edge read");
     assert!(
         log.lock().unwrap().iter().all(|m| m.0 == 0),
         "no warning in the run"

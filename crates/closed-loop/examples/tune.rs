@@ -89,6 +89,11 @@ fn knobs(c: &mut ControllerParams) {
                 }
                 "poles_abs" => h.observer.poles = [f(0), f(1), f(2), f(3)],
                 "slew" => c.u_slew_rate = f(0),
+                "edge" => c.edge.read = b,
+                "edge_rerun" => c.edge.rerun = b,
+                "edge_programme" => c.edge.programme = b,
+                "edge_abort" => c.edge.programme_abort = f(0),
+                "edge_threshold" => c.edge.threshold = f(0),
                 "bound" => h.backstepping.bound = [f(0), f(1), f(2), f(3)],
                 "umax" => c.u_max = f(0),
                 "dpole" => h.observer.disturbance_pole = f(0),
@@ -122,6 +127,13 @@ fn base(atan: f64) -> (PlantParams, ControllerParams) {
     let mut p = PlantParams::paper();
     p.disturbance.atan_gain = atan;
     let mut c = ControllerParams::default_configuration();
+    // The harness's own reads and programme (its knobs) stand in for the product's.
+    if ["WREAD", "MPC", "ORACLE", "READ", "INNOV", "REPLAY"]
+        .iter()
+        .any(|k| knob(k).is_some())
+    {
+        c.edge.read = false;
+    }
     knobs(&mut c);
     (p, c)
 }
@@ -346,6 +358,19 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     let mpc_for: f64 = number("MPC", 0.0);
     let mut edge_mpc = mpc::EdgeMpc::from_knobs(number);
     let mpc_log = knob("MPC_LOG").is_some();
+    // MPC_GUARD=E: the programme hands back to (8) on its error, not its clock: past MPC's T it
+    // keeps the arm, solved at every sample, while max |y − r| > E rad, up to MPC_GUARD_MAX s
+    // after its start.
+    let guard_e = number("MPC_GUARD", 0.0);
+    let guard_max = number("MPC_GUARD_MAX", 2.0);
+    let guard_ltv = knob("MPC_GUARD_LTV").is_some();
+    let mut guard_on = false;
+    // MPC_ABORT=E: the programme gives the arm back to (8) at once when max |y − r| > E rad
+    // (a programme whose error grows is failing; (8) then has the arm before it is lost).
+    let abort_e = number("MPC_ABORT", 0.0);
+    let mut aborted_at = -1.0f64;
+    let mut aborts = 0u64;
+    let mut guard_samples = 0u64;
     // REPLAY=1 (with ORACLE_DELAY): when the payload is told, the controller is put back to its
     // state at the edge and re-run over the samples since with the payload told (the torques it
     // put out kept): what a read that finds the edge's time afterwards can give the observer.
@@ -546,7 +571,7 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
                         window.clear();
                         inc.clear();
                     }
-                    if revert && mpc_start >= 0.0 && t - mpc_start >= mpc_for {
+                    if revert && mpc_start >= 0.0 && t - mpc_start >= mpc_for && !guard_on {
                         s_hat = base;
                         mpc_start = -1.0;
                     }
@@ -572,7 +597,24 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
             } else {
                 edge + late
             };
-            if e0 >= 0.0 && t1 - e0 < mpc_for && t1 >= e0 {
+            let err = (y[0] - r[0]).abs().max((y[1] - r[1]).abs());
+            let mut on_clock = e0 >= 0.0 && t1 - e0 < mpc_for && t1 >= e0 && aborted_at != e0;
+            if on_clock && abort_e > 0.0 && err > abort_e {
+                aborted_at = e0;
+                aborts += 1;
+                on_clock = false;
+            }
+            let was_on = guard_on || (e0 >= 0.0 && t - e0 < mpc_for && t >= e0);
+            guard_on = !on_clock
+                && guard_e > 0.0
+                && was_on
+                && e0 >= 0.0
+                && t1 - e0 < guard_max
+                && err > guard_e;
+            if guard_on {
+                guard_samples += 1;
+            }
+            if on_clock || guard_on {
                 let n = edge_mpc.n;
                 let d = edge_mpc.dt;
                 let mut fut = reference.clone();
@@ -591,7 +633,12 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
                     .collect();
                 let hs = &c.state.hodnn;
                 let w = [hs.w_hat[0], hs.w_hat[1]];
-                let um = match edge_mpc.planned(t1) {
+                let lti = edge_mpc.lti;
+                if guard_on && guard_ltv {
+                    edge_mpc.lti = false;
+                }
+                let planned = if guard_on { None } else { edge_mpc.planned(t1) };
+                let um = match planned {
                     Some(um) => um,
                     None => {
                         let clock = std::time::Instant::now();
@@ -600,6 +647,7 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
                         um
                     }
                 };
+                edge_mpc.lti = lti;
                 if mpc_log {
                     eprintln!(
                         "MPC {t1:.4} law {:+.3} {:+.3} mpc {:+.3} {:+.3}",
@@ -640,9 +688,15 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
             _ => t + h,
         };
     }
+    if trace.is_some() {
+        eprintln!(
+            "product edge: reads, re-runs, solves, aborts {:?}",
+            c.edge_counts()
+        );
+    }
     if mpc_for > 0.0 && trace.is_some() {
         eprintln!(
-            "MPC solves {}, mean {:.1} µs",
+            "MPC solves {}, mean {:.1} µs, guard samples {guard_samples}, aborts {aborts}",
             edge_mpc.solves,
             edge_mpc.nanos as f64 / edge_mpc.solves.max(1) as f64 / 1e3
         );

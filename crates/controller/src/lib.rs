@@ -21,6 +21,7 @@
 pub mod adaptation;
 pub mod backstepping;
 pub mod baseline;
+pub mod edge_read;
 pub mod governor;
 pub mod hodnn;
 pub mod identifier;
@@ -28,6 +29,7 @@ pub mod jet;
 pub mod observer;
 pub mod output_derivatives;
 pub mod presets;
+pub mod programme;
 pub mod reference;
 pub mod sampled;
 pub mod supervisor;

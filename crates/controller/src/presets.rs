@@ -11,7 +11,7 @@ use crate::hodnn::HodnnParams;
 use crate::identifier::Identifier;
 use crate::observer::ObserverParams;
 use crate::reference::ReferenceParams;
-use crate::sampled::ControllerParams;
+use crate::sampled::{ControllerParams, EdgeParams};
 use crate::supervisor::SupervisorParams;
 
 impl ControllerParams {

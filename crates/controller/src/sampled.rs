@@ -20,6 +20,9 @@ use crate::hodnn::{HodnnController, HodnnParams};
 use crate::reference::{Prefilter, ReferenceParams, ReferenceSource, TransitionCache};
 use crate::supervisor::SupervisorCause;
 
+mod edge;
+pub use edge::{set_g2_factor, EdgeParams, EdgeState, TakenStep};
+
 flexible_joint_common::int_enum! {
     /// The control law.
     pub enum ControlLaw {
@@ -66,6 +69,8 @@ flexible_joint_common::codec_struct! {
         pub hodnn: HodnnParams,
         /// The link-angle PD law.
         pub pd: PdGains,
+        /// The answer to a payload edge (docs/paper-notes.md D26–D28).
+        pub edge: EdgeParams,
     }
 }
 
@@ -92,6 +97,25 @@ impl ControllerParams {
         }
         if r.source == ReferenceSource::SquareWave && r.period <= 0.0 {
             return Err(("reference.period", r.period, "must be positive"));
+        }
+        let e = &self.edge;
+        for (name, value) in [
+            ("edge.fit_payload", e.fit_payload),
+            ("edge.hold", e.hold),
+            ("edge.threshold", e.threshold),
+            ("edge.programme_u_max", e.programme_u_max),
+            ("edge.programme_period", e.programme_period),
+        ] {
+            if value <= 0.0 {
+                return Err((name, value, "must be positive"));
+            }
+        }
+        if e.programme_abort < 0.0 {
+            return Err((
+                "edge.programme_abort",
+                e.programme_abort,
+                "must not be negative",
+            ));
         }
         if self.pd.derivative_time_constant < 0.0 {
             return Err((
@@ -204,6 +228,8 @@ pub struct SampledController {
     pending: Box<ControllerState>,
     /// The prefilters' last transition matrix (not state: a function of the pole and step).
     transitions: TransitionCache,
+    /// The answer to a payload edge: its state (part of the FMU state) and scratch.
+    edge: Box<edge::EdgeRuntime>,
 }
 
 impl SampledController {
@@ -211,6 +237,7 @@ impl SampledController {
         let state = Box::new(Self::initial_state(&params, 0.0));
         let mut c = SampledController {
             pending: state.clone(),
+            edge: Box::new(edge::EdgeRuntime::new(&params, &state)),
             state,
             params,
             start_time: 0.0,
@@ -249,6 +276,19 @@ impl SampledController {
     pub fn initialize(&mut self, start_time: f64) {
         self.start_time = start_time;
         *self.state = Self::initial_state(&self.params, start_time);
+        self.edge.reset(&self.params, &self.state);
+    }
+
+    /// The answer to a payload edge so far: reads, re-runs, programme solves, programmes given
+    /// back to (8) early.
+    pub fn edge_counts(&self) -> [u64; 4] {
+        let e = &self.edge.state;
+        [e.reads, e.reruns, e.solves, e.aborts]
+    }
+
+    /// The state of the answer to a payload edge.
+    pub fn edge_state(&self) -> &EdgeState {
+        &self.edge.state
     }
 
     /// The time of sample instant k.
@@ -439,9 +479,24 @@ impl SampledController {
     }
 
     /// One communication step [t, t + h) with the measurement `m` set at t (see the module
-    /// documentation). If the control law yields a non-finite u (the supervisor off), the
-    /// committed state does not change and the cause is returned.
+    /// documentation), with the answer to a payload edge when it is on ([`EdgeParams`]). If the
+    /// control law yields a non-finite u (the supervisor off), the committed state does not
+    /// change and the cause is returned.
     pub fn advance(
+        &mut self,
+        t: f64,
+        h: f64,
+        m: &Measurement,
+    ) -> Result<StepReport, SampleFailure> {
+        if self.edge_active() {
+            self.advance_with_edge(t, h, m)
+        } else {
+            self.advance_core(t, h, m)
+        }
+    }
+
+    /// [`SampledController::advance`] without the answer to an edge.
+    fn advance_core(
         &mut self,
         t: f64,
         h: f64,
@@ -565,6 +620,7 @@ impl flexible_joint_common::codec::Codec for SampledController {
         self.params.encode(out);
         self.start_time.encode(out);
         self.state.encode(out);
+        self.edge.state.encode(out);
     }
     fn decode(
         r: &mut flexible_joint_common::codec::Reader,
@@ -572,10 +628,12 @@ impl flexible_joint_common::codec::Codec for SampledController {
         let params = ControllerParams::decode(r)?;
         let start_time = f64::decode(r)?;
         let state = Box::new(ControllerState::decode(r)?);
+        let edge = EdgeState::decode(r)?;
         Ok(SampledController {
+            edge: Box::new(edge::EdgeRuntime::with_state(&params, edge, &state)),
+            pending: state.clone(),
             params,
             start_time,
-            pending: state.clone(),
             state,
             transitions: TransitionCache::default(),
         })

@@ -6,7 +6,7 @@
 //! onset's change by the Schur complement. The same tests as `WindowRead` (level, change,
 //! confirmation).
 
-use super::wread::{Sample, Verdict};
+use super::wread::{rule_from_knobs, Rule, Sample, Verdict};
 use flexible_joint_controller::hodnn::Vec8;
 use flexible_joint_controller::identifier::Identifier;
 use nalgebra::{Matrix4, Vector2, Vector4};
@@ -22,6 +22,7 @@ pub struct IncRead {
     sens: Vec<[f64; 2]>,
     /// The f the models were made for, the models at f and 1.1 f.
     ids: Option<(f64, Identifier, Identifier)>,
+    rule: Rule,
     verdict: Verdict,
 }
 
@@ -35,7 +36,8 @@ impl IncRead {
             state: vec![],
             sens: vec![],
             ids: None,
-            verdict: Verdict::from_knobs(&number, 300.0),
+            rule: rule_from_knobs(&number, 300.0),
+            verdict: Verdict::default(),
         }
     }
 
@@ -113,7 +115,7 @@ impl IncRead {
         }
         let m = self.samples.len();
         let now = s.t;
-        if m < 8 || !self.verdict.ready(now) {
+        if m < 8 || !self.verdict.ready(&self.rule, now) {
             return None;
         }
         let t_a = self.samples[0].t;
@@ -138,7 +140,7 @@ impl IncRead {
         let av = [inv[0] * v[0], inv[1] * v[1]];
         let sse_drift = (rr - v[0].dot(&av[0]) - v[1].dot(&av[1])).max(0.0);
         let level = sse_drift / (2 * m - 8) as f64;
-        if self.verdict.warming(now, level) {
+        if self.verdict.warming(&self.rule, now, level) {
             return None;
         }
         let mut best: Option<(f64, usize, f64)> = None;
@@ -167,7 +169,16 @@ impl IncRead {
         }
         let (gain, k0, f_star) = best?;
         let step = now - self.samples[m - 2].t;
-        self.verdict
-            .judge(now, t_a, step, level, gain, self.samples[k0].t, f, f_star)
+        self.verdict.judge(
+            &self.rule,
+            now,
+            t_a,
+            step,
+            level,
+            gain,
+            self.samples[k0].t,
+            f,
+            f_star,
+        )
     }
 }

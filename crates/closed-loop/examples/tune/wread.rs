@@ -7,140 +7,22 @@
 //! `min_change`, and that `confirm` tests agree on (onset within 1.5 samples, f within `agree`;
 //! a test between that reads nothing does not break the count while the onset is in the window).
 
-use flexible_joint_controller::hodnn::Vec8;
 use flexible_joint_controller::identifier::Identifier;
 use nalgebra::{SMatrix, SVector, Vector2, Vector4};
 
-/// What the window needs of each sample: its time, y, x̂ predicted to it (before its
-/// correction) and the u held from it on.
-#[derive(Clone, Copy)]
-pub struct Sample {
-    pub t: f64,
-    pub y: [f64; 2],
-    pub x_hat: Vec8,
-    pub u: [f64; 2],
-}
+pub use flexible_joint_controller::edge_read::{Rule, Sample, Verdict};
 
-/// The tests both reads share: the running level of the residual without an edge, the
-/// threshold and change a read needs, and its confirmation by `confirm` tests that agree on the
-/// onset (within 1.5 samples) and the factor (within `agree`); a test between that reads nothing
-/// does not break the count while the onset is in the window.
-pub struct Verdict {
-    /// The floor of the residual level (rad).
-    sigma: f64,
-    /// How many times the running level an onset's change must remove.
-    pub k: f64,
-    /// The least relative change of f read.
-    min_change: f64,
-    /// No test within `holdoff` s after a read, none before `t0` s or `warmup` quiet tests.
-    holdoff: f64,
-    t0: f64,
-    warmup: u64,
-    confirm: u32,
-    agree: f64,
-    debug: bool,
-    last_read: f64,
-    level: f64,
-    quiet_tests: u64,
-    /// The onset, f and count of the tests that read it.
-    candidate: Option<(f64, f64, u32)>,
-}
-
-impl Verdict {
-    pub fn from_knobs(number: impl Fn(&str, f64) -> f64, k: f64) -> Self {
-        Verdict {
-            sigma: number("WREAD_SIG", 1e-7),
-            k: number("WREAD_K", k),
-            min_change: number("WREAD_MIN", 0.2),
-            holdoff: number("WREAD_HOLD", 0.1),
-            t0: number("WREAD_T0", 2.0),
-            warmup: number("WREAD_WARMUP", 200.0) as u64,
-            confirm: number("WREAD_CONFIRM", 3.0) as u32,
-            agree: number("WREAD_AGREE", 0.35),
-            debug: number("WREAD_DEBUG", 0.0) > 0.0,
-            last_read: f64::NEG_INFINITY,
-            level: 0.0,
-            quiet_tests: 0,
-            candidate: None,
-        }
-    }
-
-    /// Whether a test at `now` may read (the hold-off after the last read is over).
-    pub fn ready(&self, now: f64) -> bool {
-        now - self.last_read >= self.holdoff
-    }
-
-    /// Still learning the level at `now`: it takes `level` and says so.
-    pub fn warming(&mut self, now: f64, level: f64) -> bool {
-        let warming = self.quiet_tests < self.warmup || now < self.t0;
-        if warming {
-            self.quiet(level, f64::NEG_INFINITY);
-        }
-        warming
-    }
-
-    /// The level a change is measured against.
-    pub fn floor(&self) -> f64 {
-        self.level.max(self.sigma * self.sigma)
-    }
-
-    /// A test that reads nothing: `level` joins the running level; a candidate whose onset left
-    /// the window (it starts at `start`) is dropped.
-    pub fn quiet(&mut self, level: f64, start: f64) {
-        self.level = if self.level > 0.0 {
-            0.98 * self.level + 0.02 * level
-        } else {
-            level
-        };
-        self.quiet_tests += 1;
-        if self.candidate.is_some_and(|c| c.0 < start) {
-            self.candidate = None;
-        }
-    }
-
-    /// The test at `now` over a window from `start` (its residual level `level`, its last step
-    /// `step`): the best onset removes `gain` of the residual and changes the factor from `f` to
-    /// `f_star`. Some((onset, factor)) when that is a confirmed read.
-    #[allow(clippy::too_many_arguments)]
-    pub fn judge(
-        &mut self,
-        now: f64,
-        start: f64,
-        step: f64,
-        level: f64,
-        gain: f64,
-        onset: f64,
-        f: f64,
-        f_star: f64,
-    ) -> Option<(f64, f64)> {
-        let stat = gain / self.floor();
-        if self.debug {
-            eprintln!(
-                "TEST {now:.4} level {level:.3e} run {:.3e} stat {stat:.1} onset {onset:.4} f {f:.3} f* {f_star:.3}",
-                self.level
-            );
-        }
-        if stat < self.k || (f_star / f - 1.0).abs() < self.min_change {
-            self.quiet(level, start);
-            return None;
-        }
-        let agrees = |t1: f64, f1: f64| {
-            (onset - t1).abs() <= 1.5 * step && (f_star / f1 - 1.0).abs() < self.agree
-        };
-        let (t1, f1, count) = match self.candidate {
-            Some((t1, f1, c)) if agrees(t1, f1) => {
-                (t1, (f1 * c as f64 + f_star) / (c + 1) as f64, c + 1)
-            }
-            _ => (onset, f_star, 1),
-        };
-        if count < self.confirm {
-            self.candidate = Some((t1, f1, count));
-            return None;
-        }
-        self.candidate = None;
-        self.last_read = now;
-        Some((t1, f1))
-    }
+/// The product's rule of a read (docs/paper-notes.md D28) with the knobs' overrides, the
+/// threshold `k` unless WREAD_K says otherwise.
+pub fn rule_from_knobs(number: impl Fn(&str, f64) -> f64, k: f64) -> Rule {
+    let mut r = Rule::new(number("WREAD_K", k), number("WREAD_T0", 2.0));
+    r.sigma = number("WREAD_SIG", r.sigma);
+    r.min_change = number("WREAD_MIN", r.min_change);
+    r.holdoff = number("WREAD_HOLD", r.holdoff);
+    r.warmup = number("WREAD_WARMUP", r.warmup as f64) as u64;
+    r.confirm = number("WREAD_CONFIRM", r.confirm as f64) as u32;
+    r.agree = number("WREAD_AGREE", r.agree);
+    r
 }
 
 pub struct WindowRead {
@@ -150,6 +32,7 @@ pub struct WindowRead {
     /// At most one test per `every` seconds.
     every: f64,
     last_test: f64,
+    rule: Rule,
     verdict: Verdict,
 }
 
@@ -162,7 +45,8 @@ impl WindowRead {
             substep: number("WREAD_SUB", 1e-3),
             every: number("WREAD_EVERY", 0.0),
             last_test: f64::NEG_INFINITY,
-            verdict: Verdict::from_knobs(&number, 300.0),
+            rule: rule_from_knobs(&number, 300.0),
+            verdict: Verdict::default(),
         }
     }
 
@@ -200,7 +84,8 @@ impl WindowRead {
     ) -> Option<(f64, f64)> {
         let m = s.len();
         let now = s.last()?.t;
-        if m < 6 || !self.verdict.ready(now) || now - self.last_test < self.every - 1e-9 {
+        if m < 6 || !self.verdict.ready(&self.rule, now) || now - self.last_test < self.every - 1e-9
+        {
             return None;
         }
         self.last_test = now;
@@ -226,7 +111,7 @@ impl WindowRead {
             sse_drift += rr - a.lu().solve(&v)?.dot(&v);
         }
         let level = sse_drift.max(0.0) / (2 * m - 8) as f64;
-        if self.verdict.warming(now, level) {
+        if self.verdict.warming(&self.rule, now, level) {
             return None;
         }
         // An edge at sample k0: the drift of each joint and the change of f from k0 on.
@@ -248,10 +133,10 @@ impl WindowRead {
             let theta = ne.0.lu().solve(&ne.1)?;
             Some((ne.2 - theta.dot(&ne.1), f + theta[8]))
         };
-        let floor = self.verdict.floor();
+        let floor = self.verdict.floor(&self.rule);
         // A first look with the onset mid-window: most tests end there.
         let mid = fit(m / 2);
-        if mid.is_none_or(|(sse, _)| (sse_drift - sse) / floor < 0.1 * self.verdict.k) {
+        if mid.is_none_or(|(sse, _)| (sse_drift - sse) / floor < 0.1 * self.rule.threshold) {
             self.verdict.quiet(level, s[0].t);
             return None;
         }
@@ -266,6 +151,7 @@ impl WindowRead {
         let (sse, k0, f_star) = best?;
         let step = now - s[m - 2].t;
         self.verdict.judge(
+            &self.rule,
             now,
             s[0].t,
             step,

@@ -534,3 +534,89 @@ fn the_torque_put_out_changes_at_most_by_the_slew_rate_and_the_observer_is_told(
         "{free:?}"
     );
 }
+
+/// The default controller on a plant that is its identifier's own model (the fit's ĝ2 until
+/// `edge`, ĝ2's factor `after` from it), 1 ms steps from `from` to `to`; the plant's state is
+/// carried in `x`.
+fn on_own_model(
+    c: &mut SampledController,
+    x: &mut crate::hodnn::Vec8,
+    from: f64,
+    to: f64,
+    edge: f64,
+    after: f64,
+) {
+    let fit = c.params.hodnn.identifier.clone();
+    let mut plant = fit.clone();
+    let n = ((to - from) / 1e-3).round() as usize;
+    for k in 0..n {
+        let t = from + k as f64 * 1e-3;
+        c.advance(t, 1e-3, &still([x[0], x[1]])).unwrap();
+        set_g2_factor(&mut plant, &fit, if t >= edge { after } else { 1.0 });
+        let u = c.state.output;
+        *x = crate::edge_read::model_step(&plant, x, &nalgebra::Vector2::new(u[0], u[1]), 1e-3);
+    }
+}
+
+#[test]
+fn an_edge_is_read_the_controller_re_run_and_the_programme_solved_and_all_of_it_is_fmu_state() {
+    use flexible_joint_common::codec::{Codec, Reader};
+    // The square wave's second edge at 2 s: the arm accelerates, and the payload comes 50 ms
+    // later (ĝ2 acts on the spring's deflection: at rest an edge does not show).
+    let mut p = ControllerParams::default_configuration();
+    p.edge.read = true;
+    assert!(p.edge.rerun && p.edge.programme);
+    p.reference.period = 4.0;
+    let mut c = SampledController::new(p);
+    let mut x = crate::hodnn::Vec8::zeros();
+    on_own_model(&mut c, &mut x, 0.0, 2.2, 2.05, 0.5);
+    let [reads, reruns, solves, _] = c.edge_counts();
+    assert_eq!((reads, reruns), (1, 1), "the edge at 2.05 s read once");
+    assert!(solves > 0);
+    assert!(c
+        .edge_state()
+        .read_time
+        .is_some_and(|t| t > 2.05 && t < 2.08));
+    // Mid-programme: the state encoded, decoded, and both run on give the same bits.
+    let mut bytes = vec![];
+    c.encode(&mut bytes);
+    let mut d = SampledController::decode(&mut Reader::new(&bytes)).unwrap();
+    let mut xd = x;
+    on_own_model(&mut c, &mut x, 2.2, 2.6, 2.05, 0.5);
+    on_own_model(&mut d, &mut xd, 2.2, 2.6, 2.05, 0.5);
+    assert_eq!(c.state, d.state);
+    assert_eq!(c.edge_state(), d.edge_state());
+    assert!(c.edge_counts()[2] > solves, "the programme went on");
+    // The read's hold is over: ĝ2 is the fit's again (set at each sample instant, then one
+    // step of the adaptation (9)).
+    assert_eq!(c.edge_state().read_time, None);
+    let (now, fit) = (
+        c.state.hodnn.identifier.theta_g[1],
+        c.params.hodnn.identifier.theta_g[1],
+    );
+    for o in 0..2 {
+        for q in 0..2 {
+            assert!(
+                (now[o][q] / fit[o][q] - 1.0).abs() < 1e-5,
+                "{now:?} {fit:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_re_run_with_the_factors_the_steps_had_gives_back_the_same_state() {
+    let mut p = ControllerParams::default_configuration();
+    p.edge.read = true;
+    let mut c = SampledController::new(p);
+    let mut x = crate::hodnn::Vec8::zeros();
+    on_own_model(&mut c, &mut x, 0.0, 2.5, 100.0, 1.0);
+    assert_eq!(c.edge_counts(), [0; 4]);
+    let before = c.state.clone();
+    c.rerun(2.5 - 0.033, 1.0);
+    assert_eq!(c.edge_counts()[1], 1, "re-run from a snapshot");
+    assert_eq!(*c.state, *before);
+    // Another factor from the onset on changes the state.
+    c.rerun(2.5 - 0.033, 0.5);
+    assert_ne!(c.state.hodnn.x_hat, before.hodnn.x_hat);
+}

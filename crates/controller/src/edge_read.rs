@@ -1,0 +1,491 @@
+//! The read of a payload edge from the link angles alone (not in the paper;
+//! docs/paper-notes.md D28). At each sample instant the identifier's model (4)–(5) runs open
+//! loop from the observer's x̂ at an anchor with the torques put out; each joint's residual
+//! y − ŷ over the samples since the anchor is fitted by a cubic drift and, for an onset k0, by a
+//! change of ĝ2's factor f from k0 on, taken as a step of the link acceleration by ∂ÿ/∂f at the
+//! onset (½ (t − t_k0)² ∂ÿ/∂f). The drift is removed through its normal equations, the onset's
+//! change by the Schur complement, so an onset costs sums over the window and no run of the
+//! model. An onset is read when its change removes `threshold` times the running level of the
+//! residual, changes f by more than `MIN_CHANGE`, and `CONFIRM` tests agree on it.
+//!
+//! Fixed arrays only: a push neither allocates nor logs.
+
+#![allow(clippy::needless_range_loop)] // the index loops run over the joints o = 1, 2
+
+use crate::hodnn::Vec8;
+use crate::identifier::Identifier;
+use nalgebra::{Matrix4, Vector2, Vector4};
+
+/// The samples a window holds at most (30 ms at 0.25 ms sample periods).
+pub const WINDOW_CAPACITY: usize = 128;
+/// The window kept after a re-anchor and the longest before one (s).
+const W_MIN: f64 = 0.012;
+const W_MAX: f64 = 0.03;
+/// The least samples of a test.
+const MIN_SAMPLES: usize = 8;
+/// The model's longest integration step between two samples (s).
+const SUBSTEP: f64 = 1e-3;
+/// The constants of a read's tests.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rule {
+    /// How many times the running level an onset's change must remove.
+    pub threshold: f64,
+    /// No read before this time (s).
+    pub since: f64,
+    /// The floor of the residual level (rad).
+    pub sigma: f64,
+    /// The least relative change of f read.
+    pub min_change: f64,
+    /// No test within `holdoff` s after a read, none before `warmup` quiet tests.
+    pub holdoff: f64,
+    pub warmup: u64,
+    /// The tests that must agree on a read, and how closely their factors must.
+    pub confirm: u32,
+    pub agree: f64,
+}
+
+impl Rule {
+    /// The product's rule (D28) with its threshold and start.
+    pub fn new(threshold: f64, since: f64) -> Self {
+        Rule {
+            threshold,
+            since,
+            sigma: 1e-7,
+            min_change: 0.2,
+            holdoff: 0.1,
+            warmup: 200,
+            confirm: 3,
+            agree: 0.35,
+        }
+    }
+}
+
+/// The time scale of the drift's cubic (s; conditioning only).
+const DRIFT_SCALE: f64 = 0.02;
+
+flexible_joint_common::codec_struct! {
+    /// What the read needs of each sample instant: its time, y, x̂ predicted to it (before its
+    /// correction) and the u held from it on.
+    #[derive(Clone, Copy, Debug, PartialEq, Default)]
+    pub struct Sample {
+        pub t: f64,
+        pub y: [f64; 2],
+        pub x_hat: Vec8,
+        pub u: [f64; 2],
+    }
+}
+
+flexible_joint_common::codec_struct! {
+    /// The tests' memory: the running level of the residual without an edge, the last read and
+    /// the candidate onset being confirmed (onset, factor, tests that read it).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Verdict {
+        last_read: f64,
+        level: f64,
+        quiet_tests: u64,
+        candidate: Option<(f64, (f64, u32))>,
+    }
+}
+
+impl Default for Verdict {
+    fn default() -> Self {
+        Verdict {
+            last_read: f64::NEG_INFINITY,
+            level: 0.0,
+            quiet_tests: 0,
+            candidate: None,
+        }
+    }
+}
+
+impl Verdict {
+    /// Whether a test at `now` may read (the hold-off after the last read is over).
+    pub fn ready(&self, rule: &Rule, now: f64) -> bool {
+        now - self.last_read >= rule.holdoff
+    }
+
+    /// Still learning the level at `now`: it takes `level` and says so.
+    pub fn warming(&mut self, rule: &Rule, now: f64, level: f64) -> bool {
+        let warming = self.quiet_tests < rule.warmup || now < rule.since;
+        if warming {
+            self.quiet(level, f64::NEG_INFINITY);
+        }
+        warming
+    }
+
+    /// The level a change is measured against.
+    pub fn floor(&self, rule: &Rule) -> f64 {
+        self.level.max(rule.sigma * rule.sigma)
+    }
+
+    /// A test that reads nothing: `level` joins the running level; a candidate whose onset left
+    /// the window (from `start`) is dropped.
+    pub fn quiet(&mut self, level: f64, start: f64) {
+        self.level = if self.level > 0.0 {
+            0.98 * self.level + 0.02 * level
+        } else {
+            level
+        };
+        self.quiet_tests += 1;
+        if self.candidate.is_some_and(|c| c.0 < start) {
+            self.candidate = None;
+        }
+    }
+
+    /// The test at `now` (window from `start`, its last step `step`, its level `level`): the
+    /// best onset removes `gain` and changes the factor from `f` to `f_star`. Some((onset,
+    /// factor)) when that is a confirmed read.
+    #[allow(clippy::too_many_arguments)]
+    pub fn judge(
+        &mut self,
+        rule: &Rule,
+        now: f64,
+        start: f64,
+        step: f64,
+        level: f64,
+        gain: f64,
+        onset: f64,
+        f: f64,
+        f_star: f64,
+    ) -> Option<(f64, f64)> {
+        let stat = gain / self.floor(rule);
+        if stat < rule.threshold || (f_star / f - 1.0).abs() < rule.min_change {
+            self.quiet(level, start);
+            return None;
+        }
+        let agrees = |t1: f64, f1: f64| {
+            (onset - t1).abs() <= 1.5 * step && (f_star / f1 - 1.0).abs() < rule.agree
+        };
+        let (t1, f1, count) = match self.candidate {
+            Some((t1, (f1, c))) if agrees(t1, f1) => {
+                (t1, (f1 * c as f64 + f_star) / (c + 1) as f64, c + 1)
+            }
+            _ => (onset, f_star, 1),
+        };
+        if count < rule.confirm {
+            self.candidate = Some((t1, (f1, count)));
+            return None;
+        }
+        self.candidate = None;
+        self.last_read = now;
+        Some((t1, f1))
+    }
+}
+
+/// One step of the model (classical RK4) with u held.
+pub(crate) fn model_step(id: &Identifier, x: &Vec8, u: &Vector2<f64>, h: f64) -> Vec8 {
+    let k1 = id.flow(x, u);
+    let k2 = id.flow(&(x + k1 * (h / 2.0)), u);
+    let k3 = id.flow(&(x + k2 * (h / 2.0)), u);
+    let k4 = id.flow(&(x + k3 * h), u);
+    x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0)
+}
+
+flexible_joint_common::codec_struct! {
+    /// The read's state: the samples since the anchor, the model's state and ∂ÿ/∂f at each, the
+    /// factor the model was made for and the model at f and 1.1 f.
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct EdgeRead {
+        len: u32,
+        samples: [Sample; WINDOW_CAPACITY],
+        state: [Vec8; WINDOW_CAPACITY],
+        sens: [[f64; 2]; WINDOW_CAPACITY],
+        model_factor: Option<f64>,
+        model: Identifier,
+        model_up: Identifier,
+        verdict: Verdict,
+    }
+}
+
+impl EdgeRead {
+    pub fn new(id: &Identifier) -> Self {
+        EdgeRead {
+            len: 0,
+            samples: [Sample::default(); WINDOW_CAPACITY],
+            state: [Vec8::zeros(); WINDOW_CAPACITY],
+            sens: [[0.0; 2]; WINDOW_CAPACITY],
+            model_factor: None,
+            model: id.clone(),
+            model_up: id.clone(),
+            verdict: Verdict::default(),
+        }
+    }
+
+    /// Back to the start.
+    pub fn reset(&mut self, id: &Identifier) {
+        self.clear();
+        self.model.clone_from(id);
+        self.model_up.clone_from(id);
+        self.verdict = Verdict::default();
+    }
+
+    /// Forgets the window (after a read); the level and hold-off stay.
+    pub fn clear(&mut self) {
+        self.len = 0;
+        self.model_factor = None;
+    }
+
+    fn sensitivity(&self, x: &Vec8, u: [f64; 2], f: f64) -> [f64; 2] {
+        let u = Vector2::new(u[0], u[1]);
+        let (a, b) = (self.model.flow(x, &u), self.model_up.flow(x, &u));
+        let df = 0.1 * f;
+        [(b[2] - a[2]) / df, (b[3] - a[3]) / df]
+    }
+
+    /// The model's state at sample j from that at j − 1.
+    fn step(&self, x: &Vec8, j: usize) -> Vec8 {
+        let (a, b) = (&self.samples[j - 1], &self.samples[j]);
+        let u = Vector2::new(a.u[0], a.u[1]);
+        let h = b.t - a.t;
+        let n = (h / SUBSTEP * (1.0 - 1e-12)).ceil().max(1.0);
+        let mut x = *x;
+        for _ in 0..n as usize {
+            x = model_step(&self.model, &x, &u, h / n);
+        }
+        x
+    }
+
+    /// The model run again from the first kept sample's x̂.
+    fn rerun(&mut self, f: f64) {
+        let mut x = self.samples[0].x_hat;
+        for j in 0..self.len as usize {
+            if j > 0 {
+                x = self.step(&x, j);
+            }
+            self.state[j] = x;
+            self.sens[j] = self.sensitivity(&x, self.samples[j].u, f);
+        }
+    }
+
+    /// Takes the sample `s`, the model being `model(f)` (ĝ2's factor f): Some((time of the
+    /// edge, factor read)). `model` fills the identifier with the factor it is given.
+    pub fn push(
+        &mut self,
+        s: Sample,
+        f: f64,
+        rule: &Rule,
+        model: impl Fn(&mut Identifier, f64),
+    ) -> Option<(f64, f64)> {
+        let stale = self.model_factor != Some(f);
+        if self.len as usize == WINDOW_CAPACITY {
+            // Full (samples closer than W_MIN / WINDOW_CAPACITY): the oldest go first.
+            self.drop_before(s.t - W_MIN);
+            if self.len as usize == WINDOW_CAPACITY {
+                self.drop_first(WINDOW_CAPACITY - MIN_SAMPLES);
+            }
+        }
+        let m = self.len as usize;
+        self.samples[m] = s;
+        self.len += 1;
+        let anchor_old = s.t - self.samples[0].t > W_MAX;
+        if stale || anchor_old {
+            model(&mut self.model, f);
+            model(&mut self.model_up, 1.1 * f);
+            self.model_factor = Some(f);
+            self.drop_before(s.t - W_MIN);
+            self.rerun(f);
+        } else {
+            let x = self.step(&self.state[m - 1], m);
+            self.state[m] = x;
+            self.sens[m] = self.sensitivity(&x, s.u, f);
+        }
+        self.test(f, rule)
+    }
+
+    /// Drops the samples before `keep_from`, keeping at least `MIN_SAMPLES`.
+    fn drop_before(&mut self, keep_from: f64) {
+        let len = self.len as usize;
+        let drop = self.samples[..len]
+            .iter()
+            .position(|x| x.t >= keep_from - 1e-12)
+            .unwrap_or(0)
+            .min(len.saturating_sub(MIN_SAMPLES));
+        self.drop_first(drop);
+    }
+
+    /// Drops the first `drop` samples.
+    fn drop_first(&mut self, drop: usize) {
+        let len = self.len as usize;
+        let drop = drop.min(len);
+        self.samples.copy_within(drop..len, 0);
+        self.state.copy_within(drop..len, 0);
+        self.sens.copy_within(drop..len, 0);
+        self.len = (len - drop) as u32;
+    }
+
+    fn test(&mut self, f: f64, rule: &Rule) -> Option<(f64, f64)> {
+        let m = self.len as usize;
+        let now = self.samples[m - 1].t;
+        if m < MIN_SAMPLES || !self.verdict.ready(rule, now) {
+            return None;
+        }
+        let t_a = self.samples[0].t;
+        let q = |j: usize| {
+            let tau = (self.samples[j].t - t_a) / DRIFT_SCALE;
+            Vector4::new(1.0, tau, tau * tau, tau * tau * tau)
+        };
+        let r = |j: usize, o: usize| self.samples[j].y[o] - self.state[j][o];
+        // The drift's normal equations (the same matrix for both joints: Σ qqᵀ from the power
+        // sums of τ up to τ⁶).
+        let mut powers = [0.0; 7];
+        let mut v = [Vector4::<f64>::zeros(); 2];
+        let mut rr = 0.0;
+        for j in 0..m {
+            let qj = q(j);
+            for (k, p) in powers.iter_mut().enumerate() {
+                *p += if k < 4 { qj[k] } else { qj[3] * qj[k - 3] };
+            }
+            for o in 0..2 {
+                let rj = r(j, o);
+                v[o] += qj * rj;
+                rr += rj * rj;
+            }
+        }
+        let a = Matrix4::from_fn(|i, k| powers[i + k]);
+        let inv = a.try_inverse()?;
+        let av = [inv * v[0], inv * v[1]];
+        let sse_drift = (rr - v[0].dot(&av[0]) - v[1].dot(&av[1])).max(0.0);
+        let level = sse_drift / (2 * m - 8) as f64;
+        if !level.is_finite() {
+            return None;
+        }
+        if self.verdict.warming(rule, now, level) {
+            return None;
+        }
+        // Each onset k0's change enters as d_j = ½ (t_j − t_k0)² g_o for j ≥ k0 (g = ∂ÿ/∂f at
+        // k0): its sums against q_j, r_j and itself come from suffix sums of powers of τ_j,
+        // (τ_j − s)² and (τ_j − s)⁴ expanded, so every onset costs O(1).
+        let half = 0.5 * DRIFT_SCALE * DRIFT_SCALE;
+        let (mut sq, mut sr, mut st) = ([Vector4::<f64>::zeros(); 3], [[0.0; 3]; 2], [0.0; 5]);
+        let mut best: Option<(f64, usize, f64)> = None;
+        for k0 in (1..m).rev() {
+            let tau = (self.samples[k0].t - t_a) / DRIFT_SCALE;
+            let qj = q(k0);
+            let mut power = 1.0;
+            for p in 0..5 {
+                if p < 3 {
+                    sq[p] += qj * power;
+                    for o in 0..2 {
+                        sr[o][p] += r(k0, o) * power;
+                    }
+                }
+                st[p] += power;
+                power *= tau;
+            }
+            if k0 >= m - 2 {
+                continue;
+            }
+            let s1 = tau;
+            let s2 = s1 * s1;
+            let g = self.sens[k0];
+            let quad_q = sq[2] - sq[1] * (2.0 * s1) + sq[0] * s2;
+            let quartic = st[4] - 4.0 * s1 * st[3] + 6.0 * s2 * st[2] - 4.0 * s2 * s1 * st[1]
+                + s2 * s2 * st[0];
+            let mut c = [Vector4::<f64>::zeros(); 2];
+            let (mut vf, mut dd) = (0.0, 0.0);
+            for o in 0..2 {
+                let go = half * g[o];
+                c[o] = quad_q * go;
+                vf += go * (sr[o][2] - 2.0 * s1 * sr[o][1] + s2 * sr[o][0]);
+                dd += go * go * quartic;
+            }
+            let num = vf - c[0].dot(&av[0]) - c[1].dot(&av[1]);
+            let den = dd - c[0].dot(&(inv * c[0])) - c[1].dot(&(inv * c[1]));
+            if den > 0.0 {
+                let gain = num * num / den;
+                if best.is_none_or(|b| gain >= b.0) {
+                    best = Some((gain, k0, f + num / den));
+                }
+            }
+        }
+        let (gain, k0, f_star) = best?;
+        let step = now - self.samples[m - 2].t;
+        let onset = self.samples[k0].t;
+        self.verdict
+            .judge(rule, now, t_a, step, level, gain, onset, f, f_star)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sampled::{set_g2_factor, ControllerParams};
+    use flexible_joint_common::math;
+    use flexible_joint_common::rng::SplitMix64;
+
+    /// A plant that is the identifier's own model with ĝ2's factor 1 until `edge`, `after`
+    /// from it, its angles measured with 1 µrad of noise, read at 1 ms samples; the observer is
+    /// perfect (x̂ = x). Returns the reads.
+    fn reads(edge: f64, after: f64) -> Vec<(f64, f64, f64)> {
+        let fit = ControllerParams::default_configuration().hodnn.identifier;
+        let mut plant = fit.clone();
+        let mut read = EdgeRead::new(&fit);
+        let mut noise = SplitMix64::new(3);
+        let mut x = Vec8::zeros();
+        let mut out = vec![];
+        let h = 1e-3;
+        for k in 0..4000 {
+            let t = k as f64 * h;
+            let u = [2.0 * math::sin(3.0 * t), 0.5 * math::cos(5.0 * t)];
+            let n = [noise.uniform() - 0.5, noise.uniform() - 0.5].map(|v| 2e-6 * v);
+            let s = Sample {
+                t,
+                y: [x[0] + n[0], x[1] + n[1]],
+                x_hat: x,
+                u,
+            };
+            if let Some((onset, f)) = read.push(s, 1.0, &Rule::new(600.0, 2.0), |id, f| {
+                id.clone_from(&fit);
+                set_g2_factor(id, &fit, f);
+            }) {
+                out.push((t, onset, f));
+            }
+            set_g2_factor(&mut plant, &fit, if t >= edge { after } else { 1.0 });
+            x = model_step(&plant, &x, &Vector2::new(u[0], u[1]), h);
+        }
+        out
+    }
+
+    #[test]
+    fn an_edge_is_read_at_its_time_and_size_and_nothing_else_is() {
+        // A payload of twice the fit's inertia picked up at 3.0 s: ĝ2's factor halves.
+        let r = reads(3.0, 0.5);
+        assert_eq!(r.len(), 1, "one read: {r:?}");
+        let (t, onset, f) = r[0];
+        assert!(t > 3.0 && t < 3.03, "read within 30 ms: {t}");
+        assert!((onset - 3.0).abs() <= 0.0015, "onset {onset}");
+        assert!((f / 0.5 - 1.0).abs() < 0.25, "factor {f}");
+        // The same run without the edge reads nothing, nor does it read a change below
+        // MIN_CHANGE; a release (the factor up 1.5×) is read as well.
+        assert_eq!(reads(10.0, 0.5), vec![]);
+        assert_eq!(reads(3.0, 0.9), vec![]);
+        let r = reads(3.0, 1.5);
+        assert!(r.len() == 1 && (r[0].2 / 1.5 - 1.0).abs() < 0.25, "{r:?}");
+    }
+
+    #[test]
+    fn samples_closer_than_the_window_holds_and_non_finite_ones_read_nothing() {
+        let fit = ControllerParams::default_configuration().hodnn.identifier;
+        let mut read = EdgeRead::new(&fit);
+        let model = |id: &mut Identifier, f: f64| {
+            id.clone_from(&fit);
+            set_g2_factor(id, &fit, f);
+        };
+        for k in 0..3 * WINDOW_CAPACITY {
+            let s = Sample {
+                t: 2.0 + k as f64 * 1e-6,
+                u: [1.0, 0.0],
+                ..Sample::default()
+            };
+            assert_eq!(read.push(s, 1.0, &Rule::new(600.0, 0.0), model), None);
+            assert!(read.len as usize <= WINDOW_CAPACITY);
+        }
+        let s = Sample {
+            t: 3.0,
+            y: [f64::NAN, 0.0],
+            ..Sample::default()
+        };
+        assert_eq!(read.push(s, 1.0, &Rule::new(600.0, 0.0), model), None);
+        assert!(read.verdict.level.is_finite());
+    }
+}
