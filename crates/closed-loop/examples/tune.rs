@@ -397,6 +397,8 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     let mut ring: std::collections::VecDeque<(f64, f64, Measurement, SampledController, [f64; 2])> =
         Default::default();
     let mut replayed = -1.0;
+    // CMD_EPS=E: the command times (1 + E) (a last-bit change of it).
+    let cmd_eps = number("CMD_EPS", 0.0);
     let mut plant = Plant::new(s.plant.clone());
     let mut c = SampledController::new(controller.clone());
     let mut figures = Figures::new(c.params.u_max).since(s.since);
@@ -412,7 +414,10 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     loop {
         let x = *plant.state();
         let y = [x[0], x[1]];
-        let command = s.command.as_ref().map_or([0.0; 2], |f| f(t));
+        let command = s
+            .command
+            .as_ref()
+            .map_or([0.0; 2], |f| f(t).map(|v| v * (1.0 + cmd_eps)));
         let u = c.state.output;
         let r = reference.at(t);
         reference.hold(command);
@@ -587,8 +592,17 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
             }
         }
         let sampled_before = c.state.next_sample;
+        let reads_before = c.edge_counts()[0];
         if c.advance(t, h, &Measurement { y, command }).is_err() {
             return (figures.judged(false), extra);
+        }
+        if read_log && c.edge_counts()[0] != reads_before {
+            let e = c.edge_state();
+            eprintln!(
+                "PRODUCT READ t {t:.4} payload {:.3} true {} last edge {edge:.4}",
+                e.payload,
+                plant.params.payload.scale(t)
+            );
         }
         if mpc_for > 0.0 && c.state.next_sample != sampled_before {
             let t1 = t + h;
@@ -690,8 +704,10 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     }
     if trace.is_some() {
         eprintln!(
-            "product edge: reads, re-runs, solves, aborts {:?}",
-            c.edge_counts()
+            "product edge: reads, re-runs, solves, aborts {:?}; supervisor actions {} (last {:?})",
+            c.edge_counts(),
+            c.state.supervisor_actions,
+            c.state.supervisor_last_time
         );
     }
     if mpc_for > 0.0 && trace.is_some() {

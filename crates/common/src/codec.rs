@@ -89,6 +89,25 @@ impl<T: Codec, const N: usize> Codec for [T; N] {
     }
 }
 
+/// A large array on the heap: decoded item by item into its allocation, never whole on the stack.
+impl<T: Codec, const N: usize> Codec for Box<[T; N]> {
+    fn encode(&self, out: &mut Vec<u8>) {
+        for x in self.iter() {
+            x.encode(out);
+        }
+    }
+    fn decode(r: &mut Reader) -> Result<Self, DecodeError> {
+        let mut items = Vec::with_capacity(N);
+        for _ in 0..N {
+            items.push(T::decode(r)?);
+        }
+        Ok(items
+            .into_boxed_slice()
+            .try_into()
+            .unwrap_or_else(|_| unreachable!("N items were decoded")))
+    }
+}
+
 impl<T: Codec> Codec for Option<T> {
     fn encode(&self, out: &mut Vec<u8>) {
         match self {

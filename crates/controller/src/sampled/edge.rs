@@ -94,9 +94,9 @@ flexible_joint_common::codec_struct! {
         pub programme: Programme,
         /// Steps taken so far; step q is at ring[q % RING].
         pub steps: u64,
-        pub ring: [TakenStep; RING],
+        pub ring: Box<[TakenStep; RING]>,
         /// The state before step snapshot_step[i], taken at snapshot_time[i].
-        pub snapshots: [ControllerState; SNAPSHOTS],
+        pub snapshots: Box<[ControllerState; SNAPSHOTS]>,
         pub snapshot_step: [u64; SNAPSHOTS],
         pub snapshot_time: [f64; SNAPSHOTS],
         pub snapshots_taken: u64,
@@ -108,11 +108,47 @@ flexible_joint_common::codec_struct! {
     }
 }
 
+/// `n` copies of `x` in one heap allocation (a large array is never built on the stack: an
+/// importer's thread may have a small one).
+fn boxed<T: Clone, const N: usize>(x: &T) -> Box<[T; N]> {
+    vec![x.clone(); N]
+        .into_boxed_slice()
+        .try_into()
+        .unwrap_or_else(|_| unreachable!("N items"))
+}
+
+impl EdgeState {
+    /// Becomes a copy of `other` without allocating (the arrays copied in place).
+    pub fn copy_from(&mut self, other: &EdgeState) {
+        self.payload = other.payload;
+        self.read_time = other.read_time;
+        self.aborted = other.aborted;
+        self.read.clone_from(&other.read);
+        self.programme.clone_from(&other.programme);
+        self.steps = other.steps;
+        self.ring.copy_from_slice(&other.ring[..]);
+        for (a, b) in self.snapshots.iter_mut().zip(other.snapshots.iter()) {
+            a.clone_from(b);
+        }
+        self.snapshot_step = other.snapshot_step;
+        self.snapshot_time = other.snapshot_time;
+        self.snapshots_taken = other.snapshots_taken;
+        self.reads = other.reads;
+        self.reruns = other.reruns;
+        self.solves = other.solves;
+        self.aborts = other.aborts;
+    }
+}
+
 /// The answer's state and its scratch (not state: rebuilt when used).
 #[derive(Debug, Clone)]
 pub struct EdgeRuntime {
     pub state: EdgeState,
+    /// The state before a re-run (restored if a step of it fails).
     backup: ControllerState,
+    /// The edge's and the controller's state before a step that may fail (the supervisor off):
+    /// a failed step changes neither.
+    undo: Box<(EdgeState, ControllerState)>,
     scratch: programme::Scratch,
     cache: TransitionCache,
     refs: [[f64; 4]; programme::STEPS + 1],
@@ -120,33 +156,35 @@ pub struct EdgeRuntime {
 
 impl EdgeRuntime {
     pub fn new(p: &ControllerParams, initial: &ControllerState) -> Self {
+        let state = EdgeState {
+            payload: p.edge.fit_payload,
+            read_time: None,
+            aborted: false,
+            read: EdgeRead::new(&p.hodnn.identifier),
+            programme: Programme::default(),
+            steps: 0,
+            ring: boxed(&TakenStep {
+                t: 0.0,
+                h: 0.0,
+                m: Measurement {
+                    y: [0.0; 2],
+                    command: [0.0; 2],
+                },
+                output: [0.0; 2],
+                factor: 1.0,
+            }),
+            snapshots: boxed(initial),
+            snapshot_step: [0; SNAPSHOTS],
+            snapshot_time: [f64::NEG_INFINITY; SNAPSHOTS],
+            snapshots_taken: 0,
+            reads: 0,
+            reruns: 0,
+            solves: 0,
+            aborts: 0,
+        };
         EdgeRuntime {
-            state: EdgeState {
-                payload: p.edge.fit_payload,
-                read_time: None,
-                aborted: false,
-                read: EdgeRead::new(&p.hodnn.identifier),
-                programme: Programme::default(),
-                steps: 0,
-                ring: [TakenStep {
-                    t: 0.0,
-                    h: 0.0,
-                    m: Measurement {
-                        y: [0.0; 2],
-                        command: [0.0; 2],
-                    },
-                    output: [0.0; 2],
-                    factor: 1.0,
-                }; RING],
-                snapshots: std::array::from_fn(|_| initial.clone()),
-                snapshot_step: [0; SNAPSHOTS],
-                snapshot_time: [f64::NEG_INFINITY; SNAPSHOTS],
-                snapshots_taken: 0,
-                reads: 0,
-                reruns: 0,
-                solves: 0,
-                aborts: 0,
-            },
+            undo: Box::new((state.clone(), initial.clone())),
+            state,
             backup: initial.clone(),
             scratch: programme::Scratch::default(),
             cache: TransitionCache::default(),
@@ -204,6 +242,13 @@ impl SampledController {
     ) -> Result<super::StepReport, super::SampleFailure> {
         let e = self.params.edge.clone();
         let base = e.fit_payload;
+        // With the supervisor off a step may fail; it then changes nothing (as without D26–D28).
+        let fallible = !self.params.hodnn.supervisor.enabled;
+        if fallible {
+            let undo = &mut *self.edge.undo;
+            undo.0.copy_from(&self.edge.state);
+            undo.1.clone_from(&self.state);
+        }
         if self.state.correction_due {
             let es = &mut self.edge.state;
             let f_now = base / es.payload;
@@ -271,7 +316,17 @@ impl SampledController {
         es.steps += 1;
         let sampled_before = self.state.next_sample;
         let u_before = self.state.output;
-        let report = self.advance_core(t, h, m)?;
+        let report = match self.advance_core(t, h, m) {
+            Ok(report) => report,
+            Err(failure) => {
+                if fallible {
+                    let undo = &*self.edge.undo;
+                    self.edge.state.copy_from(&undo.0);
+                    (*self.state).clone_from(&undo.1);
+                }
+                return Err(failure);
+            }
+        };
         if self.state.next_sample != sampled_before && e.programme {
             self.programme_move(t + h, u_before, m);
         }

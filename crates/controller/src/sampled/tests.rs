@@ -179,12 +179,15 @@ fn without_the_supervisor_a_failure_is_reported_and_nothing_changes() {
     let mut p = ControllerParams::default_configuration();
     p.hodnn.supervisor.enabled = false;
     p.hodnn.identifier.theta_g[3] = [[0.0; 2]; 2];
+    p.edge.read = true; // the answer to an edge on: its state must not change either
     let mut c = SampledController::new(p);
     let before = c.state.clone();
+    let edge_before = c.edge_state().clone();
     let f = c.advance(0.0, 0.001, &still([0.1, -0.2])).unwrap_err();
     assert!(f.cause.contains("g^4 is singular"), "{}", f.cause);
     assert_eq!(f.time, 0.001);
     assert_eq!(c.state, before);
+    assert_eq!(*c.edge_state(), edge_before);
 }
 
 #[test]
