@@ -310,7 +310,7 @@
     </Struct>
     <!-- The answer to a payload edge, not in the paper. -->
     <Struct field="edge" type="EdgeParams">
-      <Boolean name="edge.read" start="false" paper="false" deviation="D28"
+      <Boolean name="edge.read" start="true" paper="false" deviation="D28"
                description="Read a payload's edges from the link angles: the identifier's model run open loop from x^ over the last samples with the torques put out, an edge read where a change of the factor of g^2 from one instant on removes edge.threshold times the residual's running level, confirmed by 3 tests; the factor read holds for edge.hold s, then g^2 is the fit's again (while on, g^2 is the fit's times the factor read: it is not adapted). Not before 2 s. Reads are counted in edge_reads"/>
       <Boolean name="edge.rerun" start="true" paper="false" deviation="D27"
                description="On a read, put the controller back to its state before the edge and run it again over the steps since with the factor read (the torques put out kept), so the observer's misreading of the first milliseconds after the edge does not stay in x^"/>
@@ -326,7 +326,7 @@
             description="The programme's bound on abs(u) (below u_max: no sample at the limit)"/>
       <Real name="edge.programme_period" unit="s" start="0.005" min="0"
             description="The programme is solved at most once per this period; between solves its plan's u is put out"/>
-      <Real name="edge.programme_abort" unit="rad" start="0" min="0"
+      <Real name="edge.programme_abort" unit="rad" start="0.03" min="0"
             description="A tracking error abs(y - theta_d) above which the programme gives the arm back to (8) for the rest of edge.hold (0 = never)"/>
     </Struct>
   </Parameters>

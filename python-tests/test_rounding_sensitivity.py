@@ -1,7 +1,7 @@
 """The closed loop's sensitivity to last-bit changes comes from the plant's backlash (the loop
 hunts across its gap, docs/performance.md, "Last bits"): with the backlash a perturbation of
-1e-12 rad in the initial angle grows by seven orders of magnitude in 8 s (to some 5e-5 rad),
-without it it stays at rounding size. The tool tools/rounding_spread.py measures the spread of the figures of merit."""
+1e-12 rad in the initial angle grows by about six orders of magnitude in 8 s (to some 1e-6 rad;
+5e-5 rad with the earlier default, `edge.read` = false), without it it stays at rounding size. The tool tools/rounding_spread.py measures the spread of the figures of merit."""
 
 import sys
 
@@ -24,5 +24,5 @@ def test_a_last_bit_change_grows_through_the_backlash_and_not_without_it():
     with_backlash = largest_difference([])
     without = largest_difference(rounding_spread.BACKLASH_OFF)
     print(f"1e-12 rad at t = 0 -> {with_backlash:.1e} rad with the backlash, {without:.1e} without")
-    assert with_backlash > 1e-5
-    assert without < 1e-7
+    assert with_backlash > 1e-7 and with_backlash > 1e3 * without
+    assert without < 1e-8

@@ -12,6 +12,8 @@
 //! - [`supervisor`]: what keeps the observer, the identifier and the weights bounded (not in
 //!   the paper); [`governor`]: what keeps the loop of (8) from chattering when the arm's input
 //!   gain is larger than the identifier's ĝ4 (not in the paper);
+//! - [`edge_read`]: the read of a payload edge from the link angles, and [`programme`]: the
+//!   planned answer to it (neither in the paper; the re-run from the edge is in [`sampled`]);
 //! - [`mod@reference`]: the Section IV reference (square wave through 1/(s + 2)³);
 //! - [`sampled`]: the timing (u for the end of each communication step from the observer's
 //!   prediction), the saturation ±u_max and the health signals around the law; [`baseline`]:

@@ -62,5 +62,8 @@ mod tests {
         // What Section IV does not give stays at the default in both.
         assert_eq!(d.pd, p.pd);
         assert_eq!(d.hodnn.observer.jacobian_period, 1);
+        // The answer to a payload edge (D26–D28) is the default's, not the paper's.
+        assert!(d.edge.read && d.edge.rerun && d.edge.programme && !p.edge.read);
+        assert_eq!(d.edge.programme_abort, 0.03);
     }
 }
