@@ -93,12 +93,13 @@ def test_the_commands_put_out_the_torques_through_the_deadzone_and_the_backlash(
 
 @pytest.fixture(scope="module")
 def window(tmp_path_factory):
-    """The edge at which run 10 of the study leaves the heavy payload (11.8 s), a short window."""
+    """The edge at which run 494 of the study leaves the heavy payload (5.52 s), a short window:
+    one of the edges where the default still misses (docs/figures/torque-bound.csv)."""
     out = tmp_path_factory.mktemp("windows")
-    tb.example(STUDY, out, "--runs", "10", "--pre", "0.05", "--post", "0.25")
-    stems = sorted(out.glob("run-10-edge-*.json"))
+    tb.example(STUDY, out, "--runs", "494", "--pre", "0.05", "--post", "0.25")
+    stems = sorted(out.glob("run-494-edge-*.json"))
     metas = [json.loads(s.read_text()) for s in stems]
-    stem = next(s for s, m in zip(stems, metas) if abs(m["edge"] - 11.816) < 0.01)
+    stem = next(s for s, m in zip(stems, metas) if abs(m["edge"] - 5.5227) < 0.01)
     meta, scenarios = tb.read_window(stem.with_suffix(""))
     return meta, scenarios, out
 
