@@ -72,18 +72,28 @@ impl Codec for bool {
     }
 }
 
+/// The items of a fixed-length sequence, one after the other.
+fn encode_items<T: Codec>(items: &[T], out: &mut Vec<u8>) {
+    for x in items {
+        x.encode(out);
+    }
+}
+
+/// `n` items decoded one after the other.
+fn decode_items<T: Codec>(r: &mut Reader, n: usize) -> Result<Vec<T>, DecodeError> {
+    let mut items = Vec::with_capacity(n);
+    for _ in 0..n {
+        items.push(T::decode(r)?);
+    }
+    Ok(items)
+}
+
 impl<T: Codec, const N: usize> Codec for [T; N] {
     fn encode(&self, out: &mut Vec<u8>) {
-        for x in self {
-            x.encode(out);
-        }
+        encode_items(self, out);
     }
     fn decode(r: &mut Reader) -> Result<Self, DecodeError> {
-        let mut items = Vec::with_capacity(N);
-        for _ in 0..N {
-            items.push(T::decode(r)?);
-        }
-        Ok(items
+        Ok(decode_items(r, N)?
             .try_into()
             .unwrap_or_else(|_| unreachable!("N items were decoded")))
     }
@@ -92,16 +102,10 @@ impl<T: Codec, const N: usize> Codec for [T; N] {
 /// A large array on the heap: decoded item by item into its allocation, never whole on the stack.
 impl<T: Codec, const N: usize> Codec for Box<[T; N]> {
     fn encode(&self, out: &mut Vec<u8>) {
-        for x in self.iter() {
-            x.encode(out);
-        }
+        encode_items(&self[..], out);
     }
     fn decode(r: &mut Reader) -> Result<Self, DecodeError> {
-        let mut items = Vec::with_capacity(N);
-        for _ in 0..N {
-            items.push(T::decode(r)?);
-        }
-        Ok(items
+        Ok(decode_items(r, N)?
             .into_boxed_slice()
             .try_into()
             .unwrap_or_else(|_| unreachable!("N items were decoded")))
