@@ -3,8 +3,6 @@
 //!
 //! cargo run --release -p flexible-joint-loop --example tune -- SCENARIO... [--trace T0:T1]
 
-#[path = "tune/incread.rs"]
-mod incread;
 #[path = "tune/mpc.rs"]
 mod mpc;
 #[path = "tune/wread.rs"]
@@ -324,13 +322,10 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
         p.payload.enabled = false;
         flexible_joint_loop::fit::fit(&mut controller.hodnn, &p, 4000, 7, 1.49, false);
     }
-    let id0 = &controller.hodnn.identifier;
-    let g2_0 = (id0.theta_g[1], id0.theta_g2c, id0.theta_g2cc);
     // ĝ2 (and its periodic weights) of the fit times f.
+    let fit_id = controller.hodnn.identifier.clone();
     let told_g2 = |id: &mut flexible_joint_controller::identifier::Identifier, f: f64| {
-        id.theta_g[1] = g2_0.0.map(|r| r.map(|v| v * f));
-        id.theta_g2c = g2_0.1.map(|r| r.map(|v| v * f));
-        id.theta_g2cc = g2_0.2.map(|r| r.map(|v| v * f));
+        flexible_joint_controller::sampled::set_g2_factor(id, &fit_id, f)
     };
     let mut last_scale = 1.0;
     let mut edge = -1.0;
@@ -379,9 +374,11 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
     let wread_base = knob("WREAD").map(|v| v.parse::<f64>().unwrap());
     let mut wr = wread::WindowRead::from_knobs(number);
     let mut window: std::collections::VecDeque<wread::Sample> = Default::default();
-    // WREAD_INC=1: the read of `incread::IncRead` instead (the same tests, incremental).
+    // WREAD_INC=1: the product's incremental read (`edge_read::EdgeRead`, D28) instead, in the
+    // harness's loop (its threshold WREAD_K, 300 unless set).
     let inc_on = knob("WREAD_INC").is_some();
-    let mut inc = incread::IncRead::from_knobs(number);
+    let mut inc = flexible_joint_controller::edge_read::EdgeRead::new(&controller.hodnn.identifier);
+    let inc_rule = wread::rule_from_knobs(number, 300.0);
     let mut mpc_start = -1.0f64;
     let replay = knob("REPLAY").is_some() || wread_base.is_some();
     if revert {
@@ -542,7 +539,7 @@ fn run_x(s: &Scenario, trace: Option<(f64, f64)>) -> (Judged, Extra) {
                     let w: Vec<wread::Sample> = window.iter().copied().collect();
                     let read = if inc_on {
                         let sample = *window.back().unwrap();
-                        inc.push(sample, f_now, model)
+                        inc.push(sample, f_now, &inc_rule, |id, f| *id = model(f))
                     } else {
                         wr.test(&w, f_now, model)
                     };

@@ -49,23 +49,6 @@ flexible_joint_common::codec_struct! {
     }
 }
 
-impl EdgeParams {
-    /// All off (Section IV; the identifier's ĝ2 as adapted).
-    pub fn off() -> Self {
-        EdgeParams {
-            read: false,
-            rerun: false,
-            programme: false,
-            fit_payload: 1.49,
-            hold: 0.4,
-            threshold: 600.0,
-            programme_u_max: 14.5,
-            programme_period: 0.005,
-            programme_abort: 0.0,
-        }
-    }
-}
-
 flexible_joint_common::codec_struct! {
     /// One communication step as it was taken: for a re-run.
     #[derive(Debug, Clone, Copy, PartialEq)]
