@@ -174,7 +174,11 @@ impl Verdict {
 
 /// One step of the model (classical RK4) with u held.
 pub(crate) fn model_step(id: &Identifier, x: &Vec8, u: &Vector2<f64>, h: f64) -> Vec8 {
-    let k1 = id.flow(x, u);
+    model_step_from(id, x, id.flow(x, u), u, h)
+}
+
+/// [`model_step`] with its first stage, the flow at x, already computed.
+fn model_step_from(id: &Identifier, x: &Vec8, k1: Vec8, u: &Vector2<f64>, h: f64) -> Vec8 {
     let k2 = id.flow(&(x + k1 * (h / 2.0)), u);
     let k3 = id.flow(&(x + k2 * (h / 2.0)), u);
     let k4 = id.flow(&(x + k3 * h), u);
@@ -183,13 +187,20 @@ pub(crate) fn model_step(id: &Identifier, x: &Vec8, u: &Vector2<f64>, h: f64) ->
 
 flexible_joint_common::codec_struct! {
     /// The read's state: the samples since the anchor, the model's state and ∂ÿ/∂f at each, the
-    /// factor the model was made for and the model at f and 1.1 f.
+    /// model's flow at the last state with its u (the next step's first stage), the factor the
+    /// model was made for and the model at f and 1.1 f; the drift's sums over the first
+    /// `summed` samples (the test adds the samples since).
     #[derive(Clone, Debug, PartialEq)]
     pub struct EdgeRead {
         len: u32,
         samples: [Sample; WINDOW_CAPACITY],
         state: [Vec8; WINDOW_CAPACITY],
         sens: [[f64; 2]; WINDOW_CAPACITY],
+        k1: Vec8,
+        summed: u32,
+        powers: [f64; 7],
+        moments: [Vector4<f64>; 2],
+        squares: f64,
         model_factor: Option<f64>,
         model: Identifier,
         model_up: Identifier,
@@ -204,6 +215,11 @@ impl EdgeRead {
             samples: [Sample::default(); WINDOW_CAPACITY],
             state: [Vec8::zeros(); WINDOW_CAPACITY],
             sens: [[0.0; 2]; WINDOW_CAPACITY],
+            k1: Vec8::zeros(),
+            summed: 0,
+            powers: [0.0; 7],
+            moments: [Vector4::zeros(); 2],
+            squares: 0.0,
             model_factor: None,
             model: id.clone(),
             model_up: id.clone(),
@@ -222,24 +238,30 @@ impl EdgeRead {
     /// Forgets the window (after a read); the level and hold-off stay.
     pub fn clear(&mut self) {
         self.len = 0;
+        self.summed = 0;
         self.model_factor = None;
     }
 
-    fn sensitivity(&self, x: &Vec8, u: [f64; 2], f: f64) -> [f64; 2] {
+    /// ∂ÿ/∂f at x (the models at f and 1.1 f differ only in ĝ2, so the logistic inputs are
+    /// shared); the model's flow there is kept as the next step's first stage.
+    fn sensitivity(&mut self, x: &Vec8, u: [f64; 2], f: f64) -> [f64; 2] {
         let u = Vector2::new(u[0], u[1]);
-        let (a, b) = (self.model.flow(x, &u), self.model_up.flow(x, &u));
+        let z = self.model.logistic_inputs(x);
+        let a = self.model.flow_at(x, z, &u);
+        let b = self.model_up.link_acceleration_at(x, &z);
+        self.k1 = a;
         let df = 0.1 * f;
-        [(b[2] - a[2]) / df, (b[3] - a[3]) / df]
+        [(b[0] - a[2]) / df, (b[1] - a[3]) / df]
     }
 
-    /// The model's state at sample j from that at j − 1.
+    /// The model's state at sample j from that at j − 1 (`k1` the flow there).
     fn step(&self, x: &Vec8, j: usize) -> Vec8 {
         let (a, b) = (&self.samples[j - 1], &self.samples[j]);
         let u = Vector2::new(a.u[0], a.u[1]);
         let h = b.t - a.t;
         let n = (h / SUBSTEP * (1.0 - 1e-12)).ceil().max(1.0);
-        let mut x = *x;
-        for _ in 0..n as usize {
+        let mut x = model_step_from(&self.model, x, self.k1, &u, h / n);
+        for _ in 1..n as usize {
             x = model_step(&self.model, &x, &u, h / n);
         }
         x
@@ -247,6 +269,7 @@ impl EdgeRead {
 
     /// The model run again from the first kept sample's x̂.
     fn rerun(&mut self, f: f64) {
+        self.summed = 0;
         let mut x = self.samples[0].x_hat;
         for j in 0..self.len as usize {
             if j > 0 {
@@ -311,6 +334,9 @@ impl EdgeRead {
         self.state.copy_within(drop..len, 0);
         self.sens.copy_within(drop..len, 0);
         self.len = (len - drop) as u32;
+        if drop > 0 {
+            self.summed = 0;
+        }
     }
 
     fn test(&mut self, f: f64, rule: &Rule) -> Option<(f64, f64)> {
@@ -326,11 +352,15 @@ impl EdgeRead {
         };
         let r = |j: usize, o: usize| self.samples[j].y[o] - self.state[j][o];
         // The drift's normal equations (the same matrix for both joints: Σ qqᵀ from the power
-        // sums of τ up to τ⁶).
-        let mut powers = [0.0; 7];
-        let mut v = [Vector4::<f64>::zeros(); 2];
-        let mut rr = 0.0;
-        for j in 0..m {
+        // sums of τ up to τ⁶); the sums run on from the samples summed at the last test (the
+        // same additions in the same order as a sum over the window).
+        if self.summed == 0 {
+            self.powers = [0.0; 7];
+            self.moments = [Vector4::zeros(); 2];
+            self.squares = 0.0;
+        }
+        let (mut powers, mut v, mut rr) = (self.powers, self.moments, self.squares);
+        for j in self.summed as usize..m {
             let qj = q(j);
             for (k, p) in powers.iter_mut().enumerate() {
                 *p += if k < 4 { qj[k] } else { qj[3] * qj[k - 3] };
@@ -341,6 +371,7 @@ impl EdgeRead {
                 rr += rj * rj;
             }
         }
+        (self.powers, self.moments, self.squares, self.summed) = (powers, v, rr, m as u32);
         let a = Matrix4::from_fn(|i, k| powers[i + k]);
         let inv = a.try_inverse()?;
         let av = [inv * v[0], inv * v[1]];
@@ -461,6 +492,50 @@ mod tests {
         assert_eq!(reads(3.0, 0.9), vec![]);
         let r = reads(3.0, 1.5);
         assert!(r.len() == 1 && (r[0].2 / 1.5 - 1.0).abs() < 0.25, "{r:?}");
+    }
+
+    #[test]
+    fn the_running_sums_and_the_first_stage_are_those_of_a_fresh_computation() {
+        // Pushes samples of a moving arm; at each, the window's drift sums run on from the last
+        // test and the next step's first stage is kept: both must equal, bit for bit, a sum
+        // over the whole window and the model's flow at the last state.
+        let fit = ControllerParams::default_configuration().hodnn.identifier;
+        let mut read = EdgeRead::new(&fit);
+        let model = |id: &mut Identifier, f: f64| {
+            id.clone_from(&fit);
+            set_g2_factor(id, &fit, f);
+        };
+        let mut x = Vec8::zeros();
+        let mut checked = 0;
+        for k in 0..200 {
+            let t = 2.0 + k as f64 * 7e-4;
+            let u = [math::sin(40.0 * t), math::cos(30.0 * t)];
+            let s = Sample {
+                t,
+                y: [x[0] + 1e-6 * k as f64, x[1]],
+                x_hat: x,
+                u,
+            };
+            read.push(s, 1.0, &Rule::new(600.0, 0.0), model);
+            x = model_step(&fit, &x, &Vector2::new(u[0], u[1]), 7e-4);
+            let m = read.len as usize;
+            let last = read.state[m - 1];
+            let flow = read.model.flow(&last, &Vector2::new(s.u[0], s.u[1]));
+            assert_eq!(read.k1.as_slice(), flow.as_slice(), "first stage at {k}");
+            if read.summed as usize == m {
+                let mut fresh = read.clone();
+                fresh.summed = 0;
+                fresh.verdict = read.verdict;
+                let _ = fresh.test(1.0, &Rule::new(600.0, 0.0));
+                assert_eq!(
+                    (fresh.powers, fresh.moments, fresh.squares.to_bits()),
+                    (read.powers, read.moments, read.squares.to_bits()),
+                    "sums at {k}"
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked > 150, "{checked} windows checked");
     }
 
     #[test]

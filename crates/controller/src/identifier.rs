@@ -179,11 +179,6 @@ impl Identifier {
         let mut g = [Matrix2::zeros(); 4];
         for o in 0..2 {
             f[0][o] = -self.a[0][o] * x[o] + self.theta_h1[o];
-            let mut s2 = 0.0;
-            for k in 0..9 {
-                s2 += self.theta_h2[o][k] * zh2[k];
-            }
-            f[1][o] = -self.a[1][o] * x[2 + o] + s2;
             f[2][o] = -self.a[2][o] * x[4 + o] + self.theta_h3[o];
             let zh4 = Self::regressor_h4(&z, o);
             let mut s4 = 0.0;
@@ -199,12 +194,31 @@ impl Identifier {
                 }
             }
         }
-        g[1] = self.g2_at(&z);
+        (f[1], g[1]) = self.link_terms(x, &z, &zh2);
+        if self.spring_deflection {
+            for o in 0..2 {
+                f[3][o] += self.k4[o] * (x[o] - x[4 + o]) + self.b4[o] * x[2 + o];
+            }
+        }
+        ModelTerms { z, f, g }
+    }
+    /// f̂2 and ĝ2 of [`Identifier::terms_at`] (the link's row of (5)).
+    #[inline(always)]
+    fn link_terms(&self, x: &Vec8, z: &[f64; 8], zh2: &[f64; 9]) -> (Vector2<f64>, Matrix2<f64>) {
+        let mut f1 = Vector2::zeros();
+        for o in 0..2 {
+            let mut s2 = 0.0;
+            for k in 0..9 {
+                s2 += self.theta_h2[o][k] * zh2[k];
+            }
+            f1[o] = -self.a[1][o] * x[2 + o] + s2;
+        }
+        let g1 = self.g2_at(z);
         if self.periodic_regressors {
             let cor = Self::coriolis(2.0 * z[1] - 1.0, x[2], x[3]);
             for o in 0..2 {
                 let v = &self.theta_v[o];
-                f[1][o] += v[0] * cor[0] + v[1] * cor[1] + v[2] * cor[2];
+                f1[o] += v[0] * cor[0] + v[1] * cor[1] + v[2] * cor[2];
             }
         }
         if self.spring_deflection {
@@ -213,12 +227,15 @@ impl Identifier {
                 b[0] * x[6] - c[0] * x[2] - x[0],
                 b[1] * x[7] - c[1] * x[3] - x[1],
             );
-            f[1] += g[1] * v;
-            for o in 0..2 {
-                f[3][o] += self.k4[o] * (x[o] - x[4 + o]) + self.b4[o] * x[2 + o];
-            }
+            f1 += g1 * v;
         }
-        ModelTerms { z, f, g }
+        (f1, g1)
+    }
+    /// The link accelerations of [`Identifier::flow_at`] alone (its entries 2 and 3, the same
+    /// bits), with z = s(x/κ) already computed.
+    pub(crate) fn link_acceleration_at(&self, x: &Vec8, z: &[f64; 8]) -> Vector2<f64> {
+        let (f1, g1) = self.link_terms(x, z, &Self::regressor_h2(z));
+        f1 + g1 * sub(x, 2)
     }
     /// Identifier vector field (5) with the observer state in place of ξ: ẋ̂ = f̂ + ĝ x̂_(i+1).
     pub fn flow(&self, x: &Vec8, u: &Vector2<f64>) -> Vec8 {
