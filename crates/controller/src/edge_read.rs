@@ -174,11 +174,7 @@ impl Verdict {
 
 /// One step of the model (classical RK4) with u held.
 pub(crate) fn model_step(id: &Identifier, x: &Vec8, u: &Vector2<f64>, h: f64) -> Vec8 {
-    model_step_from(id, x, id.flow(x, u), u, h)
-}
-
-/// [`model_step`] with its first stage, the flow at x, already computed.
-fn model_step_from(id: &Identifier, x: &Vec8, k1: Vec8, u: &Vector2<f64>, h: f64) -> Vec8 {
+    let k1 = id.flow(x, u);
     let k2 = id.flow(&(x + k1 * (h / 2.0)), u);
     let k3 = id.flow(&(x + k2 * (h / 2.0)), u);
     let k4 = id.flow(&(x + k3 * h), u);
@@ -254,15 +250,25 @@ impl EdgeRead {
         [(b[0] - a[2]) / df, (b[1] - a[3]) / df]
     }
 
-    /// The model's state at sample j from that at j − 1 (`k1` the flow there).
+    /// The model's state at sample j from that at j − 1 (`k1` the flow there): Heun's steps
+    /// (trapezoidal, two flows a step, the first kept from the sensitivity). What it gets wrong
+    /// against RK4 is smooth over a window, so the drift takes it up: the tuning draws keep the
+    /// same count within twice the bars with either (docs/paper-notes.md, D28).
     fn step(&self, x: &Vec8, j: usize) -> Vec8 {
         let (a, b) = (&self.samples[j - 1], &self.samples[j]);
         let u = Vector2::new(a.u[0], a.u[1]);
         let h = b.t - a.t;
         let n = (h / SUBSTEP * (1.0 - 1e-12)).ceil().max(1.0);
-        let mut x = model_step_from(&self.model, x, self.k1, &u, h / n);
-        for _ in 1..n as usize {
-            x = model_step(&self.model, &x, &u, h / n);
+        let h = h / n;
+        let mut x = *x;
+        for i in 0..n as usize {
+            let k1 = if i == 0 {
+                self.k1
+            } else {
+                self.model.flow(&x, &u)
+            };
+            let k2 = self.model.flow(&(x + k1 * h), &u);
+            x += (k1 + k2) * (h / 2.0);
         }
         x
     }
@@ -412,16 +418,16 @@ impl EdgeRead {
             let quad_q = sq[2] - sq[1] * (2.0 * s1) + sq[0] * s2;
             let quartic = st[4] - 4.0 * s1 * st[3] + 6.0 * s2 * st[2] - 4.0 * s2 * s1 * st[1]
                 + s2 * s2 * st[0];
-            let mut c = [Vector4::<f64>::zeros(); 2];
-            let (mut vf, mut dd) = (0.0, 0.0);
+            // The onset's column of joint o is quad_q g_o (g_o = ½ Δ² ∂ÿo/∂f): its products
+            // with the drift's solution and inverse factor into one of quad_q.
+            let go = [half * g[0], half * g[1]];
+            let mut vf = 0.0;
             for o in 0..2 {
-                let go = half * g[o];
-                c[o] = quad_q * go;
-                vf += go * (sr[o][2] - 2.0 * s1 * sr[o][1] + s2 * sr[o][0]);
-                dd += go * go * quartic;
+                vf += go[o] * (sr[o][2] - 2.0 * s1 * sr[o][1] + s2 * sr[o][0]);
             }
-            let num = vf - c[0].dot(&av[0]) - c[1].dot(&av[1]);
-            let den = dd - c[0].dot(&(inv * c[0])) - c[1].dot(&(inv * c[1]));
+            let gg = go[0] * go[0] + go[1] * go[1];
+            let num = vf - quad_q.dot(&(av[0] * go[0] + av[1] * go[1]));
+            let den = gg * (quartic - quad_q.dot(&(inv * quad_q)));
             if den > 0.0 {
                 let gain = num * num / den;
                 if best.is_none_or(|b| gain >= b.0) {
