@@ -2,7 +2,7 @@
 (3, −3) rad, the square wave of amplitude 24 (±3 rad), θ1 up two turns and back, and 8 sin /
 −6 sin then hold, each within twice the bars over its last 10 s at 1 ms and at the longest step
 served (4 ms), under the Jacobi order, with the user's command never clamped (the controller's θd
-stays on the user's reference) and no supervisor action but one in the sine case."""
+stays on the user's reference) and no supervisor action."""
 
 import pytest
 
@@ -18,10 +18,7 @@ def test_every_case_of_the_workspace_is_within_twice_the_bars_unclamped(case, st
     assert run.status == "finished", run.status
     assert not m["diverged"], m
     assert not m["reference_moved"], m  # no clamp, no restart of the user's reference
-    # At most one re-initialisation by the supervisor: the sine case's payload edge in full
-    # motion (README, "The whole workspace"); the rest need none.
-    limit = 1 if case.startswith("8 sin") else 0
-    assert run.supervisor_actions <= limit, run.supervisor_actions
+    assert run.supervisor_actions == 0, run.supervisor_actions
     assert within(m, 2.0), m
 
 
