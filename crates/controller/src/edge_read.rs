@@ -450,6 +450,14 @@ mod tests {
     use flexible_joint_common::math;
     use flexible_joint_common::rng::SplitMix64;
 
+    /// The read's model: `fit` with ĝ2's factor f.
+    fn model_of(fit: &Identifier) -> impl Fn(&mut Identifier, f64) + Copy + '_ {
+        move |id, f| {
+            id.clone_from(fit);
+            set_g2_factor(id, fit, f);
+        }
+    }
+
     /// A plant that is the identifier's own model with ĝ2's factor 1 until `edge`, `after`
     /// from it, its angles measured with 1 µrad of noise, read at 1 ms samples; the observer is
     /// perfect (x̂ = x). Returns the reads.
@@ -471,10 +479,7 @@ mod tests {
                 x_hat: x,
                 u,
             };
-            if let Some((onset, f)) = read.push(s, 1.0, &Rule::new(600.0, 2.0), |id, f| {
-                id.clone_from(&fit);
-                set_g2_factor(id, &fit, f);
-            }) {
+            if let Some((onset, f)) = read.push(s, 1.0, &Rule::new(600.0, 2.0), model_of(&fit)) {
                 out.push((t, onset, f));
             }
             set_g2_factor(&mut plant, &fit, if t >= edge { after } else { 1.0 });
@@ -507,10 +512,7 @@ mod tests {
         // over the whole window and the model's flow at the last state.
         let fit = ControllerParams::default_configuration().hodnn.identifier;
         let mut read = EdgeRead::new(&fit);
-        let model = |id: &mut Identifier, f: f64| {
-            id.clone_from(&fit);
-            set_g2_factor(id, &fit, f);
-        };
+        let model = model_of(&fit);
         let mut x = Vec8::zeros();
         let mut checked = 0;
         for k in 0..200 {
@@ -548,10 +550,7 @@ mod tests {
     fn samples_closer_than_the_window_holds_and_non_finite_ones_read_nothing() {
         let fit = ControllerParams::default_configuration().hodnn.identifier;
         let mut read = EdgeRead::new(&fit);
-        let model = |id: &mut Identifier, f: f64| {
-            id.clone_from(&fit);
-            set_g2_factor(id, &fit, f);
-        };
+        let model = model_of(&fit);
         for k in 0..3 * WINDOW_CAPACITY {
             let s = Sample {
                 t: 2.0 + k as f64 * 1e-6,
