@@ -88,7 +88,7 @@
           description="The longest communication step served: a longer one is refused with the Error status, nothing computed (not in the paper)"/>
     <Integer name="output_timing" start="0" min="0" max="1"
              description="Which observer state u uses: 0 = the state predicted with the model to the instant u is put out (u for t+h computed at the end of the step from t), 1 = the state corrected at t (one step of computational delay; for comparison)"/>
-    <Real name="u_max" unit="N.m" start="15" paper="15" min="0" description="Input saturation limit +-u_max"/>
+    <Real name="u_max" unit="N.m" start="15" paper="15" min="1e-9" description="Input saturation limit +-u_max"/>
     <Real name="u_slew_rate" deviation="D24" unit="N.m/s" start="274" paper="0" min="0"
           description="The largest change of the torque put out per second (0 = none): an actuator slew limit, which the observer is told (the torque it predicts with is the one put out)"/>
     <Real name="error_threshold" unit="rad" start="1" min="0"
@@ -100,8 +100,8 @@
       <Real name="reference.amplitude" unit="rad/s3" start="10" paper="10"
             unitNote="the square wave passes 1/(s+p)^3 to become theta_d (rad), so it is rad/s3"
             description="Amplitude of the zero-mean square wave (theta_d = amplitude/pole^3 = 1.25 rad)"/>
-      <Real name="reference.period" unit="s" start="20" paper="20" min="0" description="Period of the square wave"/>
-      <Real name="reference.pole" unit="1/s" start="2" paper="2" min="0" description="Pole p of the prefilter 1/(s+p)^3"/>
+      <Real name="reference.period" unit="s" start="20" paper="20" min="1e-6" description="Period of the square wave"/>
+      <Real name="reference.pole" unit="1/s" start="2" paper="2" min="1e-9" description="Pole p of the prefilter 1/(s+p)^3"/>
       <Real name="reference.limit" unit="rad" start="0" paper="0" deviation="D17" min="0"
             description="The prefilter's input is clamped so that abs(theta_d) stays within this (0 = no limit): the envelope the identifier's model was fitted in; a warning the first time the reference passes it"/>
       <Boolean name="reference.init_from_y" start="true" paper="false" deviation="D18"
@@ -316,15 +316,15 @@
                description="On a read, put the controller back to its state before the edge and run it again over the steps since with the factor read (the torques put out kept), so the observer's misreading of the first milliseconds after the edge does not stay in x^"/>
       <Boolean name="edge.programme" start="true" paper="false" deviation="D26"
                description="For edge.hold s after a read, the first move of a programme on the identifier's model (0.3 s of 5 ms steps, u held over 10 ms blocks, cost of the squared angle and 0.05 s times rate errors, +-edge.programme_u_max) is put out in place of the u of (8)"/>
-      <Real name="edge.fit_payload" unit="1" start="1.49" min="0"
+      <Real name="edge.fit_payload" unit="1" start="1.49" min="1e-9"
             description="The payload factor the identifier was fitted with: a read ratio of inertias r above 1 is a payload r picked up onto the bare arm (the factor of g^2 becomes edge.fit_payload / r), below 1 its release (the factor edge.fit_payload)"/>
-      <Real name="edge.hold" unit="s" start="0.4" min="0"
+      <Real name="edge.hold" unit="s" start="0.4" min="1e-6"
             description="How long a read holds (and the programme acts) before g^2 is the fit's again"/>
-      <Real name="edge.threshold" unit="1" start="600" min="0"
+      <Real name="edge.threshold" unit="1" start="600" min="1e-9"
             description="How many times the residual's running level a read must remove"/>
-      <Real name="edge.programme_u_max" unit="N.m" start="14.5" min="0"
+      <Real name="edge.programme_u_max" unit="N.m" start="14.5" min="1e-9"
             description="The programme's bound on abs(u) (below u_max: no sample at the limit)"/>
-      <Real name="edge.programme_period" unit="s" start="0.005" min="0"
+      <Real name="edge.programme_period" unit="s" start="0.005" min="1e-6"
             description="The programme is solved at most once per this period; between solves its plan's u is put out"/>
       <Real name="edge.programme_abort" unit="rad" start="0.03" min="0"
             description="A tracking error abs(y - theta_d) above which the programme gives the arm back to (8) for the rest of edge.hold (0 = never)"/>

@@ -41,14 +41,14 @@
     <Real name="M.m11_cos" field="m11_cos" unit="kg.m2" start="0.06" description="Coefficient of cos(theta2) in M11 (Section IV: 0.06)"/>
     <Real name="M.m12_const" field="m12_const" unit="kg.m2" start="0.0266" description="Constant part of M12 = M21 (Section IV: 0.0266)"/>
     <Real name="M.m12_cos" field="m12_cos" unit="kg.m2" start="0.03" description="Coefficient of cos(theta2) in M12 = M21 (Section IV: 0.03)"/>
-    <Real name="M.m22" field="m22" unit="kg.m2" start="0.0266" min="0" description="M22 (Section IV: 0.0266)"/>
+    <Real name="M.m22" field="m22" unit="kg.m2" start="0.0266" min="1e-9" description="M22 (Section IV: 0.0266)"/>
     <Real name="V.coefficient" field="v_coeff" unit="kg.m2" start="0.03"
           unitNote="V(x1, x2) x2 = v [-(2 dtheta1 + dtheta2) dtheta2, dtheta1^2] sin(theta2) is a torque (N.m) built from two rates (rad/s), so v is kg.m2 (the radian is dimensionless in a torque)"
           description="Coefficient v = l1(m2 a2 + mp l2) of the Coriolis/centrifugal matrix V (Section IV: 0.03)"/>
     <!-- The diagonal matrices of eq. (1), one entry per joint. -->
     <Real name="K1" size="2" field="k1" unit="N.m/rad" start="0.4" min="0" description="Joint {I} spring stiffness on the link side, diag(K1) entry {I} (k{label}; Section IV: 0.4)" labels="5 6"/>
     <Real name="K2" size="2" field="k2" unit="N.m/rad" start="0.075" min="0" description="Joint {I} spring stiffness on the motor side, diag(K2) entry {I} = K1/r (Section IV: 0.075)"/>
-    <Real name="J" size="2" field="j" unit="kg.m2" start="0.017 0.014" min="0" description="Motor/sprocket {I} inertia, diag(J) entry {I} (Section IV: {paper})"/>
+    <Real name="J" size="2" field="j" unit="kg.m2" start="0.017 0.014" min="1e-9" description="Motor/sprocket {I} inertia, diag(J) entry {I} (Section IV: {paper})"/>
     <Real name="B1" size="2" field="b1" unit="N.m.s/rad" start="0.016" min="0" description="Spring internal damping of joint {I}, link side, diag(B1) entry {I} (Section IV: 0.016)"/>
     <Real name="B2" size="2" field="b2" unit="N.m.s/rad" start="0.003" min="0" description="Spring internal damping of joint {I}, motor side, diag(B2) entry {I} = B1/r (Section IV: 0.003)"/>
     <Real name="F1" size="2" field="f1" unit="N.m.s/rad" start="0.02" min="0" description="Link {I} viscous friction, F1(x2) = diag(F1) x2, entry {I} (Section IV: 0.02)"/>
@@ -84,7 +84,7 @@
     </Struct>
     <Struct field="payload" type="PayloadSchedule">
       <Boolean name="payload.enabled" start="true" description="Payload changes of Section IV: M and V times payload.factor in the payload windows"/>
-      <Real name="payload.factor" unit="1" start="3" min="0" description="Factor on M and V inside a payload window (Section IV: 3)"/>
+      <Real name="payload.factor" unit="1" start="3" min="1e-9" description="Factor on M and V inside a payload window (Section IV: 3)"/>
       <Real name="payload.first_on" unit="s" start="5" description="Start of the first payload window (Section IV: 5 s)"/>
       <Real name="payload.duration" unit="s" start="4" min="0" description="Length of each payload window (Section IV: 4 s)"/>
       <Real name="payload.period" unit="s" start="10" min="0" description="Time between the starts of two payload windows (Section IV: 10 s)"/>

@@ -51,3 +51,36 @@ def test_sets_merge_in_order(tmp_path):
     assert load_parameter_sets([a, c, b]) == ({"noise.seed": 2}, {"u_max": 10.0, "backstepping.vsc_enabled": False})
     with pytest.raises(ValueError):
         load_parameter_sets([write_set(tmp_path / "plnt" / "d.ssv", ("noise.seed", "Integer", 1))])
+
+
+# Declared minima that a parameter cannot reach alone: the FMU refuses them at the exit of
+# initialisation, naming the relation (a tool's range check cannot express it).
+RELATIONAL = {
+    ("FlexibleJointPlant", "M.m11_const"): "M(θ2) positive definite for every θ2, with m12 and m22",
+    ("FlexibleJointPlant", "M.m22"): "M(θ2) positive definite for every θ2, with m11 and m12",
+    ("FlexibleJointPlant", "payload.period"): "positive only when payload.count > 1",
+}
+
+
+@pytest.mark.parametrize("version", [2, 3])
+@pytest.mark.parametrize("model", MODELS.values())
+def test_every_real_parameter_at_its_declared_minimum_initialises(model, version):
+    """What the model description declares legal, the FMU accepts: each real parameter set alone
+    to its declared min passes initialisation (a min of 0 on a parameter that must be positive
+    let a tool offer a value the FMU then refused)."""
+    from fmusim import slave
+
+    refused = {}
+    for v in read_model_description(str(fmu_path(model, version))).modelVariables:
+        if v.causality != "parameter" or v.type not in ("Real", "Float64") or v.min is None:
+            continue
+        if (model, v.name) in RELATIONAL or v.dimensions:
+            continue
+        s = slave(model, version, instance_name="minimum")
+        try:
+            s.initialize(**{v.name: float(v.min)})
+        except Exception:  # noqa: BLE001 - the FMU's refusal, reported below with its message
+            refused[v.name] = [m[2] for m in s.messages][-1:]
+        finally:
+            s.free()
+    assert not refused, refused
