@@ -49,7 +49,8 @@ PARTS = [
      "flexible_joint_controller::edge_read::EdgeRead::rerun"),
     ("· · the test of every onset in the window (`EdgeRead::test`)",
      "flexible_joint_controller::edge_read::EdgeRead::test"),
-    ("· the logistic regressors' inputs with their `exp` (inlined), at every RK4 stage (`Identifier::logistic_inputs`)",
+    ("· the logistic regressors' inputs with their `exp` (inlined), at every stage of the RK4 and Heun steps "
+     "(`Identifier::logistic_inputs`)",
      "flexible_joint_controller::identifier::Identifier::logistic_inputs"),
     ("plant `fmi2DoStep`: RK4, deadzone, backlash, noise (`Plant::step`)",
      "flexible_joint_plant::dynamics::Plant::step"),

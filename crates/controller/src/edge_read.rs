@@ -533,7 +533,6 @@ mod tests {
             if read.summed as usize == m {
                 let mut fresh = read.clone();
                 fresh.summed = 0;
-                fresh.verdict = read.verdict;
                 let _ = fresh.test(1.0, &Rule::new(600.0, 0.0));
                 assert_eq!(
                     (fresh.powers, fresh.moments, fresh.squares.to_bits()),
