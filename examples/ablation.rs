@@ -14,6 +14,7 @@
 //! With `--write`, the table replaces the one between the markers `<!-- ablation: begin -->`
 //! and `<!-- ablation: end -->` of docs/paper-notes.md.
 
+use flexible_joint_common::rk4::Stepper;
 use flexible_joint_controller::backstepping::DerivativeMode;
 use flexible_joint_controller::observer::ObserverMode;
 use flexible_joint_controller::{ControllerParams, OutputTiming, SampledController};
@@ -266,6 +267,18 @@ fn main() {
             "no read of the payload's edges (ĝ2 adapted as (9) has it; D26, D27 with it)",
             "5, 9",
             |p| p.edge.read = false,
+        ),
+        (
+            "D29",
+            "ξ of (4)–(5) integrated by classical RK4 (`identifier.integrator` = 0)",
+            "4, 5",
+            |p| p.hodnn.identifier.integrator = Stepper::Rk4,
+        ),
+        (
+            "D30",
+            "x̂ predicted by classical RK4 (`observer.predictor` = 0)",
+            "7",
+            |p| p.hodnn.observer.predictor = Stepper::Rk4,
         ),
         (
             "C3",

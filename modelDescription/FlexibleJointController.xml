@@ -166,6 +166,8 @@
               description="Weight of {label} in f^2{I}: the Coriolis and centrifugal terms of eq. (1) (identifier.periodic_regressors)"/>
         <Real name="identifier.k4" deviation="D21" size="2" unit="1/s2" start="4.413373639287327 5.357142856806956" paper="0"
               description="Motor-side spring k4{I} of f^4{I}: k4 (xi1{I} - xi3{I}) (identifier.spring_deflection)"/>
+        <Integer name="identifier.integrator" start="1" paper="0" deviation="D29" min="0" max="1"
+                 description="How the open-loop identifier state xi of (4)-(5) is integrated over a substep: 0 = classical RK4 (four flows), 1 = Heun's second-order step (two flows). xi reaches only the outputs zeta and identifier_resyncs: no u depends on it"/>
       </Struct>
 
       <!-- The observer (7). -->
@@ -184,6 +186,8 @@
               description="Jacobian of H^ in the observer (7): 0 = analytic (exact); a positive value = central differences of H^ with this step (a cross-check, 16 evaluations of H^ per sample)"/>
         <Integer name="observer.jacobian_period" start="1" min="1" max="1000"
                  description="Recompute the observer's Jacobian of H^ every this many samples (eq. (7): every sample, 1; larger values trade accuracy of the correction for speed, see docs/performance.md)"/>
+        <Integer name="observer.predictor" start="1" paper="0" deviation="D30" min="0" max="1"
+                 description="How the observer's prediction of x^ over a substep is integrated: 0 = classical RK4 (four flows, the first shared with the control law), 1 = Heun's second-order step (two flows, the first shared)"/>
         <Real name="observer.disturbance_pole" deviation="D23" unit="1/s" start="0" paper="0" min="0"
               description="The extended state (D23): the fifth pole of each joint's output-derivative chain, that of an estimate w^ of the torque the model misses (a disturbance, or the share of u an arm of another input gain answers with); the model gets u + w^, the control law puts out its u - w^ (0 = none)"/>
         <Boolean name="observer.init_from_y" start="true" paper="false" deviation="D10"

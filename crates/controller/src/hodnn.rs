@@ -201,7 +201,8 @@ impl HodnnController {
     }
 
     /// The model prediction of x̂ (and of the identifier's ξ) over `h` with the u held
-    /// (`u_applied`), in equal RK4 substeps no longer than `max_substep`.
+    /// (`u_applied`), in equal substeps no longer than `max_substep`, each a step of
+    /// `observer.predictor` (x̂) and of `identifier.integrator` (ξ).
     pub fn predict(&mut self, h: f64, max_substep: f64) {
         let n = ((h / max_substep) * (1.0 - 1e-12)).ceil().max(1.0);
         let hs = h / n;

@@ -9,7 +9,7 @@
 use crate::hodnn::{HodnnController, Vec8};
 use crate::jet::JetN;
 use flexible_joint_common::math;
-use flexible_joint_common::rk4::rk4_step;
+use flexible_joint_common::rk4::Stepper;
 use nalgebra::{Matrix2, Vector2};
 
 flexible_joint_common::codec_struct! {
@@ -64,6 +64,10 @@ flexible_joint_common::codec_struct! {
         /// Weights θv_o of the Coriolis and centrifugal products of eq. (1)'s V(x1, x2)x2 in
         /// f̂2o, [sin ξ12·ξ21², sin ξ12·ξ21ξ22, sin ξ12·ξ22²] (D22, with `periodic_regressors`).
         pub theta_v: [[f64; 3]; 2],
+        /// How the open-loop state ξ of (4)–(5) is integrated over a substep (the paper's (4)
+        /// is continuous in time; docs/paper-notes.md D29: Heun's step, classical RK4 before).
+        /// ξ reaches only the outputs ζ and `identifier_resyncs`: no u depends on it.
+        pub integrator: Stepper,
     }
 }
 
@@ -427,7 +431,7 @@ impl HodnnController {
     pub(crate) fn identifier_predict(&mut self, h: f64) {
         let u = self.u_applied;
         let id = &self.identifier;
-        self.xi = rk4_step(&self.xi, h, |x, _| id.flow(x, &u));
+        self.xi = id.integrator.step(&self.xi, h, |x, _| id.flow(x, &u));
         if !self.xi.iter().all(|v| v.is_finite() && v.abs() < 1e12) {
             self.xi = self.x_hat;
             self.xi_resets += 1;

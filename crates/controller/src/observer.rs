@@ -10,7 +10,7 @@
 use crate::hodnn::{HodnnController, Vec8};
 use crate::output_derivatives::solve_output_derivative_system;
 use flexible_joint_common::math;
-use flexible_joint_common::rk4::rk4_step;
+use flexible_joint_common::rk4::Stepper;
 use nalgebra::{Matrix4, SMatrix, SVector, Vector2, Vector4};
 
 flexible_joint_common::int_enum! {
@@ -19,7 +19,7 @@ flexible_joint_common::int_enum! {
         /// Eq. (7) literally: x̂̇ = model + [∂Ĥ/∂x̂]⁻¹ ε⁻¹ L (y − x̂1), integrated with RK4 over
         /// each sample with y and u held, gains l1..l4 and η.
         Continuous = 0,
-        /// Predict with the model over the sample (RK4, u held), then correct at the sample in
+        /// Predict with the model over the sample (`predictor`, u held), then correct at the sample in
         /// output-derivative coordinates ζ = Ĥ(x̂): Δx̂ = [∂Ĥ/∂x̂]⁻¹ K (y − x̂1), K placing the
         /// discrete poles of the per-joint 4-integrator chain at exp(−p·dt).
         Sampled = 1,
@@ -52,6 +52,10 @@ flexible_joint_common::codec_struct! {
         /// constant by the prediction, corrected with the innovation and added to u in the
         /// model; the control law then puts out its u minus ŵ. 0 = none (the paper).
         pub disturbance_pole: f64,
+        /// How the prediction of x̂ over a substep is integrated (docs/paper-notes.md D30:
+        /// Heun's step, its first stage at the last x̂ shared with the control law; classical
+        /// RK4 before).
+        pub predictor: Stepper,
     }
 }
 
@@ -187,7 +191,7 @@ impl HodnnController {
             }
             d
         };
-        self.x_hat = rk4_step(&self.x_hat, h, |x, stage| {
+        self.x_hat = p.predictor.step(&self.x_hat, h, |x, stage| {
             rhs(x, if stage == 0 { cached } else { None })
         });
     }
@@ -253,13 +257,29 @@ impl HodnnController {
 mod tests {
     use super::*;
     use crate::hodnn::test_support::linear_params;
-    use crate::hodnn::HodnnController;
+    use crate::hodnn::{HodnnController, HodnnParams};
 
     #[test]
     fn the_observer_recovers_the_states_of_a_linear_system_from_its_output() {
         // The plant is the linear model itself, driven by a known torque; the observer starts
         // wrong and must converge to the true x (whose derivatives are known).
-        let p = linear_params();
+        // With RK4 the prediction is the true system's step, and the error converges to
+        // rounding; Heun's step (D30) misses it by its O(dt³) one-step error, which the
+        // correction holds near 1e-5 of the states' scale.
+        for (predictor, bound) in [(Stepper::Rk4, 1e-6), (Stepper::Heun, 2e-5)] {
+            let mut p = linear_params();
+            p.observer.predictor = predictor;
+            let err = linear_observer_error(&p);
+            assert!(
+                err < bound,
+                "{predictor:?}: observer error after 0.4 s: {err:e}"
+            );
+        }
+    }
+
+    /// The observer on the linear model itself, driven by a known torque, from a wrong start:
+    /// its error after 0.4 s.
+    fn linear_observer_error(p: &HodnnParams) -> f64 {
         let mut c = HodnnController::new(p.clone(), 1e-3, 15.0);
         let id = p.identifier.clone();
         let dt = 1e-3;
@@ -279,8 +299,7 @@ mod tests {
             c.observer_predict(dt);
             c.observer_correct(&Vector2::new(x[0], x[1]));
         }
-        let err = (c.x_hat - x).abs().max();
-        assert!(err < 1e-6, "observer error after 0.4 s: {err:e}");
+        (c.x_hat - x).abs().max()
     }
 
     #[test]

@@ -45,6 +45,7 @@ impl HodnnParams {
 mod tests {
     use super::*;
     use crate::observer::ObserverMode;
+    use flexible_joint_common::rk4::Stepper;
 
     #[test]
     fn the_presets_carry_the_declared_values() {
@@ -62,6 +63,12 @@ mod tests {
         // What Section IV does not give stays at the default in both.
         assert_eq!(d.pd, p.pd);
         assert_eq!(d.hodnn.observer.jacobian_period, 1);
+        // The integrators of D29, D30 are the default's; the paper's (continuous in time) keeps
+        // the classical RK4 of the earlier builds.
+        assert_eq!(d.hodnn.identifier.integrator, Stepper::Heun);
+        assert_eq!(d.hodnn.observer.predictor, Stepper::Heun);
+        assert_eq!(p.hodnn.identifier.integrator, Stepper::Rk4);
+        assert_eq!(p.hodnn.observer.predictor, Stepper::Rk4);
         // The answer to a payload edge (D26–D28) is the default's, not the paper's.
         assert!(d.edge.read && d.edge.rerun && d.edge.programme && !p.edge.read);
         assert_eq!(d.edge.programme_abort, 0.03);
