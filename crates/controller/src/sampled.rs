@@ -146,6 +146,11 @@ flexible_joint_common::codec_struct! {
         pub tracking_error: [f64; 2],
         /// Whether the present time is a sample instant whose measurement corrects the observer.
         pub correction_due: bool,
+        /// The time since x̂ and ξ were last predicted: they are predicted to the next sample
+        /// instant in one go at the end of the step that reaches it, so that a sample's
+        /// prediction does not depend on how the master's steps divide the sample period (and
+        /// x̂, like every output, is a sample held until the next one).
+        pub unpredicted: f64,
         /// The last correction and the last u put out (times).
         pub last_correction: Option<f64>,
         pub last_update: f64,
@@ -257,6 +262,7 @@ impl SampledController {
             theta_d: [0.0; 2],
             tracking_error: [0.0; 2],
             correction_due: true,
+            unpredicted: 0.0,
             last_correction: None,
             last_update: start_time,
             y_sampled: [0.0; 2],
@@ -520,10 +526,8 @@ impl SampledController {
         if s.correction_due {
             Self::sample_instant(p, start, s, t, h, m, &mut report);
         }
-        // 2. The prediction over the step with the u held, and the reference.
-        if p.law == ControlLaw::Hodnn {
-            s.hodnn.predict(h, ts);
-        }
+        // 2. The reference over the step; the prediction waits for the sample instant.
+        s.unpredicted += h;
         Self::advance_reference(
             p,
             start,
@@ -534,8 +538,12 @@ impl SampledController {
             &m.command,
         );
         let end = t + h;
-        // 3. A sample due at t + h: u for t + h.
+        // 3. A sample due at t + h: x̂ and ξ predicted to it with the u held, and u for t + h.
         if end >= start + s.next_sample as f64 * ts - 1e-6 * ts {
+            if p.law == ControlLaw::Hodnn {
+                s.hodnn.predict(s.unpredicted, ts);
+            }
+            s.unpredicted = 0.0;
             let dt_u = end - s.last_update;
             let raw = match p.output_timing {
                 OutputTiming::Predicted => {

@@ -32,10 +32,10 @@ fn steps_shorter_than_the_sample_period_hold_u_between_samples() {
         last = b.state.output;
     }
     assert_eq!((a.state.samples, b.state.samples), (100, 100));
-    // The same samples; the predictions differ by their substeps: Heun's steps of 0.25 ms
-    // against one of 1 ms (D30), 7e-4 N·m at the end.
+    // The same samples, each predicted in one go over its period (intervals summed from four
+    // steps differ in their last bits): rounding level.
     for i in 0..2 {
-        assert!((a.state.output[i] - b.state.output[i]).abs() < 2e-3);
+        assert!((a.state.output[i] - b.state.output[i]).abs() < 1e-9);
     }
 }
 
