@@ -281,6 +281,12 @@ fn main() {
             |p| p.hodnn.observer.predictor = Stepper::Rk4,
         ),
         (
+            "D31",
+            "the Jacobian of Ĥ at every sample (`observer.jacobian_period` = 1)",
+            "7",
+            |p| p.hodnn.observer.jacobian_period = 1,
+        ),
+        (
             "C3",
             "the u of the previous sample in the model flow of (8) (`derivative_mode` = 0)",
             "8",

@@ -184,8 +184,8 @@
         <Real name="observer.jacobian_step" unit="1" start="0" min="0"
               unitNote="one step for every state, each in its own unit (rad or rad/s)"
               description="Jacobian of H^ in the observer (7): 0 = analytic (exact); a positive value = central differences of H^ with this step (a cross-check, 16 evaluations of H^ per sample)"/>
-        <Integer name="observer.jacobian_period" start="1" min="1" max="1000"
-                 description="Recompute the observer's Jacobian of H^ every this many samples (eq. (7): every sample, 1; larger values trade accuracy of the correction for speed, see docs/performance.md)"/>
+        <Integer name="observer.jacobian_period" start="2" paper="1" deviation="D31" min="1" max="1000"
+                 description="Recompute the observer's Jacobian of H^ every this many samples and hold it in between (eq. (7): every sample, 1; larger values trade accuracy of the correction for speed, see docs/performance.md)"/>
         <Integer name="observer.predictor" start="1" paper="0" deviation="D30" min="0" max="1"
                  description="How the observer's prediction of x^ over a substep is integrated: 0 = classical RK4 (four flows, the first shared with the control law), 1 = Heun's second-order step (two flows, the first shared)"/>
         <Real name="observer.disturbance_pole" deviation="D23" unit="1/s" start="0" paper="0" min="0"

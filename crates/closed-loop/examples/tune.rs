@@ -70,6 +70,7 @@ fn knobs(c: &mut ControllerParams) {
                 "ufilt" => h.u_filter_tau = f(0),
                 "jac" => h.observer.jacobian_step = f(0),
                 "newton" => h.backstepping.newton_period = f(0) as u64,
+                "jacp" => h.observer.jacobian_period = f(0) as u64,
                 "cross" => {
                     h.backstepping.cross_term = match f(0) as i32 {
                         0 => flexible_joint_controller::backstepping::CrossTerm::PaperBound,

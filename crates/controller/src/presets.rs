@@ -62,7 +62,13 @@ mod tests {
         assert_eq!(p.hodnn.observer.mode, ObserverMode::Continuous);
         // What Section IV does not give stays at the default in both.
         assert_eq!(d.pd, p.pd);
-        assert_eq!(d.hodnn.observer.jacobian_period, 1);
+        assert_eq!(
+            (
+                d.hodnn.observer.jacobian_period,
+                p.hodnn.observer.jacobian_period
+            ),
+            (2, 1)
+        );
         // The integrators of D29, D30 are the default's; the paper's (continuous in time) keeps
         // the classical RK4 of the earlier builds.
         assert_eq!(d.hodnn.identifier.integrator, Stepper::Heun);

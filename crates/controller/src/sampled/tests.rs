@@ -136,7 +136,11 @@ fn the_estimated_rates_stay_within_their_limit() {
 
 #[test]
 fn a_singular_observer_jacobian_reinitialises_the_observer() {
-    let (mut c, m) = started();
+    // The Jacobian renewed at every sample (the default holds it over two): the correction
+    // meets the singular ĝ1 before the control law does.
+    let mut p = ControllerParams::default_configuration();
+    p.hodnn.observer.jacobian_period = 1;
+    let (mut c, m) = started_with(p);
     // ĝ1 singular makes the ζ̇ block of ∂Ĥ/∂x̂ singular.
     c.state.hodnn.identifier.theta_g[0] = [[1.0, 2.0], [0.5, 1.0]];
     let r = c.advance(0.001, 0.001, &m).unwrap();
