@@ -269,6 +269,15 @@ fn main() {
             |p| p.edge.read = false,
         ),
         (
+            "D28",
+            "the read at every sample instant in steps of at most 1 ms, its threshold 600 (`edge.read_period` = 0)",
+            "5, 9",
+            |p| {
+                p.edge.read_period = 0.0;
+                p.edge.threshold = 600.0;
+            },
+        ),
+        (
             "D29",
             "ξ of (4)–(5) integrated by classical RK4 (`identifier.integrator` = 0)",
             "4, 5",

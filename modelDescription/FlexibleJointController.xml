@@ -324,8 +324,10 @@
             description="The payload factor the identifier was fitted with: a read ratio of inertias r above 1 is a payload r picked up onto the bare arm (the factor of g^2 becomes edge.fit_payload / r), below 1 its release (the factor edge.fit_payload)"/>
       <Real name="edge.hold" unit="s" start="0.4" min="1e-6"
             description="How long a read holds (and the programme acts) before g^2 is the fit's again"/>
-      <Real name="edge.threshold" unit="1" start="600" min="1e-9"
+      <Real name="edge.threshold" unit="1" start="300" min="1e-9"
             description="How many times the residual's running level a read must remove"/>
+      <Real name="edge.read_period" unit="s" start="0.002" min="0" max="0.003" deviation="D28"
+            description="The read keeps the first sample instant at or after each instant of a grid of this period (the torque over the samples it passes over averaged into the last one kept) and runs the model in steps of that length between them: 0 = every sample instant, the model in steps of at most 1 ms"/>
       <Real name="edge.programme_u_max" unit="N.m" start="14.5" min="1e-9"
             description="The programme's bound on abs(u) (below u_max: no sample at the limit)"/>
       <Real name="edge.programme_period" unit="s" start="0.005" min="1e-6"

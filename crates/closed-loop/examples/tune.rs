@@ -93,6 +93,7 @@ fn knobs(c: &mut ControllerParams) {
                 "edge_programme" => c.edge.programme = b,
                 "edge_abort" => c.edge.programme_abort = f(0),
                 "edge_threshold" => c.edge.threshold = f(0),
+                "read_period" => c.edge.read_period = f(0),
                 "bound" => h.backstepping.bound = [f(0), f(1), f(2), f(3)],
                 "umax" => c.u_max = f(0),
                 "dpole" => h.observer.disturbance_pole = f(0),

@@ -1,6 +1,7 @@
 //! The read of a payload edge from the link angles alone (not in the paper;
-//! docs/paper-notes.md D28). At each sample instant the identifier's model (4)–(5) runs open
-//! loop from the observer's x̂ at an anchor with the torques put out; each joint's residual
+//! docs/paper-notes.md D28). At the sample instants it keeps (one per `Rule::period`, 2 ms by
+//! default, the torque between averaged) the identifier's model (4)–(5) runs open loop from
+//! the observer's x̂ at an anchor with the torques put out; each joint's residual
 //! y − ŷ over the samples since the anchor is fitted by a cubic drift and, for an onset k0, by a
 //! change of ĝ2's factor f from k0 on, taken as a step of the link acceleration by ∂ÿ/∂f at the
 //! onset (½ (t − t_k0)² ∂ÿ/∂f). The drift is removed through its normal equations, the onset's
@@ -23,8 +24,14 @@ const W_MIN: f64 = 0.012;
 const W_MAX: f64 = 0.03;
 /// The least samples of a test.
 const MIN_SAMPLES: usize = 8;
-/// The model's longest integration step between two samples (s).
+/// The model's longest integration step between two kept samples (s), or the read's period if
+/// that is longer.
 const SUBSTEP: f64 = 1e-3;
+/// The read's period in the default configuration (s; `edge.read_period`).
+pub const READ_PERIOD: f64 = 2e-3;
+/// The longest read period (s): a window of `W_MAX` must hold `MIN_SAMPLES` kept samples.
+pub const MAX_READ_PERIOD: f64 = 3e-3;
+const _: () = assert!(W_MAX / MAX_READ_PERIOD >= MIN_SAMPLES as f64);
 /// The constants of a read's tests.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Rule {
@@ -42,11 +49,16 @@ pub struct Rule {
     /// The tests that must agree on a read, and how closely their factors must.
     pub confirm: u32,
     pub agree: f64,
+    /// The read keeps the first sample instant at or after each instant of a grid of `period`
+    /// s (0: every sample instant), the torque over the samples it passes over averaged into
+    /// the sample kept before them; the model runs in steps of that length (or of `SUBSTEP`,
+    /// whichever is longer) between kept samples.
+    pub period: f64,
 }
 
 impl Rule {
-    /// The product's rule (D28) with its threshold and start.
-    pub fn new(threshold: f64, since: f64) -> Self {
+    /// The product's rule (D28) with its threshold, start and period.
+    pub fn new(threshold: f64, since: f64, period: f64) -> Self {
         Rule {
             threshold,
             since,
@@ -56,6 +68,7 @@ impl Rule {
             warmup: 200,
             confirm: 3,
             agree: 0.35,
+            period,
         }
     }
 }
@@ -193,6 +206,13 @@ flexible_joint_common::codec_struct! {
         state: [Vec8; WINDOW_CAPACITY],
         sens: [[f64; 2]; WINDOW_CAPACITY],
         k1: Vec8,
+        /// Since the last kept sample: the torque's integral, the time, and the last instant
+        /// with the torque held from it (the samples a read's period passes over); the grid of
+        /// the read's period (its origin and the index of the next instant to keep).
+        skipped_u: [f64; 2],
+        skipped_t: f64,
+        last: (f64, [f64; 2]),
+        grid: (f64, u64),
         summed: u32,
         powers: [f64; 7],
         moments: [Vector4<f64>; 2],
@@ -212,6 +232,10 @@ impl EdgeRead {
             state: [Vec8::zeros(); WINDOW_CAPACITY],
             sens: [[0.0; 2]; WINDOW_CAPACITY],
             k1: Vec8::zeros(),
+            skipped_u: [0.0; 2],
+            skipped_t: 0.0,
+            last: (0.0, [0.0; 2]),
+            grid: (0.0, 1),
             summed: 0,
             powers: [0.0; 7],
             moments: [Vector4::zeros(); 2],
@@ -254,11 +278,11 @@ impl EdgeRead {
     /// (trapezoidal, two flows a step, the first kept from the sensitivity). What it gets wrong
     /// against RK4 is smooth over a window, so the drift takes it up: the tuning draws keep the
     /// same count within twice the bars with either (docs/paper-notes.md, D28).
-    fn step(&self, x: &Vec8, j: usize) -> Vec8 {
+    fn step(&self, x: &Vec8, j: usize, period: f64) -> Vec8 {
         let (a, b) = (&self.samples[j - 1], &self.samples[j]);
         let u = Vector2::new(a.u[0], a.u[1]);
         let h = b.t - a.t;
-        let n = (h / SUBSTEP * (1.0 - 1e-12)).ceil().max(1.0);
+        let n = (h / SUBSTEP.max(period) * (1.0 - 1e-12)).ceil().max(1.0);
         let h = h / n;
         let mut x = *x;
         for i in 0..n as usize {
@@ -274,12 +298,12 @@ impl EdgeRead {
     }
 
     /// The model run again from the first kept sample's x̂.
-    fn rerun(&mut self, f: f64) {
+    fn rerun(&mut self, f: f64, period: f64) {
         self.summed = 0;
         let mut x = self.samples[0].x_hat;
         for j in 0..self.len as usize {
             if j > 0 {
-                x = self.step(&x, j);
+                x = self.step(&x, j, period);
             }
             self.state[j] = x;
             self.sens[j] = self.sensitivity(&x, self.samples[j].u, f);
@@ -295,6 +319,9 @@ impl EdgeRead {
         rule: &Rule,
         model: impl Fn(&mut Identifier, f64),
     ) -> Option<(f64, f64)> {
+        if !self.keep(&s, rule.period) {
+            return None;
+        }
         let stale = self.model_factor != Some(f);
         if self.len as usize == WINDOW_CAPACITY {
             // Full (samples closer than W_MIN / WINDOW_CAPACITY): the oldest go first.
@@ -312,13 +339,51 @@ impl EdgeRead {
             model(&mut self.model_up, 1.1 * f);
             self.model_factor = Some(f);
             self.drop_before(s.t - W_MIN);
-            self.rerun(f);
+            self.rerun(f, rule.period);
         } else {
-            let x = self.step(&self.state[m - 1], m);
+            let x = self.step(&self.state[m - 1], m, rule.period);
             self.state[m] = x;
             self.sens[m] = self.sensitivity(&x, s.u, f);
         }
         self.test(f, rule)
+    }
+
+    /// Whether the sample `s` is kept: the first of a window, then the first at or after each
+    /// instant of the period's grid from it (one per period at steps that divide it; at
+    /// longer or mixed steps one per step that reaches a grid instant). The torque over the
+    /// samples passed over is held from the last kept sample at its mean over the interval
+    /// (its integral divided by the time), and the flow kept there gains ĝ4 times the change
+    /// (the flow is affine in u, ĝ4 constant).
+    fn keep(&mut self, s: &Sample, period: f64) -> bool {
+        let m = self.len as usize;
+        if period <= 0.0 || m == 0 {
+            (self.skipped_u, self.skipped_t, self.last) = ([0.0; 2], 0.0, (s.t, s.u));
+            self.grid = (s.t, 1);
+            return true;
+        }
+        let dt = s.t - self.last.0;
+        for o in 0..2 {
+            self.skipped_u[o] += self.last.1[o] * dt;
+        }
+        self.skipped_t += dt;
+        self.last = (s.t, s.u);
+        let (origin, next) = self.grid;
+        let slack = 1e-6 * period;
+        if s.t < origin + next as f64 * period - slack {
+            return false;
+        }
+        // The next grid instant after s.t.
+        self.grid.1 = ((s.t - origin + slack) / period).floor() as u64 + 1;
+        let held = self.samples[m - 1].u;
+        let mean = self.skipped_u.map(|v| v / self.skipped_t);
+        self.samples[m - 1].u = mean;
+        let g4 = self.model.input_gain();
+        let du = Vector2::new(mean[0] - held[0], mean[1] - held[1]);
+        let dk = g4 * du;
+        self.k1[6] += dk[0];
+        self.k1[7] += dk[1];
+        (self.skipped_u, self.skipped_t) = ([0.0; 2], 0.0);
+        true
     }
 
     /// Drops the samples before `keep_from`, keeping at least `MIN_SAMPLES`.
@@ -479,7 +544,9 @@ mod tests {
                 x_hat: x,
                 u,
             };
-            if let Some((onset, f)) = read.push(s, 1.0, &Rule::new(600.0, 2.0), model_of(&fit)) {
+            if let Some((onset, f)) =
+                read.push(s, 1.0, &Rule::new(300.0, 2.0, READ_PERIOD), model_of(&fit))
+            {
                 out.push((t, onset, f));
             }
             set_g2_factor(&mut plant, &fit, if t >= edge { after } else { 1.0 });
@@ -524,7 +591,8 @@ mod tests {
                 x_hat: x,
                 u,
             };
-            read.push(s, 1.0, &Rule::new(600.0, 0.0), model);
+            // Every sample kept (period 0): the kept stage is the flow at the sample's u.
+            read.push(s, 1.0, &Rule::new(600.0, 0.0, 0.0), model);
             x = model_step(&fit, &x, &Vector2::new(u[0], u[1]), 7e-4);
             let m = read.len as usize;
             let last = read.state[m - 1];
@@ -533,7 +601,7 @@ mod tests {
             if read.summed as usize == m {
                 let mut fresh = read.clone();
                 fresh.summed = 0;
-                let _ = fresh.test(1.0, &Rule::new(600.0, 0.0));
+                let _ = fresh.test(1.0, &Rule::new(600.0, 0.0, 0.0));
                 assert_eq!(
                     (fresh.powers, fresh.moments, fresh.squares.to_bits()),
                     (read.powers, read.moments, read.squares.to_bits()),
@@ -543,6 +611,86 @@ mod tests {
             }
         }
         assert!(checked > 150, "{checked} windows checked");
+    }
+
+    #[test]
+    fn a_period_keeps_a_sample_per_period_with_the_mean_torque_and_its_flow() {
+        // Samples every 0.7 ms with a torque that changes at each: the read keeps the first at
+        // or after each instant of READ_PERIOD's grid (no re-anchor within the 41 ms, its
+        // origin the first sample's time); a kept sample's torque is
+        // the mean of the torques held over the interval to the next kept one, and the first
+        // stage kept at the last state is the model's flow there with its torque.
+        let fit = ControllerParams::default_configuration().hodnn.identifier;
+        let mut read = EdgeRead::new(&fit);
+        let model = model_of(&fit);
+        let rule = Rule::new(300.0, 0.0, READ_PERIOD);
+        let mut x = Vec8::zeros();
+        let mut held = vec![];
+        let step = 7e-4;
+        for k in 0..40 {
+            let t = 2.0 + k as f64 * step;
+            let u = [math::sin(40.0 * t), math::cos(30.0 * t)];
+            held.push((t, u));
+            let s = Sample {
+                t,
+                y: [x[0], x[1]],
+                x_hat: x,
+                u,
+            };
+            read.push(s, 1.0, &rule, model);
+            x = model_step(&fit, &x, &Vector2::new(u[0], u[1]), step);
+            let m = read.len as usize;
+            let kept = &read.samples[..m];
+            for w in kept.windows(2) {
+                // w[1] is the first sample at or after an instant of the grid from the first
+                // kept sample, none passed between.
+                let cell = |t: f64| ((t - 2.0) / READ_PERIOD + 1e-6).floor();
+                let gap = w[1].t - w[0].t;
+                assert_eq!(
+                    cell(w[1].t),
+                    cell(w[1].t - step) + 1.0,
+                    "kept at {}",
+                    w[1].t
+                );
+                assert_eq!(
+                    cell(w[1].t),
+                    cell(w[0].t) + 1.0,
+                    "one per period at {}",
+                    w[1].t
+                );
+                let over: Vec<_> = held
+                    .iter()
+                    .filter(|h| h.0 >= w[0].t && h.0 < w[1].t - 1e-12)
+                    .collect();
+                for o in 0..2 {
+                    let mean = over.iter().map(|h| h.1[o] * step).sum::<f64>() / gap;
+                    assert!(
+                        (w[0].u[o] - mean).abs() < 1e-12,
+                        "mean torque at {}",
+                        w[0].t
+                    );
+                }
+            }
+            let last = read.state[m - 1];
+            let u_last = read.samples[m - 1].u;
+            let flow = read.model.flow(&last, &Vector2::new(u_last[0], u_last[1]));
+            assert!(
+                (read.k1 - flow).amax() < 1e-12 * flow.amax().max(1.0),
+                "first stage at {k}"
+            );
+        }
+        assert!(read.len > 10, "{} kept", read.len);
+        // A period no longer than the samples' keeps every one (12 of them: 22 ms, no re-anchor).
+        let mut every = EdgeRead::new(&fit);
+        for k in 0..12 {
+            let s = Sample {
+                t: 2.0 + k as f64 * 2e-3,
+                u: [1.0, 0.0],
+                ..Sample::default()
+            };
+            every.push(s, 1.0, &rule, model);
+            assert_eq!(every.len as usize, k + 1);
+        }
     }
 
     #[test]
@@ -556,7 +704,10 @@ mod tests {
                 u: [1.0, 0.0],
                 ..Sample::default()
             };
-            assert_eq!(read.push(s, 1.0, &Rule::new(600.0, 0.0), model), None);
+            assert_eq!(
+                read.push(s, 1.0, &Rule::new(300.0, 0.0, READ_PERIOD), model),
+                None
+            );
             assert!(read.len as usize <= WINDOW_CAPACITY);
         }
         let s = Sample {
@@ -564,7 +715,10 @@ mod tests {
             y: [f64::NAN, 0.0],
             ..Sample::default()
         };
-        assert_eq!(read.push(s, 1.0, &Rule::new(600.0, 0.0), model), None);
+        assert_eq!(
+            read.push(s, 1.0, &Rule::new(300.0, 0.0, READ_PERIOD), model),
+            None
+        );
         assert!(read.verdict.level.is_finite());
     }
 }

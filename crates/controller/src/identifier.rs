@@ -241,6 +241,11 @@ impl Identifier {
         let (f1, g1) = self.link_terms(x, z, &Self::regressor_h2(z));
         f1 + g1 * sub(x, 2)
     }
+    /// ĝ4, the input gain of (5) (constant: regressor 1): the flow's derivative in u.
+    pub(crate) fn input_gain(&self) -> Matrix2<f64> {
+        let t = &self.theta_g[3];
+        Matrix2::new(t[0][0], t[0][1], t[1][0], t[1][1])
+    }
     /// Identifier vector field (5) with the observer state in place of ξ: ẋ̂ = f̂ + ĝ x̂_(i+1).
     pub fn flow(&self, x: &Vec8, u: &Vector2<f64>) -> Vec8 {
         self.flow_at(x, self.logistic_inputs(x), u)

@@ -16,6 +16,7 @@
 //! controller assumes); steps shorter than T_s hold u between the sample instants. u(t0) = 0.
 
 use crate::baseline::{PdGains, PdState};
+use crate::edge_read::MAX_READ_PERIOD;
 use crate::hodnn::{HodnnController, HodnnParams};
 use crate::reference::{Prefilter, ReferenceParams, ReferenceSource, TransitionCache};
 use crate::supervisor::SupervisorCause;
@@ -109,6 +110,13 @@ impl ControllerParams {
             if value <= 0.0 {
                 return Err((name, value, "must be positive"));
             }
+        }
+        if !(0.0..=MAX_READ_PERIOD).contains(&e.read_period) {
+            return Err((
+                "edge.read_period",
+                e.read_period,
+                "must be within 0 and 0.003 s (a window of 30 ms must hold 8 kept samples)",
+            ));
         }
         if e.programme_abort < 0.0 {
             return Err((

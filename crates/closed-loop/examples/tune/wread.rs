@@ -15,7 +15,8 @@ pub use flexible_joint_controller::edge_read::{Rule, Sample, Verdict};
 /// The product's rule of a read (docs/paper-notes.md D28) with the knobs' overrides, the
 /// threshold `k` unless WREAD_K says otherwise.
 pub fn rule_from_knobs(number: impl Fn(&str, f64) -> f64, k: f64) -> Rule {
-    let mut r = Rule::new(number("WREAD_K", k), number("WREAD_T0", 2.0));
+    // The prototype keeps every sample (its own windows and substeps).
+    let mut r = Rule::new(number("WREAD_K", k), number("WREAD_T0", 2.0), 0.0);
     r.sigma = number("WREAD_SIG", r.sigma);
     r.min_change = number("WREAD_MIN", r.min_change);
     r.holdoff = number("WREAD_HOLD", r.holdoff);

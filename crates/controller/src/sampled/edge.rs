@@ -41,6 +41,10 @@ flexible_joint_common::codec_struct! {
         pub hold: f64,
         /// How many times the residual's running level a read must remove.
         pub threshold: f64,
+        /// The read keeps one sample instant per `read_period` s (the first at or after each
+        /// instant of that grid), with the mean torque over the samples it passes over, and
+        /// runs the model in steps of that length (0: every sample instant).
+        pub read_period: f64,
         /// The programme's bound on |u| (N·m), its period of solves (s; the plan's u between)
         /// and the tracking error at which it gives the arm back to (8) (rad; 0 = never).
         pub programme_u_max: f64,
@@ -243,7 +247,7 @@ impl SampledController {
             };
             let current = &self.state.hodnn.identifier;
             let fit = &self.params.hodnn.identifier;
-            let rule = Rule::new(e.threshold, self.start_time + READ_FROM);
+            let rule = Rule::new(e.threshold, self.start_time + READ_FROM, e.read_period);
             let read = es.read.push(sample, f_now, &rule, |id, f| {
                 id.clone_from(current);
                 set_g2_factor(id, fit, f);
