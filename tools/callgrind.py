@@ -28,9 +28,9 @@ PARTS = [
     ("**one closed-loop step, both FMUs (all FMI calls)**", "PROGRAM TOTALS"),
     ("controller `fmi2DoStep`: one control period (`SampledController::advance`)",
      "flexible_joint_controller::sampled::SampledController::advance"),
-    ("· prediction over the step: observer and identifier ξ, RK4 with the model (5) and the u held (`HodnnController::predict`)",
+    ("· prediction to the sample instant: observer and identifier ξ, Heun's steps of the model (5) with the u held (D29, D30; `HodnnController::predict`)",
      "flexible_joint_controller::hodnn::HodnnController::predict"),
-    ("· observer correction (7) with the Jacobian of Ĥ and the supervisor's bounds (`correct`)",
+    ("· observer correction (7) with the Jacobian of Ĥ (renewed every second sample, D31) and the supervisor's bounds (`correct`)",
      "flexible_joint_controller::supervisor::<impl flexible_joint_controller::hodnn::HodnnController>::correct"),
     ("· · the Jacobian ∂Ĥ/∂x̂, analytic", "output_derivative_jacobian_at"),
     ("· backstepping (8) on Taylor jets and the adaptation (9) (`HodnnController::control`)",
@@ -41,15 +41,15 @@ PARTS = [
      "::virtual_controls"),
     ("· · · the model trajectory's jets and the terms f̂, ĝ on them (`Identifier::trajectory_and_terms`)",
      "flexible_joint_controller::identifier::Identifier::trajectory_and_terms"),
-    ("· the read of a payload edge (D28), every call: the model's run from the anchor, Heun's steps "
-     "(`EdgeRead::step`)", "flexible_joint_controller::edge_read::EdgeRead::step"),
+    ("· the read of a payload edge (D28), at the samples it keeps (one per 2 ms): the model's run from the anchor, "
+     "a Heun step between kept samples (`EdgeRead::step`)", "flexible_joint_controller::edge_read::EdgeRead::step"),
     ("· · ∂ÿ/∂f with the flow kept as the next step's first stage (`EdgeRead::sensitivity`)",
      "flexible_joint_controller::edge_read::EdgeRead::sensitivity"),
-    ("· · the run again from a new anchor, about every 18 ms (`EdgeRead::rerun`, with its steps)",
+    ("· · the run again from a new anchor, about every 16 ms (`EdgeRead::rerun`, with its steps)",
      "flexible_joint_controller::edge_read::EdgeRead::rerun"),
     ("· · the test of every onset in the window (`EdgeRead::test`)",
      "flexible_joint_controller::edge_read::EdgeRead::test"),
-    ("· the logistic regressors' inputs with their `exp` (inlined), at every stage of the RK4 and Heun steps "
+    ("· the logistic regressors' inputs with their `exp` (inlined), at every stage of the Heun steps "
      "(`Identifier::logistic_inputs`)",
      "flexible_joint_controller::identifier::Identifier::logistic_inputs"),
     ("plant `fmi2DoStep`: RK4, deadzone, backlash, noise (`Plant::step`)",
