@@ -64,37 +64,29 @@ mod tests {
     use nalgebra::Vector2;
 
     #[test]
-    fn one_step_is_exact_for_a_cubic_in_time_and_fourth_order_for_the_exponential() {
-        // ẋ = 3t² as the autonomous system (t, x): RK4 integrates a cubic exactly.
-        let f = |s: &Vector2<f64>, _: usize| Vector2::new(1.0, 3.0 * s[0] * s[0]);
-        let s = rk4_step(&Vector2::new(0.5, 0.0), 0.25, f);
-        assert!((s[1] - (0.75f64.powi(3) - 0.5f64.powi(3))).abs() < 1e-15);
-        // ẋ = −x: the one-step error is h⁵/120 to leading order.
-        for h in [0.1, 0.05] {
-            let x = rk4_step(&Vector2::new(1.0, 0.0), h, |x, _| -*x)[0];
-            let err = (x - crate::math::exp(-h)).abs();
-            assert!(
-                (err / (h.powi(5) / 120.0) - 1.0).abs() < 0.1,
-                "h = {h}: {err:e}"
-            );
-        }
-    }
-
-    #[test]
-    fn heuns_step_is_exact_for_a_linear_flow_in_time_and_second_order_for_the_exponential() {
-        // ẋ = 2t as (t, x): the trapezoid integrates a linear rate exactly.
-        let f = |s: &Vector2<f64>, _: usize| Vector2::new(1.0, 2.0 * s[0]);
-        let s = heun_step(&Vector2::new(0.5, 0.0), 0.25, f);
-        assert!((s[1] - (0.75f64.powi(2) - 0.5f64.powi(2))).abs() < 1e-15);
-        // ẋ = −x: x1 = 1 − h + h²/2, the one-step error h³/6 to leading order.
-        for h in [0.1, 0.05] {
-            let x = heun_step(&Vector2::new(1.0, 0.0), h, |x, _| -*x)[0];
-            assert!((x - (1.0 - h + h * h / 2.0)).abs() < 1e-15);
-            let err = (x - crate::math::exp(-h)).abs();
-            assert!(
-                (err / (h.powi(3) / 6.0) - 1.0).abs() < 0.1,
-                "h = {h}: {err:e}"
-            );
+    fn each_step_is_exact_for_a_polynomial_rate_of_its_degree_and_of_its_order_for_the_exponential()
+    {
+        // (method, the degree of a rate in t it integrates exactly, the leading one-step error
+        // for ẋ = −x as c·h^p): RK4 cubic, h⁵/120; Heun's trapezoid linear, h³/6.
+        for (method, degree, c, p) in [
+            (Stepper::Rk4, 3, 1.0 / 120.0, 5),
+            (Stepper::Heun, 1, 1.0 / 6.0, 3),
+        ] {
+            // ẋ = (d + 1) t^d as the autonomous system (t, x).
+            let rate = |s: &Vector2<f64>, _: usize| {
+                Vector2::new(1.0, (degree + 1) as f64 * s[0].powi(degree))
+            };
+            let s = method.step(&Vector2::new(0.5, 0.0), 0.25, rate);
+            let exact = 0.75f64.powi(degree + 1) - 0.5f64.powi(degree + 1);
+            assert!((s[1] - exact).abs() < 1e-15, "{method:?}");
+            for h in [0.1, 0.05] {
+                let x = method.step(&Vector2::new(1.0, 0.0), h, |x, _| -*x)[0];
+                let err = (x - crate::math::exp(-h)).abs();
+                assert!(
+                    (err / (c * h.powi(p)) - 1.0).abs() < 0.1,
+                    "{method:?}, h = {h}: {err:e}"
+                );
+            }
         }
     }
 
