@@ -256,6 +256,23 @@ def bound_window(job):
     row = {"run": meta["run"], "edge": meta["edge"], "scale_before": meta["scale_before"],
            "scale_after": meta["scale_after"], "controller": nominal_error(scenarios[0]),
            "controller_kept": nominal_error(scenarios[1])}
+    try:
+        row.update(bound_and_certificate(csv_path, meta, scenarios, work), solver="")
+    except RuntimeError as e:
+        # A window none of HiGHS's methods solves is reported as such, not dropped.
+        row.update({k: float("nan") for k in FIGURES}, solver=str(e))
+    row["seconds"] = time.perf_counter() - started
+    return row
+
+
+# The figures of a window beside the controller's own.
+FIGURES = ("bound", "bound_replayed", "bound_first", "certificate_programme", "certificate",
+           "certificate_peak_u", "certificate_du_sum")
+
+
+def bound_and_certificate(csv_path, meta, scenarios, work):
+    """The bound and the certificate of one window (RuntimeError where the LP has no solution)."""
+    row = {}
     # The bound: any start, any |T| <= u_max, the edge seen the instant it comes.
     values, replayed, _ = optimise(csv_path, meta, scenarios, work, 2)
     row["bound"], row["bound_replayed"], row["bound_first"] = values[-1], replayed, values[0]
@@ -272,7 +289,6 @@ def bound_window(job):
         peak = max(peak, float(np.max(np.abs(u))))
         du = max(du, float(np.max(np.sum(np.abs(np.diff(u, axis=0)), axis=0))))
     row["certificate"], row["certificate_peak_u"], row["certificate_du_sum"] = worst, peak, du
-    row["seconds"] = time.perf_counter() - started
     return row
 
 
@@ -329,7 +345,9 @@ def main():
         write_block(REPO / "docs/paper-notes.md", "torque-bound", summary)
 
 
-def summarize(worst, bounds, args, elapsed):
+def summarize(worst, all_bounds, args, elapsed):
+    failed = [b for b in all_bounds if b["solver"]]
+    bounds = [b for b in all_bounds if not b["solver"]]
     by_run = {}
     for b in bounds:
         by_run.setdefault(b["run"], []).append(b)
@@ -340,7 +358,11 @@ def summarize(worst, bounds, args, elapsed):
         f"default controller's error exceeds {TWICE_MAX} rad (windows from {args.pre} s before to "
         f"{args.post} s after the edge, 1 ms grid); the run's largest error after 2 s falls in "
         f"one of these windows in {len(covered)} of the {len(by_run)}. "
-        f"{elapsed / 60:.1f} min on {machine()}.",
+        f"{elapsed / 60:.1f} min on {machine()}."
+        + (f" Left out of the table: {len(failed)} window(s) whose programme none of HiGHS's "
+           f"methods solved (" + "; ".join(f"run {b['run']}, edge {b['edge']:.3f} s, the controller's "
+                                          f"error {b['controller']:.4f} rad" for b in failed) + ")."
+           if failed else ""),
         "",
         f"| largest error over the window | median (rad) | largest (rad) | edges above {TWICE_MAX} "
         f"rad | runs above {TWICE_MAX} rad |",
