@@ -3,6 +3,8 @@ co-simulated with fmpy FMU2Slave at 1 ms for 40 s in the Fig. 3 scenario (deadzo
 noise, payload x3 windows), judged by the yardstick (yardstick.py): the plant's link angles
 against the user's reference, the README's bars."""
 
+import sys
+
 import numpy as np
 import pytest
 
@@ -132,3 +134,13 @@ def test_simulate_fmu_runs_the_controller_alone_and_its_supervisor_says_what_it_
     assert np.all(np.isfinite(res["u1"])) and np.all(np.abs(res["u1"]) <= 15.0)
     assert res["theta_d1"][-1] == pytest.approx(1.25 * (1 - np.exp(-4) * 13), rel=1e-6)
     assert abs(res["xhat11"][-1] - 1.0) < 0.05  # the observer follows the measured angle
+
+
+def test_the_identifiers_integrator_reaches_zeta_and_no_u():
+    # D29: identifier.integrator changes how xi of (4)-(5) is integrated; no u depends on xi.
+    sys.path.insert(0, str(REPO / "tools"))
+    from identifier_integrators import compare
+
+    r = compare(stop=5.0)
+    assert r["du"] == 0.0, r
+    assert 0.0 < r["dzeta"] < 1e-4, r  # RK4 and Heun differ, by far less than the model's drift
