@@ -167,7 +167,7 @@ def main() -> None:
     table += [f"| {what} | {value} | {command} |" for what, value, command in rows]
     text = "\n".join(table)
     print(text)
-    period = period_sweep("observer.jacobian_period", (1, 2, 5, 10), 1)
+    period = period_sweep("observer.jacobian_period", (1, 2, 5, 10), 2)
     print(period)
     newton = period_sweep("backstepping.newton_period", (1, 2, 5, 10, 20), 10)
     print(newton)
