@@ -16,8 +16,9 @@ use nalgebra::{Matrix4, SMatrix, SVector, Vector2, Vector4};
 flexible_joint_common::int_enum! {
     /// How the observer (7) is discretised.
     pub enum ObserverMode {
-        /// Eq. (7) literally: x̂̇ = model + [∂Ĥ/∂x̂]⁻¹ ε⁻¹ L (y − x̂1), integrated with RK4 over
-        /// each sample with y and u held, gains l1..l4 and η.
+        /// Eq. (7) literally: x̂̇ = model + [∂Ĥ/∂x̂]⁻¹ ε⁻¹ L (y − x̂1), integrated over each
+        /// sample in steps of `predictor` (RK4 in the paper-literal preset) with y and u held,
+        /// gains l1..l4 and η.
         Continuous = 0,
         /// Predict with the model over the sample (`predictor`, u held), then correct at the sample in
         /// output-derivative coordinates ζ = Ĥ(x̂): Δx̂ = [∂Ĥ/∂x̂]⁻¹ K (y − x̂1), K placing the
